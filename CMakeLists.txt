@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.20)
+# C is enabled because Debian's VTK 9.1 config looks for MPI, which needs it.
+project(MetaVol VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(METAVOL_GUI "Build the Qt/VTK window and the mesh module" OFF)
+option(METAVOL_TESTS "Build the tests and benchmarks" ON)
+option(METAVOL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(METAVOL_FUZZ "Build the libFuzzer target (needs clang)" OFF)
+option(METAVOL_STRICT_WARNINGS "Treat warnings as errors" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_library(metavol_warnings INTERFACE)
+target_compile_options(metavol_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+if(METAVOL_STRICT_WARNINGS)
+  target_compile_options(metavol_warnings INTERFACE -Werror)
+endif()
+
+if(METAVOL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Boost REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(core)
+if(METAVOL_GUI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+if(METAVOL_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,76 @@
+#include "command_common.h"
+
+#include "error.h"
+#include "field/kernel.h"
+#include "scene/scene_io.h"
+
+#include <tbb/global_control.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
+namespace mv::app {
+
+void addSceneArgument(CLI::App& cmd, CommonOptions& o)
+{
+    cmd.add_option("scene", o.scenePath, "scene file (metavol-scene JSON)")->required();
+}
+
+void addFrameOption(CLI::App& cmd, CommonOptions& o)
+{
+    cmd.add_option("--frame", o.frame, "frame of the scene's animation (keyframed centres, the file's R and q)")
+        ->check(CLI::NonNegativeNumber);
+}
+
+void addThreadsOption(CLI::App& cmd, CommonOptions& o)
+{
+    cmd.add_option("--threads", o.threads, "worker threads (0: all cores); results do not depend on it")
+        ->check(CLI::Range(0, 1024));
+}
+
+ThreadLimit::ThreadLimit(int threads)
+{
+    if (threads > 0)
+        control_ = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(threads));
+}
+
+ThreadLimit::~ThreadLimit() = default;
+
+Scene loadScene(const CommonOptions& o)
+{
+    Scene scene = readScene(o.scenePath);
+    if (o.frame >= scene.animation.frames)
+        throw InputError("--frame " + std::to_string(o.frame) + ": " + o.scenePath + " has " +
+                         std::to_string(scene.animation.frames) + " frame(s), 0 to " +
+                         std::to_string(scene.animation.frames - 1));
+    return scene;
+}
+
+Field fieldAtFrame(const Scene& scene, int frame)
+{
+    return Field(scene.ballsAtFrame(frame), kernelByName(scene.kernel), scene.threshold);
+}
+
+std::string defaultScenePath()
+{
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        for (const fs::path& candidate : {exe.parent_path() / "../share/metavol/default.json",
+                                          exe.parent_path() / "../../data/default.json"})
+            if (fs::exists(candidate, ec))
+                return fs::weakly_canonical(candidate, ec).string();
+    }
+    return std::string(METAVOL_DATA_DIR) + "/default.json";
+}
+
+std::string human(double v)
+{
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
+} // namespace mv::app

@@ -1,0 +1,48 @@
+#pragma once
+#include "field/field.h"
+#include "scene/scene.h"
+
+#include <CLI/CLI.hpp>
+
+#include <tbb/global_control.h>
+
+#include <memory>
+#include <string>
+
+namespace mv::app {
+
+// What every computing subcommand takes.
+struct CommonOptions {
+    std::string scenePath;
+    int frame = 0;
+    int threads = 0; // 0: all cores
+    bool json = false;
+};
+
+void addSceneArgument(CLI::App& cmd, CommonOptions& o);
+void addFrameOption(CLI::App& cmd, CommonOptions& o);
+void addThreadsOption(CLI::App& cmd, CommonOptions& o);
+
+// Caps TBB at --threads while alive.
+class ThreadLimit {
+public:
+    explicit ThreadLimit(int threads);
+    ~ThreadLimit();
+
+private:
+    std::unique_ptr<tbb::global_control> control_;
+};
+
+// Reads the scene (InputError on a bad file) and checks --frame against it.
+Scene loadScene(const CommonOptions& o);
+
+// The field of a frame, with the keyframed centres and the file's R and q.
+Field fieldAtFrame(const Scene& scene, int frame);
+
+// The bundled default scene (data/default.json), found beside the executable or in the source tree.
+std::string defaultScenePath();
+
+// Formats a number for people: %.6g.
+std::string human(double v);
+
+} // namespace mv::app

@@ -1,0 +1,65 @@
+// metavol: the one executable. Subcommands as in ../shared/CLI.md; with no arguments, the window.
+#include "commands.h"
+#include "error.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <vector>
+
+namespace {
+
+// Exit codes of the contract: 0 success, 2 bad input or options, 1 any other failure.
+constexpr int kExitBadInput = 2;
+constexpr int kExitFailure = 1;
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    using namespace mv::app;
+    if (argc == 1)
+        return runDefault(argc, argv);
+
+    CLI::App app{"MetaVol: volume-preserving metaball liquids (Tong, Kaneda and Yamashita 2002)", "metavol"};
+    app.require_subcommand(1);
+    app.set_help_all_flag("--help-all", "help for every subcommand");
+    std::vector<std::pair<CLI::App*, Action>> commands;
+    auto add = [&](Action (*factory)(CLI::App&)) {
+        const size_t before = app.get_subcommands({}).size();
+        Action action = factory(app);
+        commands.emplace_back(app.get_subcommands({}).at(before), std::move(action));
+    };
+    add(addVolumeCommand);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "metavol: " << e.what() << "\n";
+        std::cerr << "Run 'metavol --help' for the subcommands, 'metavol SUBCOMMAND --help' for their options.\n";
+        return kExitBadInput;
+    }
+
+    try {
+        for (auto& [cmd, action] : commands)
+            if (cmd->parsed())
+                return action();
+    } catch (const mv::InputError& e) {
+        std::cerr << "metavol: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const mv::Error& e) {
+        std::cerr << "metavol: " << e.what() << "\n";
+        return kExitFailure;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "metavol: out of memory\n";
+        return kExitFailure;
+    } catch (const std::exception& e) {
+        std::cerr << "metavol: " << e.what() << "\n";
+        return kExitFailure;
+    }
+    return kExitFailure;
+}

@@ -1,0 +1,31 @@
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace mv {
+
+// The root of MetaVol's exceptions; main() catches it and reports.
+class Error : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Bad input: a scene file or an option that breaks a rule (exit code 2).
+class InputError : public Error {
+public:
+    using Error::Error;
+};
+
+// A job that would pass a cell or memory budget (exit code 2: the request is too large).
+class BudgetError : public InputError {
+public:
+    using InputError::InputError;
+};
+
+// An output that cannot be written (exit code 1).
+class IoError : public Error {
+public:
+    using Error::Error;
+};
+
+} // namespace mv

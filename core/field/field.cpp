@@ -1,0 +1,65 @@
+#include "field/field.h"
+
+namespace mv {
+
+Field::Field(std::vector<Ball> balls, const Kernel& kernel, double threshold)
+    : balls_(std::move(balls)), kernel_(&kernel), threshold_(threshold), index_(balls_)
+{
+    const size_t n = balls_.size();
+    for (auto* v : {&arrays_.x, &arrays_.y, &arrays_.z, &arrays_.radiusSq, &arrays_.invRadiusSq, &arrays_.density})
+        v->resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        const Ball& b = balls_[i];
+        arrays_.x[i] = b.center.x();
+        arrays_.y[i] = b.center.y();
+        arrays_.z[i] = b.center.z();
+        arrays_.radiusSq[i] = b.radius * b.radius;
+        arrays_.invRadiusSq[i] = 1.0 / (b.radius * b.radius);
+        arrays_.density[i] = b.density;
+    }
+}
+
+double Field::valueOver(const Vec3& p, const uint32_t* ids, size_t count) const
+{
+    double sum = 0;
+    for (size_t k = 0; k < count; ++k) {
+        const uint32_t i = ids[k];
+        const double dx = p.x() - arrays_.x[i], dy = p.y() - arrays_.y[i], dz = p.z() - arrays_.z[i];
+        const double u = (dx * dx + dy * dy + dz * dz) * arrays_.invRadiusSq[i];
+        if (u < 1)
+            sum += arrays_.density[i] * kernel_->valueSq(u);
+    }
+    return sum - threshold_;
+}
+
+FieldSample Field::sampleOver(const Vec3& p, const uint32_t* ids, size_t count) const
+{
+    FieldSample s;
+    double sum = 0;
+    for (size_t k = 0; k < count; ++k) {
+        const uint32_t i = ids[k];
+        const Vec3 d(p.x() - arrays_.x[i], p.y() - arrays_.y[i], p.z() - arrays_.z[i]);
+        const double u = d.squaredNorm() * arrays_.invRadiusSq[i];
+        if (u < 1) {
+            const double q = arrays_.density[i];
+            sum += q * kernel_->valueSq(u);
+            s.gradient += (q * kernel_->gradientFactorSq(u) * arrays_.invRadiusSq[i]) * d;
+        }
+    }
+    s.value = sum - threshold_;
+    return s;
+}
+
+double Field::value(const Vec3& p) const
+{
+    const auto& ids = index_.candidatesAt(p);
+    return valueOver(p, ids.data(), ids.size());
+}
+
+FieldSample Field::sample(const Vec3& p) const
+{
+    const auto& ids = index_.candidatesAt(p);
+    return sampleOver(p, ids.data(), ids.size());
+}
+
+} // namespace mv

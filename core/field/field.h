@@ -1,0 +1,52 @@
+#pragma once
+#include "field/box.h"
+#include "field/kernel.h"
+#include "field/spatial_index.h"
+
+#include <vector>
+
+namespace mv {
+
+// The balls in the layout the inner loops want: one array per quantity.
+struct BallArrays {
+    std::vector<double> x, y, z;
+    std::vector<double> radiusSq;    // R^2
+    std::vector<double> invRadiusSq; // 1 / R^2
+    std::vector<double> density;     // q
+
+    size_t size() const { return x.size(); }
+};
+
+struct FieldSample {
+    double value = 0;           // F(p)
+    Vec3 gradient = Vec3::Zero(); // grad F(p)
+};
+
+// F(p) = sum_i q_i f(|p - c_i| / R_i) - T0 (paper Eq. 1); the liquid is {F > 0}.
+// Immutable once built, so it may be shared by threads.
+class Field {
+public:
+    Field(std::vector<Ball> balls, const Kernel& kernel, double threshold);
+
+    double value(const Vec3& p) const;
+    FieldSample sample(const Vec3& p) const;
+    // F at p from the given balls only (the octree's culled list); no index involved.
+    double valueOver(const Vec3& p, const uint32_t* ids, size_t count) const;
+    FieldSample sampleOver(const Vec3& p, const uint32_t* ids, size_t count) const;
+
+    const std::vector<Ball>& balls() const { return balls_; }
+    const BallArrays& arrays() const { return arrays_; }
+    const Kernel& kernel() const { return *kernel_; }
+    double threshold() const { return threshold_; }
+    const SpatialIndex& index() const { return index_; }
+    Box bounds() const { return influenceBounds(balls_); }
+
+private:
+    std::vector<Ball> balls_;
+    BallArrays arrays_;
+    const Kernel* kernel_;
+    double threshold_;
+    SpatialIndex index_;
+};
+
+} // namespace mv

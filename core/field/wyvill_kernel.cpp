@@ -1,0 +1,45 @@
+#include "field/kernels.h"
+
+#include <boost/numeric/interval.hpp>
+
+namespace mv {
+
+namespace {
+
+using Interval = boost::numeric::interval<double>;
+
+// f(s) = -4/9 s^6 + 17/9 s^4 - 22/9 s^2 + 1 (Eq. 3).
+class WyvillKernel final : public Kernel {
+public:
+    const char* name() const override { return "wyvill"; }
+    double valueSq(double u) const override
+    {
+        if (u >= 1)
+            return 0;
+        return ((-4.0 / 9.0 * u + 17.0 / 9.0) * u - 22.0 / 9.0) * u + 1.0;
+    }
+    double gradientFactorSq(double u) const override
+    {
+        // d/ds of the polynomial divided by s: -24/9 s^4 + 68/9 s^2 - 44/9.
+        if (u >= 1)
+            return 0;
+        return (-24.0 / 9.0 * u + 68.0 / 9.0) * u - 44.0 / 9.0;
+    }
+    Range naturalRangeSq(double uLo, double uHi) const override
+    {
+        const Interval u(uLo, uHi);
+        const Interval f = Interval(-4.0 / 9.0) * u * u * u + Interval(17.0 / 9.0) * u * u -
+                           Interval(22.0 / 9.0) * u + Interval(1.0);
+        return {f.lower(), f.upper()};
+    }
+};
+
+} // namespace
+
+const Kernel& wyvillKernel()
+{
+    static const WyvillKernel kernel;
+    return kernel;
+}
+
+} // namespace mv

@@ -1,0 +1,46 @@
+#include "scene/scene.h"
+
+namespace mv {
+
+namespace {
+
+Vec3 centerOnTrack(const Track& track, int frame)
+{
+    const auto& keys = track.keys;
+    if (frame <= keys.front().frame)
+        return keys.front().center;
+    if (frame >= keys.back().frame)
+        return keys.back().center;
+    for (size_t k = 1; k < keys.size(); ++k) {
+        if (frame <= keys[k].frame) {
+            const TrackKey& a = keys[k - 1];
+            const TrackKey& b = keys[k];
+            const double t = double(frame - a.frame) / double(b.frame - a.frame);
+            return a.center + t * (b.center - a.center);
+        }
+    }
+    return keys.back().center;
+}
+
+} // namespace
+
+std::vector<Ball> Scene::ballsAtFrame(int frame) const
+{
+    std::vector<Ball> result = balls;
+    for (const Track& track : animation.tracks)
+        if (!track.keys.empty())
+            result[size_t(track.ball)].center = centerOnTrack(track, frame);
+    return result;
+}
+
+const char* toString(PreserveMode mode)
+{
+    switch (mode) {
+    case PreserveMode::None: return "none";
+    case PreserveMode::Global: return "global";
+    case PreserveMode::Local: return "local";
+    }
+    return "global";
+}
+
+} // namespace mv

@@ -1,0 +1,325 @@
+#include "scene/scene_io.h"
+
+#include "error.h"
+#include "field/kernel.h"
+#include "io/atomic_file.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <set>
+
+namespace mv {
+
+using nlohmann::json;
+
+namespace {
+
+// Reads values out of the parsed document and names the offending key on any failure.
+class Reader {
+public:
+    explicit Reader(std::string source) : source_(std::move(source)) {}
+
+    [[noreturn]] void fail(const std::string& path, const std::string& reason) const
+    {
+        throw InputError(source_ + ": " + (path.empty() ? std::string("(top level)") : path) + ": " + reason);
+    }
+
+    const json& require(const json& obj, const std::string& parent, const char* key) const
+    {
+        auto it = obj.find(key);
+        if (it == obj.end())
+            fail(join(parent, key), "missing required key");
+        return *it;
+    }
+
+    static std::string join(const std::string& parent, const std::string& key)
+    {
+        return parent.empty() ? key : parent + "." + key;
+    }
+
+    static std::string index(const std::string& parent, size_t i)
+    {
+        return parent + "[" + std::to_string(i) + "]";
+    }
+
+    void expectObject(const json& v, const std::string& path) const
+    {
+        if (!v.is_object())
+            fail(path, std::string("must be an object, not ") + v.type_name());
+    }
+
+    void expectArray(const json& v, const std::string& path) const
+    {
+        if (!v.is_array())
+            fail(path, std::string("must be an array, not ") + v.type_name());
+    }
+
+    double finite(const json& v, const std::string& path) const
+    {
+        if (!v.is_number())
+            fail(path, std::string("must be a number, not ") + v.type_name());
+        const double d = v.get<double>();
+        if (!std::isfinite(d))
+            fail(path, "must be finite");
+        return d;
+    }
+
+    double positive(const json& v, const std::string& path) const
+    {
+        const double d = finite(v, path);
+        if (!(d > 0))
+            fail(path, "must be > 0, got " + v.dump());
+        return d;
+    }
+
+    long long integer(const json& v, const std::string& path) const
+    {
+        if (v.is_number_integer())
+            return v.get<long long>();
+        if (v.is_number_float()) {
+            const double d = v.get<double>();
+            if (std::isfinite(d) && std::floor(d) == d && std::fabs(d) < 9e15)
+                return (long long)d;
+        }
+        fail(path, std::string("must be an integer, got ") + v.dump());
+    }
+
+    std::string string(const json& v, const std::string& path) const
+    {
+        if (!v.is_string())
+            fail(path, std::string("must be a string, not ") + v.type_name());
+        return v.get<std::string>();
+    }
+
+    Vec3 point(const json& v, const std::string& path) const
+    {
+        if (!v.is_array() || v.size() != 3)
+            fail(path, "must be an array of three numbers");
+        return Vec3(finite(v[0], index(path, 0)), finite(v[1], index(path, 1)), finite(v[2], index(path, 2)));
+    }
+
+private:
+    std::string source_;
+};
+
+// nlohmann reports a byte offset; people want a line and a column.
+std::string lineAndColumn(const std::string& text, size_t byte)
+{
+    size_t line = 1, column = 1;
+    for (size_t i = 0; i < text.size() && i + 1 < byte; ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+json parseJson(const std::string& text, const std::string& source)
+{
+    try {
+        return json::parse(text);
+    } catch (const json::parse_error& e) {
+        std::string what = e.what();
+        // Drop nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 2: " prefix.
+        const auto colon = what.find(": ");
+        const std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
+        throw InputError(source + ": " + lineAndColumn(text, e.byte) + ": malformed JSON: " + reason);
+    }
+}
+
+void readBalls(const Reader& r, const json& doc, Scene& scene)
+{
+    const json& balls = r.require(doc, "", "balls");
+    r.expectArray(balls, "balls");
+    if (balls.size() > kMaxBalls)
+        r.fail("balls", "has " + std::to_string(balls.size()) + " balls; the limit is " + std::to_string(kMaxBalls));
+    scene.balls.reserve(balls.size());
+    for (size_t i = 0; i < balls.size(); ++i) {
+        const std::string path = Reader::index("balls", i);
+        const json& b = balls[i];
+        r.expectObject(b, path);
+        Ball ball;
+        ball.center = r.point(r.require(b, path, "center"), path + ".center");
+        ball.radius = r.positive(r.require(b, path, "radius"), path + ".radius");
+        ball.density = r.positive(r.require(b, path, "density"), path + ".density");
+        scene.balls.push_back(ball);
+    }
+}
+
+Track readTrack(const Reader& r, const json& t, const std::string& path, size_t ballCount)
+{
+    r.expectObject(t, path);
+    Track track;
+    const long long ball = r.integer(r.require(t, path, "ball"), path + ".ball");
+    if (ball < 0 || size_t(ball) >= ballCount)
+        r.fail(path + ".ball", "ball " + std::to_string(ball) + " is out of range (the scene has " +
+                                   std::to_string(ballCount) + " balls)");
+    track.ball = int(ball);
+    const json& keys = r.require(t, path, "keys");
+    r.expectArray(keys, path + ".keys");
+    if (keys.empty())
+        r.fail(path + ".keys", "must hold at least one key");
+    for (size_t k = 0; k < keys.size(); ++k) {
+        const std::string kp = Reader::index(path + ".keys", k);
+        r.expectObject(keys[k], kp);
+        TrackKey key;
+        const long long frame = r.integer(r.require(keys[k], kp, "frame"), kp + ".frame");
+        if (frame < 0 || frame > 100'000'000)
+            r.fail(kp + ".frame", "must be between 0 and 100000000, got " + std::to_string(frame));
+        if (!track.keys.empty() && frame <= track.keys.back().frame)
+            r.fail(kp + ".frame", "frames must be strictly increasing: " + std::to_string(frame) + " follows " +
+                                      std::to_string(track.keys.back().frame));
+        key.frame = int(frame);
+        key.center = r.point(r.require(keys[k], kp, "center"), kp + ".center");
+        track.keys.push_back(key);
+    }
+    return track;
+}
+
+void readAnimation(const Reader& r, const json& doc, Scene& scene)
+{
+    auto it = doc.find("animation");
+    if (it == doc.end())
+        return;
+    const json& a = *it;
+    r.expectObject(a, "animation");
+    if (auto f = a.find("frames"); f != a.end()) {
+        const long long frames = r.integer(*f, "animation.frames");
+        if (frames < 1 || frames > 100'000'000)
+            r.fail("animation.frames", "must be an integer >= 1 (and at most 100000000), got " + f->dump());
+        scene.animation.frames = int(frames);
+    }
+    if (auto t = a.find("tracks"); t != a.end()) {
+        r.expectArray(*t, "animation.tracks");
+        std::set<int> seen;
+        for (size_t k = 0; k < t->size(); ++k) {
+            const std::string path = Reader::index("animation.tracks", k);
+            Track track = readTrack(r, (*t)[k], path, scene.balls.size());
+            if (!seen.insert(track.ball).second)
+                r.fail(path + ".ball", "ball " + std::to_string(track.ball) + " already has a track");
+            scene.animation.tracks.push_back(std::move(track));
+        }
+    }
+}
+
+PreserveMode readMode(const Reader& r, const json& v)
+{
+    const std::string mode = r.string(v, "preserve.mode");
+    if (mode == "none")
+        return PreserveMode::None;
+    if (mode == "global")
+        return PreserveMode::Global;
+    if (mode == "local")
+        return PreserveMode::Local;
+    r.fail("preserve.mode", "must be none, global or local, got \"" + mode + "\"");
+}
+
+void readPreserve(const Reader& r, const json& doc, Scene& scene)
+{
+    auto it = doc.find("preserve");
+    if (it == doc.end())
+        return;
+    const json& p = *it;
+    r.expectObject(p, "preserve");
+    if (auto m = p.find("mode"); m != p.end())
+        scene.preserve.mode = readMode(r, *m);
+    if (auto c = p.find("coefficients"); c != p.end()) {
+        r.expectArray(*c, "preserve.coefficients");
+        if (c->empty())
+            r.fail("preserve.coefficients", "must hold at least c_0");
+        std::vector<double> coefficients;
+        for (size_t s = 0; s < c->size(); ++s) {
+            const std::string path = Reader::index("preserve.coefficients", s);
+            const double v = r.finite((*c)[s], path);
+            if (v < 0)
+                r.fail(path, "must be >= 0, got " + (*c)[s].dump());
+            coefficients.push_back(v);
+        }
+        if (!(coefficients[0] > 0))
+            r.fail("preserve.coefficients[0]", "c_0 must be > 0");
+        scene.preserve.coefficients = std::move(coefficients);
+    }
+    if (auto t = p.find("tolerance"); t != p.end())
+        scene.preserve.tolerance = r.positive(*t, "preserve.tolerance");
+}
+
+} // namespace
+
+Scene parseScene(const std::string& text, const std::string& sourceName)
+{
+    const json doc = parseJson(text, sourceName);
+    const Reader r(sourceName);
+    r.expectObject(doc, "");
+    Scene scene;
+    const std::string format = r.string(r.require(doc, "", "format"), "format");
+    if (format != "metavol-scene")
+        r.fail("format", "must be \"metavol-scene\", got \"" + format + "\"");
+    const long long version = r.integer(r.require(doc, "", "version"), "version");
+    if (version != 1)
+        r.fail("version", "unsupported version " + std::to_string(version) + " (this program reads version 1)");
+    if (auto n = doc.find("name"); n != doc.end())
+        scene.name = r.string(*n, "name");
+    scene.kernel = r.string(r.require(doc, "", "kernel"), "kernel");
+    if (!findKernel(scene.kernel))
+        r.fail("kernel", "unknown kernel \"" + scene.kernel + "\" (known: " + kernelNames() + ")");
+    scene.threshold = r.positive(r.require(doc, "", "threshold"), "threshold");
+    readBalls(r, doc, scene);
+    readAnimation(r, doc, scene);
+    readPreserve(r, doc, scene);
+    return scene;
+}
+
+Scene readScene(const std::string& path)
+{
+    return parseScene(readWholeFile(path), path);
+}
+
+namespace {
+
+json pointJson(const Vec3& p)
+{
+    return json::array({p.x(), p.y(), p.z()});
+}
+
+} // namespace
+
+std::string sceneToJson(const Scene& scene)
+{
+    json doc;
+    doc["format"] = "metavol-scene";
+    doc["version"] = 1;
+    if (!scene.name.empty())
+        doc["name"] = scene.name;
+    doc["kernel"] = scene.kernel;
+    doc["threshold"] = scene.threshold;
+    json balls = json::array();
+    for (const Ball& b : scene.balls)
+        balls.push_back({{"center", pointJson(b.center)}, {"radius", b.radius}, {"density", b.density}});
+    doc["balls"] = std::move(balls);
+    if (scene.animation.frames > 1 || !scene.animation.tracks.empty()) {
+        json tracks = json::array();
+        for (const Track& t : scene.animation.tracks) {
+            json keys = json::array();
+            for (const TrackKey& k : t.keys)
+                keys.push_back({{"frame", k.frame}, {"center", pointJson(k.center)}});
+            tracks.push_back({{"ball", t.ball}, {"keys", std::move(keys)}});
+        }
+        doc["animation"] = {{"frames", scene.animation.frames}, {"tracks", std::move(tracks)}};
+    }
+    doc["preserve"] = {{"mode", toString(scene.preserve.mode)},
+                       {"coefficients", scene.preserve.coefficients},
+                       {"tolerance", scene.preserve.tolerance}};
+    // Compact balls keep large scenes small; two-space indentation keeps small ones readable.
+    return doc.dump(scene.balls.size() > 200 ? -1 : 2) + "\n";
+}
+
+void writeScene(const Scene& scene, const std::string& path)
+{
+    writeFileAtomically(path, sceneToJson(scene));
+}
+
+} // namespace mv

@@ -1,0 +1,110 @@
+#include "volume/inclusion.h"
+
+#include <boost/numeric/interval.hpp>
+
+#include <limits>
+
+namespace mv {
+
+namespace {
+
+using Interval = boost::numeric::interval<double>;
+
+Range tightInclusion(const Field& field, const Box& box, const uint32_t* ids, size_t count)
+{
+    const BallArrays& a = field.arrays();
+    const Kernel& kernel = field.kernel();
+    double lb = 0, ub = 0;
+    for (size_t k = 0; k < count; ++k) {
+        const uint32_t i = ids[k];
+        const SquaredDistanceRange r2 = squaredDistanceRange(box, a.x[i], a.y[i], a.z[i]);
+        const double q = a.density[i];
+        // f decreases with r: its range over the box is [f(r_max), f(r_min)].
+        lb += q * kernel.valueSq(r2.max * a.invRadiusSq[i]);
+        ub += q * kernel.valueSq(r2.min * a.invRadiusSq[i]);
+    }
+    return {lb - field.threshold(), ub - field.threshold()};
+}
+
+Range intervalInclusion(const Field& field, const Box& box, const uint32_t* ids, size_t count)
+{
+    const BallArrays& a = field.arrays();
+    const Kernel& kernel = field.kernel();
+    const Interval X(box.lo.x(), box.hi.x()), Y(box.lo.y(), box.hi.y()), Z(box.lo.z(), box.hi.z());
+    Interval sum(0.0);
+    for (size_t k = 0; k < count; ++k) {
+        const uint32_t i = ids[k];
+        // Natural extension: (X - x_i) * (X - x_i), not a square, as Eqs. (6)-(8) would evaluate it.
+        const Interval dx = X - a.x[i], dy = Y - a.y[i], dz = Z - a.z[i];
+        const Interval u = (dx * dx + dy * dy + dz * dz) * a.invRadiusSq[i];
+        // The formula holds on [0, 1] only; beyond, f is 0, so clip and widen to take 0 in.
+        const double uLo = std::max(0.0, u.lower());
+        Range f{0, 0};
+        if (uLo < 1) {
+            f = kernel.naturalRangeSq(uLo, std::min(1.0, u.upper()));
+            if (u.upper() >= 1)
+                f.lo = std::min(f.lo, 0.0);
+        }
+        sum += Interval(std::min(f.lo, f.hi), std::max(f.lo, f.hi)) * a.density[i];
+    }
+    return {sum.lower() - field.threshold(), sum.upper() - field.threshold()};
+}
+
+} // namespace
+
+SquaredDistanceRange squaredDistanceRange(const Box& box, double cx, double cy, double cz)
+{
+    SquaredDistanceRange r;
+    const double c[3] = {cx, cy, cz};
+    for (int axis = 0; axis < 3; ++axis) {
+        const double lo = box.lo[axis], hi = box.hi[axis], x = c[axis];
+        const double far = x < 0.5 * (lo + hi) ? hi - x : lo - x;
+        r.max += far * far;
+        const double near = x < lo ? lo - x : (x > hi ? x - hi : 0.0);
+        r.min += near * near;
+    }
+    return r;
+}
+
+Range inclusion(const Field& field, const Box& box, const uint32_t* ids, size_t count, Criterion criterion)
+{
+    if (count == 0)
+        return {-field.threshold(), -field.threshold()};
+    switch (criterion) {
+    case Criterion::Tight: return tightInclusion(field, box, ids, count);
+    case Criterion::Interval: return intervalInclusion(field, box, ids, count);
+    case Criterion::Range: break;
+    }
+    return {-field.threshold(), std::numeric_limits<double>::infinity()};
+}
+
+CellState classify(const Range& enclosure)
+{
+    if (enclosure.lo > 0)
+        return CellState::Inside;
+    if (enclosure.hi <= 0)
+        return CellState::Outside;
+    return CellState::Undetermined;
+}
+
+const char* toString(Criterion c)
+{
+    switch (c) {
+    case Criterion::Tight: return "tight";
+    case Criterion::Range: return "range";
+    case Criterion::Interval: return "interval";
+    }
+    return "tight";
+}
+
+const char* toString(CellState s)
+{
+    switch (s) {
+    case CellState::Outside: return "outside";
+    case CellState::Inside: return "inside";
+    case CellState::Undetermined: return "undetermined";
+    }
+    return "undetermined";
+}
+
+} // namespace mv

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages MetaVol needs, only those that are missing.
+# Safe to re-run; runs apt-get update at most once, non-interactively.
+set -euo pipefail
+packages=(
+  cmake g++ make pkg-config          # toolchain
+  libvtk9-dev libvtk9-qt-dev         # isosurfaces, 3D view
+  qtbase5-dev libqt5opengl5-dev      # GUI
+  libcgal-dev libboost-dev libgmp-dev libmpfr-dev  # mesh volume cross-check, intervals, TOMS748, big ints
+  nlohmann-json3-dev libcli11-dev    # scene files, command line
+  libtbb-dev libeigen3-dev           # parallel subdivision, vectors
+  libgtest-dev libbenchmark-dev      # tests and benchmarks
+  xvfb xauth libgl1-mesa-dri         # windows under Xvfb on llvmpipe
+  clang libclang-rt-14-dev           # libFuzzer and sanitizers
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Core tests: they mirror core/ and name the paper's section or figure each one checks.
+file(GLOB METAVOL_CORE_TESTS CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/field/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/volume/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/graph/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/preserve/*.cpp)
+add_executable(metavol_core_tests ${METAVOL_CORE_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+target_include_directories(metavol_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(metavol_core_tests PRIVATE metavol_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(metavol_core_tests PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(metavol_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+
+# The command line against its contract (exit codes, JSON keys, messages).
+file(GLOB METAVOL_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+if(METAVOL_CLI_TESTS)
+  add_executable(metavol_cli_tests ${METAVOL_CLI_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+  target_include_directories(metavol_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(metavol_cli_tests PRIVATE metavol_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(metavol_cli_tests PRIVATE
+    METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data" METAVOL_EXE="$<TARGET_FILE:metavol>")
+  add_dependencies(metavol_cli_tests metavol)
+  gtest_discover_tests(metavol_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+endif()
