@@ -6,14 +6,27 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
+#include <cerrno>
+#include <climits>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <set>
+#include <sys/stat.h>
 
 namespace mv {
 
 using nlohmann::json;
 
 namespace {
+
+std::string human(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
 
 // Reads values out of the parsed document and names the offending key on any failure.
 class Reader {
@@ -46,22 +59,43 @@ public:
     void expectObject(const json& v, const std::string& path) const
     {
         if (!v.is_object())
-            fail(path, std::string("must be an object, not ") + v.type_name());
+            fail(path, "must be an object, not " + describe(v));
     }
 
     void expectArray(const json& v, const std::string& path) const
     {
         if (!v.is_array())
-            fail(path, std::string("must be an array, not ") + v.type_name());
+            fail(path, "must be an array, not " + describe(v));
+    }
+
+    // A value as a message may quote it: numbers, short strings, or else the type.
+    static std::string describe(const json& v)
+    {
+        if (v.is_number() || v.is_boolean() || v.is_null())
+            return v.dump();
+        if (v.is_string() && v.get_ref<const std::string&>().size() <= 40)
+            return "the string " + v.dump();
+        return std::string("a ") + v.type_name();
     }
 
     double finite(const json& v, const std::string& path) const
     {
+        if (v.is_string()) {
+            const std::string& s = v.get_ref<const std::string&>();
+            std::string lower;
+            for (char c : s)
+                lower += char(std::tolower((unsigned char)c));
+            if (lower == "nan" || lower == "inf" || lower == "infinity" || lower == "-inf" || lower == "-infinity" ||
+                lower == "+inf" || lower == "+infinity" || lower == "-nan")
+                fail(path, "must be a finite number, not the string " + v.dump() + " (JSON has no NaN or Infinity)");
+        }
         if (!v.is_number())
-            fail(path, std::string("must be a number, not ") + v.type_name());
+            fail(path, "must be a number, not " + describe(v));
         const double d = v.get<double>();
         if (!std::isfinite(d))
             fail(path, "must be finite");
+        if (std::fabs(d) > kMaxMagnitude)
+            fail(path, "must be at most " + human(kMaxMagnitude) + " in magnitude, got " + v.dump());
         return d;
     }
 
@@ -70,11 +104,15 @@ public:
         const double d = finite(v, path);
         if (!(d > 0))
             fail(path, "must be > 0, got " + v.dump());
+        if (d < kMinPositive)
+            fail(path, "must be at least " + human(kMinPositive) + ", got " + v.dump());
         return d;
     }
 
     long long integer(const json& v, const std::string& path) const
     {
+        if (v.is_number_unsigned() && v.get<json::number_unsigned_t>() > json::number_unsigned_t(LLONG_MAX))
+            fail(path, "must be an integer, got " + v.dump() + ", which is far too large");
         if (v.is_number_integer())
             return v.get<long long>();
         if (v.is_number_float()) {
@@ -82,13 +120,13 @@ public:
             if (std::isfinite(d) && std::floor(d) == d && std::fabs(d) < 9e15)
                 return (long long)d;
         }
-        fail(path, std::string("must be an integer, got ") + v.dump());
+        fail(path, "must be an integer, got " + describe(v));
     }
 
     std::string string(const json& v, const std::string& path) const
     {
         if (!v.is_string())
-            fail(path, std::string("must be a string, not ") + v.type_name());
+            fail(path, "must be a string, not " + describe(v));
         return v.get<std::string>();
     }
 
@@ -118,25 +156,149 @@ std::string lineAndColumn(const std::string& text, size_t byte)
     return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
-json parseJson(const std::string& text, const std::string& source)
-{
-    try {
-        return json::parse(text);
-    } catch (const json::parse_error& e) {
+// Builds the document as nlohmann's DOM parser does, while it tracks the key path of the value being read.
+// That lets a number too large for a double be reported at its key, lets a file with far too many balls
+// be refused before the rest of it is built, and refuses duplicate keys, which nlohmann would silently
+// resolve to the last one.
+class TrackingParser {
+public:
+    using Dom = nlohmann::detail::json_sax_dom_parser<json>;
+
+    TrackingParser(json& root, const std::string& text, const std::string& source)
+        : dom_(root), text_(text), source_(source)
+    {
+    }
+
+    bool null() { return value() && dom_.null(); }
+    bool boolean(bool v) { return value() && dom_.boolean(v); }
+    bool number_integer(json::number_integer_t v) { return value() && dom_.number_integer(v); }
+    bool number_unsigned(json::number_unsigned_t v) { return value() && dom_.number_unsigned(v); }
+    bool number_float(json::number_float_t v, const json::string_t& s) { return value() && dom_.number_float(v, s); }
+    bool string(json::string_t& v) { return value() && dom_.string(v); }
+    bool binary(json::binary_t& v) { return value() && dom_.binary(v); }
+
+    bool start_object(size_t n)
+    {
+        value();
+        push(false);
+        return dom_.start_object(n);
+    }
+
+    bool key(json::string_t& k)
+    {
+        Frame& f = frames_.back();
+        if (!f.keys.insert(k).second) {
+            f.key = k;
+            fail(path(), "duplicate key");
+        }
+        f.key = k;
+        return dom_.key(k);
+    }
+
+    bool end_object()
+    {
+        frames_.pop_back();
+        return dom_.end_object();
+    }
+
+    bool start_array(size_t n)
+    {
+        value();
+        push(true);
+        return dom_.start_array(n);
+    }
+
+    bool end_array()
+    {
+        frames_.pop_back();
+        return dom_.end_array();
+    }
+
+    template <class Exception>
+    bool parse_error(size_t byte, const std::string& token, const Exception& e)
+    {
+        if (e.id == 406) // the lexer read a number that overflows a double: 1e999
+            fail(path(true), "the number " + token + " is out of range (JSON numbers must be finite)");
         std::string what = e.what();
         // Drop nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 2: " prefix.
         const auto colon = what.find(": ");
-        const std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
-        throw InputError(source + ": " + lineAndColumn(text, e.byte) + ": malformed JSON: " + reason);
+        std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
+        const char bad = byte >= 1 && byte <= text_.size() ? text_[byte - 1] : 0;
+        if (bad == 'N' || bad == 'I' || bad == 'n' || bad == 'i')
+            reason += " (JSON has no NaN or Infinity)";
+        throw InputError(source_ + ": " + lineAndColumn(text_, byte) + ": malformed JSON: " + reason);
     }
+
+private:
+    struct Frame {
+        bool array = false;
+        size_t index = 0;    // arrays: index of the next element
+        std::string key;     // objects: the last key read
+        std::set<std::string> keys;
+    };
+
+    // Scene files nest six levels deep; far deeper input is not a scene, and deep trees cost stack elsewhere.
+    static constexpr size_t kMaxNesting = 64;
+
+    [[noreturn]] void fail(const std::string& at, const std::string& reason) const
+    {
+        throw InputError(source_ + ": " + (at.empty() ? std::string("(top level)") : at) + ": " + reason);
+    }
+
+    // A value starts: inside an array it takes the next index.
+    bool value()
+    {
+        if (frames_.empty() || !frames_.back().array)
+            return true;
+        Frame& f = frames_.back();
+        ++f.index;
+        if (frames_.size() == 2 && !frames_[0].array && frames_[0].key == "balls" && f.index > kMaxBalls)
+            fail("balls", "holds more than " + std::to_string(kMaxBalls) + " balls, the most a scene may have");
+        return true;
+    }
+
+    void push(bool array)
+    {
+        if (frames_.size() >= kMaxNesting)
+            fail(path(), "nested more than " + std::to_string(kMaxNesting) + " levels deep");
+        frames_.push_back(Frame{array, 0, {}, {}});
+    }
+
+    // pending: the innermost array's next element has begun but not been counted (a number being lexed).
+    std::string path(bool pending = false) const
+    {
+        std::string p;
+        for (size_t d = 0; d < frames_.size(); ++d) {
+            const Frame& f = frames_[d];
+            if (f.array) {
+                const size_t n = f.index + (pending && d + 1 == frames_.size() ? 1 : 0);
+                if (n > 0)
+                    p += "[" + std::to_string(n - 1) + "]";
+            } else if (!f.key.empty() || !f.keys.empty()) {
+                p += (p.empty() ? "" : ".") + f.key;
+            }
+        }
+        return p;
+    }
+
+    Dom dom_;
+    const std::string& text_;
+    const std::string& source_;
+    std::vector<Frame> frames_;
+};
+
+json parseJson(const std::string& text, const std::string& source)
+{
+    json doc;
+    TrackingParser parser(doc, text, source);
+    json::sax_parse(text, &parser, json::input_format_t::json, true, false);
+    return doc;
 }
 
 void readBalls(const Reader& r, const json& doc, Scene& scene)
 {
     const json& balls = r.require(doc, "", "balls");
     r.expectArray(balls, "balls");
-    if (balls.size() > kMaxBalls)
-        r.fail("balls", "has " + std::to_string(balls.size()) + " balls; the limit is " + std::to_string(kMaxBalls));
     scene.balls.reserve(balls.size());
     for (size_t i = 0; i < balls.size(); ++i) {
         const std::string path = Reader::index("balls", i);
@@ -275,6 +437,10 @@ Scene parseScene(const std::string& text, const std::string& sourceName)
 
 Scene readScene(const std::string& path)
 {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && uint64_t(st.st_size) > kMaxSceneBytes)
+        throw InputError(path + ": the file has " + std::to_string(st.st_size) + " bytes; a scene file may have at most " +
+                         std::to_string(kMaxSceneBytes) + " (256 MiB)");
     return parseScene(readWholeFile(path), path);
 }
 

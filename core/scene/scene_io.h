@@ -1,12 +1,23 @@
 #pragma once
 #include "scene/scene.h"
 
+#include <cstdint>
 #include <string>
 
 namespace mv {
 
 // Largest scene a file may hold; past it a file is refused before anything is built from it.
 constexpr size_t kMaxBalls = 1'000'000;
+
+// Largest scene file read: a million balls written compactly take about 60 MB, indented about 150 MB;
+// the limit keeps the parsed document (several times the text) well inside memory.
+constexpr uint64_t kMaxSceneBytes = 256ull << 20;
+
+// Coordinates, radii, densities and T0 are limited in magnitude so that the volumes (R^3), the squared
+// distances and 1/R^2 the engine computes from them stay finite doubles: at most kMaxMagnitude in
+// magnitude, and radius, density and T0 at least kMinPositive.
+constexpr double kMaxMagnitude = 1e100;
+constexpr double kMinPositive = 1e-100;
 
 // Reads a metavol-scene version 1 file (../shared/SCENE_FORMAT.md). Throws InputError with
 // "FILE: KEY.PATH: reason" for a file that breaks a rule.
