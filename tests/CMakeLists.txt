@@ -25,3 +25,19 @@ if(METAVOL_CLI_TESTS)
   add_dependencies(metavol_cli_tests metavol)
   gtest_discover_tests(metavol_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 endif()
+
+# Mesh tests (VTK extraction, the CGAL cross-check, the writers) and the mesh benchmark: only with the mesh module.
+if(TARGET metavol_mesh)
+  file(GLOB METAVOL_MESH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp)
+  add_executable(metavol_mesh_tests ${METAVOL_MESH_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+  target_include_directories(metavol_mesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(metavol_mesh_tests PRIVATE metavol_mesh GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(metavol_mesh_tests PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  gtest_discover_tests(metavol_mesh_tests PROPERTIES LABELS mesh DISCOVERY_TIMEOUT 60)
+
+  # Not run by ctest: prints the extraction and cross-check times per frame.
+  add_executable(metavol_mesh_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/mesh_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+  target_include_directories(metavol_mesh_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(metavol_mesh_bench PRIVATE metavol_mesh)
+  target_compile_definitions(metavol_mesh_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endif()

@@ -1,0 +1,18 @@
+#pragma once
+// Internal to the mesh module: included by its .cpp files only, never by a public header.
+#include "mesh/triangle_mesh.h"
+
+#include <vtkSmartPointer.h>
+
+class vtkPolyData;
+
+namespace mv {
+
+// The triangles of a polydata (its polys; anything but triangles is refused with IoError). Points are copied as
+// float, the precision VTK's contour filters produce.
+TriangleMesh toTriangleMesh(vtkPolyData* polyData);
+
+// The mesh as polydata, with its normals as point normals when it has them.
+vtkSmartPointer<vtkPolyData> toPolyData(const TriangleMesh& mesh);
+
+} // namespace mv
