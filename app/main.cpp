@@ -31,6 +31,11 @@ int main(int argc, char** argv)
         commands.emplace_back(app.get_subcommands({}).at(before), std::move(action));
     };
     add(addVolumeCommand);
+    add(addGraphCommand);
+    add(addAnimateCommand);
+#ifdef METAVOL_WITH_GUI
+    add(addRenderCommand);
+#endif
 
     try {
         app.parse(argc, argv);

@@ -106,23 +106,29 @@ int run(VolumeOptions& o, CLI::App& cmd)
         ErrorControlOptions c;
         c.relError = o.relError;
         controlled = refineToRelativeError(field, s, c, [&](const VolumeResult& r, double estimate) {
-            if (!o.quiet && r.depth >= 9)
+            if (!o.quiet && r.cells.visited > 5'000'000)
                 std::cerr << "metavol volume: depth " << r.depth << ": " << human(r.volume) << " (estimated error "
                           << human(r.volume != 0 ? estimate / r.volume : 0) << ", " << r.cells.visited
                           << " cells)\n";
         });
         result = controlled.result;
+        result.volume = controlled.volume;
         if (!controlled.converged)
             std::cerr << "metavol volume: warning: " << o.common.scenePath << ": relative error "
                       << human(controlled.estimatedError / std::max(result.volume, 1e-300)) << " > " << human(o.relError)
                       << ": " << controlled.stopReason << "\n";
     } else {
-        const double predicted = predictVisitedCells(field, s);
-        if (predicted > double(s.cellBudget))
-            throw BudgetError(o.common.scenePath + ": this subdivision would visit about " + human(predicted) +
-                              " cells, past the budget of " + std::to_string(s.cellBudget) +
-                              " (--cell-budget); use a smaller --depth, a larger --eps or --rel-error");
-        result = subdivisionVolume(field, s);
+        try {
+            const double predicted = predictVisitedCells(field, s);
+            if (predicted > double(s.cellBudget))
+                throw BudgetError("this subdivision would visit about " + human(predicted) +
+                                  " cells, past the budget of " + std::to_string(s.cellBudget) +
+                                  " (--cell-budget); use a smaller --depth, a larger --eps or --rel-error");
+            result = subdivisionVolume(field, s);
+        } catch (const BudgetError& e) {
+            // The engine's budget messages name no file; the contract's messages do.
+            throw BudgetError(o.common.scenePath + ": " + e.what());
+        }
     }
 
     if (o.common.json) {
@@ -131,6 +137,7 @@ int run(VolumeOptions& o, CLI::App& cmd)
             j["rel_error_target"] = o.relError;
             j["estimated_error"] = controlled.estimatedError;
             j["converged"] = controlled.converged;
+            j["extrapolated"] = controlled.extrapolated;
         }
         std::cout << j.dump(2) << "\n";
     } else {
@@ -152,8 +159,11 @@ Action addVolumeCommand(CLI::App& app)
     cmd->add_option("--depth", o->depth, "smallest cell = bounding cube / 2^D")->check(CLI::Range(0, 40));
     cmd->add_option("--rel-error", o->relError,
                     "refine depth by depth until the estimated relative error is at most R (the default, with "
-                    "R = 1e-4). The error at depth d is estimated as max(|V_d - V_(d-1)|, |V_(d-1) - V_(d-2)| / 4), "
-                    "capped by the guaranteed max(V - lower, upper - V); at least three depths are run")
+                    "R = 1e-4). The error is estimated from successive depths d, d-1, d-2 (one pass gives all "
+                    "three): with changes D1 = V_d - V_(d-1), D0 = V_(d-1) - V_(d-2), when D0/D1 is in [2.5, 6] "
+                    "(the linear rule's h^2 regime) the volume is Richardson-extrapolated to V_d + D1/3 with "
+                    "error max(|4 D1 - D0|/21, |D1|/30), else it is V_d with error max(|D1|/3, |D0|/12); "
+                    "capped by the guaranteed max(V - lower, upper - V)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--criterion", o->criterion,
                     "cell test: tight (Sect. 3.2, exact per-ball ranges), range (Fig. 2, influence spheres only), "

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <string>
 
 namespace mv {
@@ -19,6 +20,8 @@ public:
 
     // f at u = s^2; 0 for u >= 1.
     virtual double valueSq(double u) const = 0;
+    // sum_k q[k] f(u[k]): the subdivision's inner loop, one virtual call per cell instead of one per ball.
+    virtual double weightedSumSq(const double* u, const double* q, size_t n) const = 0;
     // f'(s) / s at u = s^2 (finite at 0 for a C1 kernel with f'(0) = 0); 0 for u >= 1.
     // The gradient of q f(|p - c| / R) is q * gradientFactorSq(u) * (p - c) / R^2.
     virtual double gradientFactorSq(double u) const = 0;
@@ -32,6 +35,21 @@ public:
     // s0 in [0, 1] with f(s0) = level, for 0 < level < 1; the radius of one ball alone is s0 R
     // at level = T0 / q. The default bisects; kernels with a closed form override it.
     virtual double radiusAtLevel(double level) const;
+};
+
+// Gives a kernel its batched sum from one inline static function f(u) (u = s^2, 0 for u >= 1), so the
+// compiler can vectorize the loop. A new kernel derives from KernelWith<NewKernel>.
+template <typename Derived>
+class KernelWith : public Kernel {
+public:
+    double valueSq(double u) const final { return Derived::f(u); }
+    double weightedSumSq(const double* u, const double* q, size_t n) const final
+    {
+        double sum = 0;
+        for (size_t k = 0; k < n; ++k)
+            sum += q[k] * Derived::f(u[k]);
+        return sum;
+    }
 };
 
 // The kernel with this name, or nullptr.

@@ -7,16 +7,14 @@ namespace mv {
 namespace {
 
 // f(s) = (1 - s^2)^2: the kernel of all the paper's examples (Eq. 2).
-class MurakamiKernel final : public Kernel {
+class MurakamiKernel final : public KernelWith<MurakamiKernel> {
 public:
-    const char* name() const override { return "murakami"; }
-    double valueSq(double u) const override
+    static double f(double u)
     {
-        if (u >= 1)
-            return 0;
-        const double t = 1 - u;
+        const double t = u < 1 ? 1 - u : 0.0;
         return t * t;
     }
+    const char* name() const override { return "murakami"; }
     double gradientFactorSq(double u) const override { return u >= 1 ? 0.0 : -4 * (1 - u); }
     Range naturalRangeSq(double uLo, double uHi) const override
     {

@@ -12,10 +12,9 @@ using Interval = boost::numeric::interval<double>;
 
 // f(s) = 1 - 3 s^2 on [0, 1/3] and 3/2 (1 - s)^2 on [1/3, 1] (Eq. 4 as corrected in NOTES.md:
 // the printed 3/2 (1 - s^2) is discontinuous at s = 1/3).
-class NishimuraKernel final : public Kernel {
+class NishimuraKernel final : public KernelWith<NishimuraKernel> {
 public:
-    const char* name() const override { return "nishimura"; }
-    double valueSq(double u) const override
+    static double f(double u)
     {
         if (u >= 1)
             return 0;
@@ -24,6 +23,7 @@ public:
         const double t = 1 - std::sqrt(u);
         return 1.5 * t * t;
     }
+    const char* name() const override { return "nishimura"; }
     double gradientFactorSq(double u) const override
     {
         if (u >= 1)

@@ -9,15 +9,14 @@ namespace {
 using Interval = boost::numeric::interval<double>;
 
 // f(s) = -4/9 s^6 + 17/9 s^4 - 22/9 s^2 + 1 (Eq. 3).
-class WyvillKernel final : public Kernel {
+class WyvillKernel final : public KernelWith<WyvillKernel> {
 public:
-    const char* name() const override { return "wyvill"; }
-    double valueSq(double u) const override
+    static double f(double u)
     {
-        if (u >= 1)
-            return 0;
-        return ((-4.0 / 9.0 * u + 17.0 / 9.0) * u - 22.0 / 9.0) * u + 1.0;
+        const double p = ((-4.0 / 9.0 * u + 17.0 / 9.0) * u - 22.0 / 9.0) * u + 1.0;
+        return u < 1 ? p : 0.0;
     }
+    const char* name() const override { return "wyvill"; }
     double gradientFactorSq(double u) const override
     {
         // d/ds of the polynomial divided by s: -24/9 s^4 + 68/9 s^2 - 44/9.

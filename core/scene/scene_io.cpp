@@ -75,7 +75,7 @@ public:
             return v.dump();
         if (v.is_string() && v.get_ref<const std::string&>().size() <= 40)
             return "the string " + v.dump();
-        return std::string("a ") + v.type_name();
+        return std::string(v.is_array() || v.is_object() ? "an " : "a ") + v.type_name();
     }
 
     double finite(const json& v, const std::string& path) const

@@ -2,15 +2,46 @@
 
 #include "error.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mv {
 
 namespace {
 
-double guaranteedError(const VolumeResult& r)
+// Successive-depth analysis of one run: its estimates at depth, depth - 1 and depth - 2.
+struct DepthAnalysis {
+    double value = 0;   // the best estimate: Richardson-extrapolated when the changes are asymptotic
+    double error = 0;   // estimated absolute error of value
+    bool extrapolated = false;
+    double order = 2;   // convergence order assumed for predicting the next depth
+};
+
+DepthAnalysis analyse(const VolumeResult& r, LeafRule leaf)
 {
-    return std::max(r.volume - r.lower, r.upper - r.volume);
+    DepthAnalysis a;
+    a.value = r.volume;
+    const double v0 = r.volume, v1 = r.coarser[0], v2 = r.coarser[1];
+    if (std::isnan(v1) || std::isnan(v2)) {
+        a.error = std::max(r.volume - r.lower, r.upper - r.volume);
+        return a;
+    }
+    const double d1 = v0 - v1, d0 = v1 - v2;
+    const double ratio = d1 != 0 ? d0 / d1 : INFINITY;
+    // The linear rule's error is c h^2 + o(h^2) once cells resolve the surface: successive changes then
+    // shrink by 4, and removing the h^2 term (Richardson) leaves an error of higher order. Changes that do
+    // not shrink like that are not yet asymptotic, and the plain estimate is kept.
+    if (leaf == LeafRule::Linear && ratio >= 2.5 && ratio <= 6.0) {
+        a.extrapolated = true;
+        a.value = v0 + d1 / 3;
+        a.error = std::max(std::fabs(4 * d1 - d0) / 21, std::fabs(d1) / 30);
+        a.order = 3;
+    } else {
+        a.error = std::max(std::fabs(d1) / 3, std::fabs(d0) / 12);
+    }
+    a.value = std::clamp(a.value, r.lower, r.upper);
+    a.error = std::min(a.error, std::max(a.value - r.lower, r.upper - a.value));
+    return a;
 }
 
 } // namespace
@@ -20,49 +51,40 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
 {
     options.eps = 0;
     ControlledVolume out;
-    double previous = NAN, previousChange = NAN;
     double seconds = 0;
-    int runs = 0;
-    for (int depth = control.startDepth; depth <= control.maxDepth; ++depth) {
-        if (depth > control.startDepth) {
-            // Surface cells grow about 4x per level (8x for the range criterion's interior).
-            const double growth = options.criterion == Criterion::Range ? 8.0 : 4.5;
-            if (double(out.result.cells.visited) * growth > double(options.cellBudget)) {
-                out.stopReason = "the next depth (" + std::to_string(depth) + ") would pass the cell budget of " +
-                                 std::to_string(options.cellBudget);
-                break;
-            }
-        }
+    int depth = std::clamp(control.startDepth, 2, control.maxDepth);
+    for (;;) {
         options.depth = depth;
         out.result = subdivisionVolume(field, options);
         seconds += out.result.seconds;
-        ++runs;
         const VolumeResult& r = out.result;
-        double estimate = guaranteedError(r);
-        if (!std::isnan(previous)) {
-            const double change = std::fabs(r.volume - previous);
-            double heuristic = change;
-            if (!std::isnan(previousChange))
-                heuristic = std::max(heuristic, previousChange / 4);
-            estimate = std::min(estimate, heuristic);
-            previousChange = change;
-        }
-        out.estimatedError = estimate;
+        const DepthAnalysis a = analyse(r, options.leaf);
+        out.estimatedError = a.error;
+        out.extrapolated = a.extrapolated;
+        out.volume = a.value;
         if (progress)
-            progress(r, estimate);
-        // An empty liquid is known exactly once no cell is left undetermined.
-        if (r.upper == 0) {
-            out.converged = true;
+            progress(r, a.error);
+        if (r.upper == 0 || a.error <= control.relError * std::fabs(a.value)) {
+            out.converged = true; // an empty liquid is known exactly once no cell is left undetermined
             break;
         }
-        // Two changes are needed before the heuristic is trusted, unless the bounds already meet.
-        if ((runs >= 3 || guaranteedError(r) == 0) && estimate <= control.relError * std::fabs(r.volume)) {
-            out.converged = true;
-            break;
-        }
-        previous = r.volume;
-        if (depth == control.maxDepth)
+        // Jump straight to the depth the convergence order predicts, so that most of the work is one run.
+        const double ratio = a.error / (control.relError * std::max(std::fabs(a.value), 1e-300));
+        const int levels = std::clamp(int(std::ceil(std::log(ratio) / std::log(std::pow(2.0, a.order)))), 1, 3);
+        const int next = depth + levels;
+        if (next > control.maxDepth) {
             out.stopReason = "reached the deepest level allowed (" + std::to_string(control.maxDepth) + ")";
+            break;
+        }
+        const double growth = options.criterion == Criterion::Range ? 8.0 : 4.5;
+        const double predicted = double(r.cells.visited) * std::pow(growth, levels);
+        if (predicted > double(options.cellBudget)) {
+            out.stopReason = "depth " + std::to_string(next) + " would visit about " +
+                             std::to_string(uint64_t(predicted)) + " cells, past the cell budget of " +
+                             std::to_string(options.cellBudget);
+            break;
+        }
+        depth = next;
     }
     out.result.seconds = seconds;
     return out;

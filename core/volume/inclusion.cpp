@@ -2,6 +2,7 @@
 
 #include <boost/numeric/interval.hpp>
 
+#include <algorithm>
 #include <limits>
 
 namespace mv {
@@ -14,14 +15,32 @@ Range tightInclusion(const Field& field, const Box& box, const uint32_t* ids, si
 {
     const BallArrays& a = field.arrays();
     const Kernel& kernel = field.kernel();
+    // Chunks of per-ball u = r^2 / R^2 at the box's farthest and nearest points, then one batched kernel
+    // call each: f decreases with r, so a ball's range over the box is [f(u_far), f(u_near)].
+    constexpr size_t kChunk = 128;
+    double uFar[kChunk], uNear[kChunk], q[kChunk];
+    const double mid[3] = {0.5 * (box.lo.x() + box.hi.x()), 0.5 * (box.lo.y() + box.hi.y()),
+                           0.5 * (box.lo.z() + box.hi.z())};
     double lb = 0, ub = 0;
-    for (size_t k = 0; k < count; ++k) {
-        const uint32_t i = ids[k];
-        const SquaredDistanceRange r2 = squaredDistanceRange(box, a.x[i], a.y[i], a.z[i]);
-        const double q = a.density[i];
-        // f decreases with r: its range over the box is [f(r_max), f(r_min)].
-        lb += q * kernel.valueSq(r2.max * a.invRadiusSq[i]);
-        ub += q * kernel.valueSq(r2.min * a.invRadiusSq[i]);
+    for (size_t start = 0; start < count; start += kChunk) {
+        const size_t n = std::min(kChunk, count - start);
+        for (size_t k = 0; k < n; ++k) {
+            const uint32_t i = ids[start + k];
+            const double c[3] = {a.x[i], a.y[i], a.z[i]};
+            double far2 = 0, near2 = 0;
+            for (int axis = 0; axis < 3; ++axis) {
+                const double lo = box.lo[axis], hi = box.hi[axis], x = c[axis];
+                const double far = x < mid[axis] ? hi - x : lo - x;
+                const double near = x < lo ? lo - x : (x > hi ? x - hi : 0.0);
+                far2 += far * far;
+                near2 += near * near;
+            }
+            uFar[k] = far2 * a.invRadiusSq[i];
+            uNear[k] = near2 * a.invRadiusSq[i];
+            q[k] = a.density[i];
+        }
+        lb += kernel.weightedSumSq(uFar, q, n);
+        ub += kernel.weightedSumSq(uNear, q, n);
     }
     return {lb - field.threshold(), ub - field.threshold()};
 }

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace mv {
 
@@ -16,10 +17,15 @@ namespace {
 // keep two cores busy, and since the reduction tree is fixed the sum does not depend on scheduling.
 constexpr int kSpawnLevels = 3;
 constexpr int kMaxDepth = 40; // cell indices stay exact in int64 and doubles
+constexpr int kCoarseLevels = 2;
 
 struct Sums {
     double insideUnits = 0; // inside volume in finest-cell units: exact, so its order does not matter
     double fractionSum = 0; // leaf estimates of undetermined finest cells, in the same units
+    // The same two sums for the estimates at depth - 1 and depth - 2, in their own cell units: a run at
+    // depth D gives the estimates a run at D - 1 or D - 2 would give, at little extra cost.
+    double coarseInside[kCoarseLevels + 1] = {};
+    double coarseFraction[kCoarseLevels + 1] = {};
     CellCounts cells;
     uint64_t evaluations = 0;
     uint64_t ballTerms = 0;
@@ -28,6 +34,10 @@ struct Sums {
     {
         insideUnits += o.insideUnits;
         fractionSum += o.fractionSum;
+        for (int k = 1; k <= kCoarseLevels; ++k) {
+            coarseInside[k] += o.coarseInside[k];
+            coarseFraction[k] += o.coarseFraction[k];
+        }
         cells.inside += o.cells.inside;
         cells.undetermined += o.cells.undetermined;
         cells.visited += o.cells.visited;
@@ -44,6 +54,19 @@ struct CellKey {
 };
 
 class Subdivision {
+    // For each ball of a parent and each axis, its squared distance to the lower and the upper half of the
+    // parent: a child's distance is the sum of three of them, so culling for the eight children is one pass
+    // over the parent's balls rather than eight box tests per ball.
+    struct HalfDistances {
+        double d[3][2];
+    };
+
+    // One task's stacks: the kept balls of the cells on the current path, and their half distances.
+    struct Scratch {
+        std::vector<uint32_t> ids;
+        std::vector<HalfDistances> halves;
+    };
+
 public:
     Subdivision(const Field& field, const SubdivisionOptions& options, OctreeRecord* record, size_t maxCells)
         : field_(field), options_(options), record_(record), maxCells_(maxCells)
@@ -62,12 +85,13 @@ public:
     VolumeResult run()
     {
         const auto start = std::chrono::steady_clock::now();
-        std::vector<uint32_t> ids(field_.balls().size());
-        for (uint32_t i = 0; i < ids.size(); ++i)
-            ids[i] = i;
+        Scratch scratch;
+        scratch.ids.resize(field_.balls().size());
+        for (uint32_t i = 0; i < scratch.ids.size(); ++i)
+            scratch.ids[i] = i;
         Sums sums;
-        if (!ids.empty())
-            visit(CellKey{rootIndex_[0], rootIndex_[1], rootIndex_[2], 0}, ids, 0, ids.size(), sums);
+        if (!scratch.ids.empty())
+            visit(CellKey{rootIndex_[0], rootIndex_[1], rootIndex_[2], 0}, scratch, 0, scratch.ids.size(), sums);
         if (overBudget_.load())
             throw BudgetError("the subdivision passed its budget of " + std::to_string(options_.cellBudget) +
                               " cells at depth " + std::to_string(depth_) +
@@ -78,6 +102,10 @@ public:
         r.lower = sums.insideUnits * unit;
         r.upper = r.lower + double(sums.cells.undetermined) * unit;
         r.volume = r.lower + sums.fractionSum * unit;
+        for (int k = 1; k <= kCoarseLevels; ++k) {
+            const double e = edgeAt(depth_ - k);
+            r.coarser[k - 1] = depth_ >= k ? (sums.coarseInside[k] + sums.coarseFraction[k]) * e * e * e : NAN;
+        }
         r.cells = sums.cells;
         r.evaluations = sums.evaluations;
         r.ballTerms = sums.ballTerms;
@@ -105,14 +133,39 @@ private:
         return {2 * key.i + (c & 1), 2 * key.j + ((c >> 1) & 1), 2 * key.k + ((c >> 2) & 1), key.level + 1};
     }
 
-    // Appends to ids the balls of ids[begin, end) whose influence sphere meets the box.
-    void keepMeeting(const Box& box, std::vector<uint32_t>& ids, size_t begin, size_t end) const
+    // Appends to out the balls of ids[begin, end) whose influence sphere meets the box.
+    void keepMeeting(const Box& box, const std::vector<uint32_t>& ids, size_t begin, size_t end,
+                     std::vector<uint32_t>& out) const
     {
         const BallArrays& a = field_.arrays();
         for (size_t k = begin; k < end; ++k) {
             const uint32_t i = ids[k];
             if (squaredDistance(box, Vec3(a.x[i], a.y[i], a.z[i])) < a.radiusSq[i])
-                ids.push_back(i);
+                out.push_back(i);
+        }
+    }
+
+    // Appends one HalfDistances per ball of ids[begin, end) to out. The midplanes are the children's own
+    // faces, so the culling agrees bit for bit with a box test against each child.
+    void halfDistances(const CellKey& key, const std::vector<uint32_t>& ids, size_t begin, size_t end,
+                       std::vector<HalfDistances>& out) const
+    {
+        const BallArrays& a = field_.arrays();
+        const Box parent = boxOf(key);
+        const Vec3 mid = boxOf(child(key, 0)).hi;
+        const size_t base = out.size();
+        out.resize(base + (end - begin));
+        for (size_t k = begin; k < end; ++k) {
+            const uint32_t i = ids[k];
+            const double c[3] = {a.x[i], a.y[i], a.z[i]};
+            HalfDistances& h = out[base + (k - begin)];
+            for (int axis = 0; axis < 3; ++axis) {
+                const double lo = parent.lo[axis], m = mid[axis], hi = parent.hi[axis], x = c[axis];
+                const double dLow = x < lo ? lo - x : (x > m ? x - m : 0.0);
+                const double dHigh = x < m ? m - x : (x > hi ? x - hi : 0.0);
+                h.d[axis][0] = dLow * dLow;
+                h.d[axis][1] = dHigh * dHigh;
+            }
         }
     }
 
@@ -126,8 +179,9 @@ private:
         return !overBudget_.load(std::memory_order_relaxed);
     }
 
-    void visit(const CellKey& key, std::vector<uint32_t>& ids, size_t begin, size_t end, Sums& sums)
+    void visit(const CellKey& key, Scratch& scratch, size_t begin, size_t end, Sums& sums)
     {
+        std::vector<uint32_t>& ids = scratch.ids;
         if (!countVisit(sums))
             return;
         const Box box = boxOf(key);
@@ -151,6 +205,9 @@ private:
         if (state == CellState::Inside) {
             ++sums.cells.inside;
             sums.insideUnits += std::ldexp(1.0, 3 * (depth_ - key.level));
+            for (int k = 1; k <= kCoarseLevels; ++k)
+                if (key.level <= depth_ - k)
+                    sums.coarseInside[k] += std::ldexp(1.0, 3 * (depth_ - k - key.level));
             if (cell)
                 cell->fraction = 1;
             return;
@@ -171,24 +228,58 @@ private:
         }
         if (cell)
             cell->split = true;
+        if (const int k = depth_ - key.level; k <= kCoarseLevels)
+            addCoarseEstimate(k, box, kept, count, enclosure, sums);
         if (key.level < kSpawnLevels && !record_)
             visitChildrenInParallel(key, ids, begin, end, sums);
         else
-            visitChildren(key, ids, begin, end, sums);
+            visitChildren(key, scratch, begin, end, sums);
     }
 
-    void visitChildren(const CellKey& key, std::vector<uint32_t>& ids, size_t begin, size_t end, Sums& sums)
+    // This undetermined cell is a finest cell of the run at depth - k: add what that run would count for it.
+    void addCoarseEstimate(int k, const Box& box, const uint32_t* kept, size_t count, Range enclosure, Sums& sums)
     {
+        if (options_.criterion != Criterion::Tight) {
+            enclosure = inclusion(field_, box, kept, count, Criterion::Tight);
+            sums.evaluations += 2;
+            sums.ballTerms += 2 * count;
+        }
+        const CellState state = classify(enclosure);
+        if (state == CellState::Inside) {
+            sums.coarseInside[k] += 1;
+        } else if (state == CellState::Undetermined) {
+            sums.coarseFraction[k] += leafFraction(field_, box, kept, count, options_.leaf);
+            if (options_.leaf != LeafRule::Half) {
+                ++sums.evaluations;
+                sums.ballTerms += count;
+            }
+        }
+    }
+
+    void visitChildren(const CellKey& key, Scratch& scratch, size_t begin, size_t end, Sums& sums)
+    {
+        std::vector<uint32_t>& ids = scratch.ids;
+        std::vector<HalfDistances>& halves = scratch.halves;
+        const size_t halvesBegin = halves.size();
+        halfDistances(key, ids, begin, end, halves);
+        const BallArrays& a = field_.arrays();
         for (int c = 0; c < 8; ++c) {
             const CellKey ck = child(key, c);
+            const int hx = c & 1, hy = (c >> 1) & 1, hz = (c >> 2) & 1;
             const size_t childBegin = ids.size();
-            keepMeeting(boxOf(ck), ids, begin, end);
+            for (size_t k = begin; k < end; ++k) {
+                const HalfDistances& h = halves[halvesBegin + (k - begin)];
+                const uint32_t i = ids[k];
+                if (h.d[0][hx] + h.d[1][hy] + h.d[2][hz] < a.radiusSq[i])
+                    ids.push_back(i);
+            }
             if (ids.size() > childBegin)
-                visit(ck, ids, childBegin, ids.size(), sums);
+                visit(ck, scratch, childBegin, ids.size(), sums);
             else if (countVisit(sums)) // a child that meets no sphere is outside: F = -T0 there
                 recordCell(ck, boxOf(ck), CellState::Outside, {-field_.threshold(), -field_.threshold()}, 0);
             ids.resize(childBegin);
         }
+        halves.resize(halvesBegin);
     }
 
     void visitChildrenInParallel(const CellKey& key, const std::vector<uint32_t>& ids, size_t begin, size_t end,
@@ -199,11 +290,11 @@ private:
         for (int c = 0; c < 8; ++c) {
             group.run([&, c] {
                 const CellKey ck = child(key, c);
-                std::vector<uint32_t> own(ids.begin() + std::ptrdiff_t(begin), ids.begin() + std::ptrdiff_t(end));
-                const size_t n = own.size();
-                keepMeeting(boxOf(ck), own, 0, n);
-                if (own.size() > n)
-                    visit(ck, own, n, own.size(), childSums[c]);
+                Scratch own;
+                own.ids.reserve(4 * (end - begin) + 64);
+                keepMeeting(boxOf(ck), ids, begin, end, own.ids);
+                if (!own.ids.empty())
+                    visit(ck, own, 0, own.ids.size(), childSums[c]);
                 else
                     countVisit(childSums[c]);
             });
@@ -266,7 +357,9 @@ Box subdivisionRoot(const Box& bounds, const SubdivisionOptions& options, int& d
                 return Box{lo, lo + Vec3::Constant(edge)};
             }
         }
-        throw BudgetError("eps " + std::to_string(options.eps) + " is too small for the scene: it would need more than " +
+        char eps[32];
+        std::snprintf(eps, sizeof eps, "%g", options.eps);
+        throw BudgetError("eps " + std::string(eps) + " is too small for the scene: it would need more than " +
                           std::to_string(kMaxDepth) + " levels");
     }
     if (options.depth < 0 || options.depth > kMaxDepth)

@@ -3,6 +3,7 @@
 #include "volume/inclusion.h"
 #include "volume/leaf_estimate.h"
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -37,6 +38,9 @@ struct VolumeResult {
     double leafEdge = 0;      // edge of the finest cells
     Box root;                 // the subdivided cube
     double seconds = 0;
+    // The estimates that runs at depth - 1 and depth - 2 over the same root would give (NaN above the root),
+    // gathered in the same pass: successive depths for error control at ~10% extra work.
+    double coarser[2] = {0, 0};
 };
 
 // The cube that is subdivided: the bounding cube of the influence spheres for a depth, or the

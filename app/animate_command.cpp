@@ -1,0 +1,274 @@
+// metavol animate: the scene's animation with volume preservation (paper Sect. 2 Steps 2 to 4, Sect. 4).
+#include "command_common.h"
+#include "commands.h"
+
+#include "error.h"
+#include "io/atomic_file.h"
+#include "preserve/animation.h"
+
+#include <nlohmann/json.hpp>
+
+#include <charconv>
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+namespace mv::app {
+
+namespace {
+
+struct AnimateOptions {
+    CommonOptions common;
+    std::string mode;
+    std::string coefficients;
+    std::string weights = "walks";
+    std::string control = "rq";
+    std::string solver = "illinois";
+    std::string target = "carried";
+    double tolerance = 0;
+    int frames = 0;
+    double eps = 0;
+    double latticeRelError = 0;
+    std::string csvPath;
+    std::string paramsPath;
+    bool quiet = false;
+};
+
+const std::map<std::string, PreserveMode> kModes = {
+    {"none", PreserveMode::None}, {"global", PreserveMode::Global}, {"local", PreserveMode::Local}};
+const std::map<std::string, WeightScheme> kWeights = {{"walks", WeightScheme::Walks}, {"hops", WeightScheme::Hops}};
+const std::map<std::string, Control> kControls = {{"rq", Control::RQ}, {"q", Control::Q}, {"r", Control::R}};
+const std::map<std::string, SolverMethod> kSolvers = {{"bisection", SolverMethod::Bisection},
+                                                      {"illinois", SolverMethod::Illinois}};
+const std::map<std::string, TargetRule> kTargets = {{"carried", TargetRule::Carried},
+                                                    {"measured", TargetRule::Measured}};
+
+// Shortest text that reads back to the same double.
+std::string exact(double v)
+{
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+std::vector<double> parseCoefficients(const std::string& text)
+{
+    std::vector<double> c;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        double v = 0;
+        const char* first = item.data();
+        const char* last = item.data() + item.size();
+        while (first < last && *first == ' ')
+            ++first;
+        const auto r = std::from_chars(first, last, v);
+        if (r.ec != std::errc() || r.ptr != last || !std::isfinite(v) || v < 0)
+            throw InputError("--coefficients: \"" + item + "\" is not a finite number >= 0 (give c0,c1,...)");
+        c.push_back(v);
+    }
+    if (c.empty() || !(c[0] > 0))
+        throw InputError("--coefficients: c_0 must be > 0, got \"" + text + "\"");
+    return c;
+}
+
+std::string joined(const std::vector<uint32_t>& ids)
+{
+    std::string s;
+    for (size_t k = 0; k < ids.size(); ++k) {
+        if (k)
+            s += ';';
+        s += std::to_string(ids[k]);
+    }
+    return s;
+}
+
+void appendSetRows(std::string& csv, const FrameResult& f)
+{
+    for (size_t s = 0; s < f.sets.size(); ++s) {
+        const SetResult& r = f.sets[s];
+        csv += std::to_string(f.frame) + ',' + std::to_string(s) + ',' + joined(r.balls) + ',' + exact(r.target) + ',' +
+               exact(r.volume) + ',' + exact(r.relativeError()) + ',' + exact(r.mu) + ',' +
+               std::to_string(r.evaluations) + ',' + exact(r.seconds) + '\n';
+    }
+}
+
+void appendBallRows(std::string& csv, const FrameResult& f)
+{
+    for (size_t i = 0; i < f.balls.size(); ++i) {
+        const BallResult& b = f.balls[i];
+        csv += std::to_string(f.frame) + ',' + std::to_string(i) + ',' + exact(b.ball.center.x()) + ',' +
+               exact(b.ball.center.y()) + ',' + exact(b.ball.center.z()) + ',' + exact(b.ball.radius) + ',' +
+               exact(b.ball.density) + ',' + exact(b.weight) + ',' + std::to_string(b.set) + '\n';
+    }
+}
+
+PreserveOptions optionsFrom(const AnimateOptions& o, const Scene& scene)
+{
+    PreserveOptions p = preserveOptionsOf(scene);
+    if (!o.mode.empty())
+        p.mode = kModes.at(o.mode);
+    if (!o.coefficients.empty())
+        p.coefficients = parseCoefficients(o.coefficients);
+    if (o.tolerance > 0)
+        p.solver.tolerance = o.tolerance;
+    p.localWeights = kWeights.at(o.weights);
+    p.solver.control = kControls.at(o.control);
+    p.solver.method = kSolvers.at(o.solver);
+    p.target = kTargets.at(o.target);
+    p.frames = o.frames;
+    p.eps = o.eps;
+    if (o.latticeRelError > 0)
+        p.latticeRelError = o.latticeRelError;
+    return p;
+}
+
+int run(const AnimateOptions& o)
+{
+    ThreadLimit limit(o.common.threads);
+    const Scene scene = loadScene(o.common);
+    const PreserveOptions options = optionsFrom(o, scene);
+    const auto start = std::chrono::steady_clock::now();
+    PreservingAnimation animation(scene, options);
+
+    std::string setsCsv = "frame,set,balls,target,volume,rel_error,mu,evaluations,seconds\n";
+    std::string ballsCsv = "frame,ball,x,y,z,radius,density,weight,set\n";
+    double firstTotal = 0, lastTotal = 0, maxDrift = 0, solveSeconds = 0, worstSetError = 0;
+    long evaluations = 0, setCount = 0, solvedSets = 0, solvedEvaluations = 0, unreached = 0;
+    double lastProgress = 0;
+    while (!animation.finished()) {
+        const FrameResult f = animation.next();
+        if (f.frame == 0)
+            firstTotal = f.totalVolume;
+        lastTotal = f.totalVolume;
+        if (firstTotal > 0)
+            maxDrift = std::max(maxDrift, std::fabs(f.totalVolume - firstTotal) / firstTotal);
+        if (f.frame > 0) {
+            solveSeconds += f.seconds;
+            evaluations += f.evaluations;
+            setCount += long(f.sets.size());
+        }
+        for (size_t s = 0; s < f.sets.size(); ++s) {
+            const SetResult& r = f.sets[s];
+            if (f.frame > 0 && r.solved) {
+                ++solvedSets;
+                solvedEvaluations += r.evaluations;
+            }
+            if (f.frame > 0 && options.mode != PreserveMode::None)
+                worstSetError = std::max(worstSetError, std::fabs(r.relativeError()));
+            if (!r.reached && options.mode != PreserveMode::None) {
+                ++unreached;
+                std::cerr << "metavol animate: warning: frame " << f.frame << ", set " << s << " (balls "
+                          << joined(r.balls) << "): the target " << human(r.target)
+                          << " cannot be reached with --control " << o.control << "; best mu " << human(r.mu)
+                          << " gives " << human(r.volume) << ", a gap of " << human(r.target - r.volume) << " ("
+                          << human(-r.relativeError()) << " relative)\n";
+            }
+        }
+        if (!o.csvPath.empty())
+            appendSetRows(setsCsv, f);
+        if (!o.paramsPath.empty())
+            appendBallRows(ballsCsv, f);
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (!o.quiet && elapsed > 1.0 && (elapsed - lastProgress > 1.0 || animation.finished())) {
+            lastProgress = elapsed;
+            std::cerr << "metavol animate: frame " << f.frame + 1 << "/" << animation.frames() << ", "
+                      << f.sets.size() << " set(s), " << human(elapsed) << " s\n";
+        }
+    }
+    if (!o.csvPath.empty())
+        writeFileAtomically(o.csvPath, setsCsv);
+    if (!o.paramsPath.empty())
+        writeFileAtomically(o.paramsPath, ballsCsv);
+
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const int stepped = animation.frames() - 1;
+    if (o.common.json) {
+        nlohmann::json j;
+        j["frames"] = animation.frames();
+        j["mode"] = toString(options.mode);
+        j["weights"] = options.mode == PreserveMode::Global ? "equal" : toString(options.localWeights);
+        j["control"] = toString(options.solver.control);
+        j["solver"] = toString(options.solver.method);
+        j["target_rule"] = toString(options.target);
+        j["tolerance"] = options.solver.tolerance;
+        j["leaf_edge"] = animation.leafEdge();
+        j["lattice_rel_error"] = animation.latticeError();
+        j["volume_first"] = firstTotal;
+        j["volume_last"] = lastTotal;
+        j["drift_last"] = firstTotal > 0 ? (lastTotal - firstTotal) / firstTotal : 0.0;
+        j["drift_max"] = maxDrift;
+        j["worst_set_rel_error"] = worstSetError;
+        j["unreached"] = unreached;
+        j["evaluations"] = evaluations;
+        j["evaluations_per_solved_set"] = solvedSets > 0 ? double(solvedEvaluations) / double(solvedSets) : 0.0;
+        j["seconds_per_frame"] = stepped > 0 ? solveSeconds / stepped : 0.0;
+        j["seconds"] = seconds;
+        std::cout << j.dump(2) << "\n";
+    } else {
+        std::cout << "scene " << o.common.scenePath << ": " << scene.balls.size() << " balls, "
+                  << animation.frames() << " frame(s); mode " << toString(options.mode) << ", weights "
+                  << (options.mode == PreserveMode::Global ? "equal" : toString(options.localWeights))
+                  << ", control " << toString(options.solver.control) << ", solver "
+                  << toString(options.solver.method) << ", targets " << toString(options.target) << ", tolerance "
+                  << human(options.solver.tolerance) << "\n";
+        std::cout << "lattice leaf edge " << human(animation.leafEdge()) << " (frame 0's estimated relative error "
+                  << human(animation.latticeError()) << ")\n";
+        std::cout << "total volume: frame 0 " << human(firstTotal) << ", last frame " << human(lastTotal)
+                  << "; drift " << human(firstTotal > 0 ? (lastTotal - firstTotal) / firstTotal : 0)
+                  << " (largest " << human(maxDrift) << ")\n";
+        std::cout << setCount << " set-frames, " << solvedSets << " solved, " << evaluations
+                  << " volume evaluations (" << human(solvedSets ? double(solvedEvaluations) / double(solvedSets) : 0)
+                  << " per solved set), " << human(stepped > 0 ? 1000 * solveSeconds / stepped : 0)
+                  << " ms per frame; " << unreached << " set-frame(s) missed the target\n";
+    }
+    return 0;
+}
+
+} // namespace
+
+Action addAnimateCommand(CLI::App& app)
+{
+    auto o = std::make_shared<AnimateOptions>();
+    CLI::App* cmd = app.add_subcommand("animate", "run the scene's animation with volume preservation (Sect. 2, 4)");
+    addSceneArgument(*cmd, o->common);
+    cmd->add_option("--mode", o->mode, "none, global (equal weights, Fig. 7) or local (Sect. 4.2); default: the scene's")
+        ->check(CLI::IsMember({"none", "global", "local"}));
+    cmd->add_option("--coefficients", o->coefficients, "c0,c1,... for local mode (the rest are 0); default: the scene's");
+    cmd->add_option("--weights", o->weights,
+                    "local duties: walks (the paper's walk counts, G = sum c_s A^s) or hops (c indexed by the BFS "
+                    "distance from the moving balls)")
+        ->check(CLI::IsMember({"walks", "hops"}))
+        ->capture_default_str();
+    cmd->add_option("--control", o->control, "parameters mu scales: rq (the paper), q (Murta and Miller) or r")
+        ->check(CLI::IsMember({"rq", "q", "r"}))
+        ->capture_default_str();
+    cmd->add_option("--tolerance", o->tolerance, "relative volume error per set and frame; default: the scene's")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--frames", o->frames, "frames to run (frame 0 included); default: the scene's")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--solver", o->solver,
+                    "mu search: illinois (model first step, secant, Illinois regula falsi) or bisection (the paper)")
+        ->check(CLI::IsMember({"illinois", "bisection"}))
+        ->capture_default_str();
+    cmd->add_option("--target", o->target,
+                    "set targets: carried (sums of the previous targets, split by measured volumes) or measured "
+                    "(the paper's V(t-1) with the t-1 parameters)")
+        ->check(CLI::IsMember({"carried", "measured"}))
+        ->capture_default_str();
+    cmd->add_option("--eps", o->eps, "leaf edge of the volume lattice (scene units); default: chosen at frame 0")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--lattice-rel-error", o->latticeRelError,
+                    "choose the lattice by refining frame 0 to this estimated relative error (default 2e-3)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--csv", o->csvPath, "per frame and set: frame,set,balls,target,volume,rel_error,mu,evaluations,seconds");
+    cmd->add_option("--params", o->paramsPath, "per frame and ball: frame,ball,x,y,z,radius,density,weight,set");
+    addThreadsOption(*cmd, o->common);
+    cmd->add_flag("--json", o->common.json, "print the summary as JSON");
+    cmd->add_flag("--quiet", o->quiet, "no progress on stderr");
+    return [o] { return run(*o); };
+}
+
+} // namespace mv::app

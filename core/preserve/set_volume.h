@@ -1,0 +1,32 @@
+#pragma once
+#include "field/kernel.h"
+#include "scene/scene.h"
+#include "volume/octree_volume.h"
+
+#include <vector>
+
+namespace mv {
+
+// How the solver measures a set: on one fixed lattice of leaf edge eps for the whole animation, so that a set
+// that did not change gives exactly the same cells and volume from frame to frame.
+struct SetVolumeOptions {
+    double eps = 0.05;                         // leaf edge of the lattice (scene units), > 0
+    Criterion criterion = Criterion::Tight;    // Sect. 3.2
+    LeafRule leaf = LeafRule::Linear;          // smooth in the parameters, so the solver sees no steps
+    uint64_t cellBudget = kDefaultCellBudget;  // visited cells per measurement
+};
+
+struct SetVolume {
+    double volume = 0;
+    uint64_t cells = 0;       // visited
+    double seconds = 0;
+};
+
+// Volume of the field of these balls alone (a set's influence spheres meet no other set's, so the other
+// balls add nothing there). The balls are moved by a whole number of lattice steps before subdividing so
+// that their bounds start in the first lattice cell: the lattice seen by the balls is unchanged, and the
+// aligned root cube always exists, however the set straddles the lattice's coarse multiples.
+SetVolume setVolume(const std::vector<Ball>& balls, const Kernel& kernel, double threshold,
+                    const SetVolumeOptions& options);
+
+} // namespace mv
