@@ -71,6 +71,42 @@ def drops38():
     return balls, {"frames": 60, "tracks": tracks}
 
 
+def moving_v4(keys, frames):
+    """Fig. 3's five balls with V4 (ball 3) on a track of (frame, centre) keys; V1, V2, V3, V5 stay."""
+    return {"frames": frames, "tracks": [{"ball": 3, "keys": [{"frame": f, "center": [float(x) for x in c]}
+                                                             for f, c in keys]}]}
+
+
+def fig3_animation():
+    """Fig. 3 in motion: V4 swings round V2 and stays joined to it, so S1 = {V1, V2, V4} changes volume
+    while S2 = {V3, V5} does not."""
+    return moving_v4([(0, [3.0, 0, 0]), (12, [2.4, -0.9, 0]), (24, [2.4, 0.9, 0])], 25)
+
+
+def fig6a():
+    """Fig. 6a: V4 leaves V2 and is on its own from frame 6: P(t-1) = {1,2,4},{3,5} and P(t) = {1,2},{3,5},{4}
+    unite to {1,2,4},{3,5} (the ball numbers of the paper are 1-based)."""
+    return moving_v4([(0, [3.0, 0, 0]), (5, [3.45, 0, 0]), (6, [3.8, 0, 0]), (11, [4.5, 0, 0])], 12)
+
+
+def fig6b():
+    """Fig. 6b: between frames 5 and 6, V4 leaves V2 and joins V5: P(t-1) = {1,2,4},{3,5} and
+    P(t) = {1,2},{3,4,5} unite to {1,2,3,4,5}."""
+    return moving_v4([(0, [3.0, 0, 0]), (5, [2.9, 0.6, 0]), (6, [2.6, 2.6, 0]), (11, [2.4, 2.9, 0])], 12)
+
+
+def ten_merge():
+    """Ten separate balls on a circle of radius 5 move to its centre over 30 frames and stay there 10 more:
+    the case of Sect. 2 where q alone cannot give the volume back."""
+    balls, tracks = [], []
+    for k in range(10):
+        a = 2 * math.pi * k / 10
+        c = [round(5 * math.cos(a), 6), round(5 * math.sin(a), 6), 0.0]
+        balls.append(ball(c))
+        tracks.append({"ball": k, "keys": [{"frame": 0, "center": c}, {"frame": 30, "center": [0.0, 0.0, 0.0]}]})
+    return balls, {"frames": 40, "tracks": tracks}
+
+
 def main():
     os.makedirs(DATA, exist_ok=True)
     for kernel in ["murakami", "wyvill", "nishimura"]:
@@ -85,6 +121,11 @@ def main():
                   preserve={"mode": "global", "coefficients": [4, 4, 2, 0.2], "tolerance": 1e-4})
     write("drops-38.json", drops)
     write("default.json", drops)
+    write("fig3-animation.json", scene("Fig. 3 in motion: V4 moves, S2 stays", fig3(), animation=fig3_animation()))
+    write("fig6a.json", scene("Fig. 6a: V4 splits off; the union keeps {V1, V2, V4}", fig3(), animation=fig6a()))
+    write("fig6b.json", scene("Fig. 6b: V4 jumps from S1 to S2; the union is all five", fig3(), animation=fig6b()))
+    balls, anim = ten_merge()
+    write("ten-merge.json", scene("ten separate balls move to one point", balls, animation=anim))
 
 
 if __name__ == "__main__":
