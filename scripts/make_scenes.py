@@ -31,13 +31,13 @@ def write(filename, s):
         f.write("\n")
 
 
-def sheet38():
+def sheet38(r=1.2):
     """38 balls on the plane z = 0: a triangular lattice of spacing 1 in five rows of 8, 7, 8, 7, 8."""
     balls = []
     for row, count in enumerate([8, 7, 8, 7, 8]):
         x0 = 0.0 if count == 8 else 0.5
         for k in range(count):
-            balls.append(ball([x0 + k, row * math.sqrt(3) / 2, 0.0], r=1.2, q=1.0))
+            balls.append(ball([x0 + k, row * math.sqrt(3) / 2, 0.0], r=r, q=1.0))
     return balls
 
 
@@ -61,13 +61,17 @@ def blob1000():
 
 
 def drops38():
-    """Sect. 5's demo: three drops leave the sheet of 38 and fall, one after another."""
-    balls = sheet38()
+    """Sect. 5's demo: three drops leave the sheet of 38 together and fall. R = 0.8 < sqrt(3) / 2 keeps
+    Condition I to the six nearest neighbours, so hop distances run across the sheet; T0 = 0.05 makes the
+    balls' spheres overlap so much that a drop alone holds more volume than it adds to the sheet: as in the
+    paper, the sheet must shrink. The drops are balls 0, 15 and 30 on the left edge, sqrt(3) apart, so they
+    never touch one another; the balls from x = 4 on are more than 3 hops away from them."""
+    balls = sheet38(r=0.8)
     tracks = []
-    for k, (b, start) in enumerate([(0, 0), (8, 10), (16, 20)]):
+    for b in [0, 15, 30]:
         c = balls[b]["center"]
-        tracks.append({"ball": b, "keys": [{"frame": start, "center": c},
-                                           {"frame": start + 30, "center": [c[0] - 0.6, c[1], -3.5]}]})
+        tracks.append({"ball": b, "keys": [{"frame": 0, "center": c},
+                                           {"frame": 50, "center": [c[0] - 0.6, c[1], -5.0]}]})
     return balls, {"frames": 60, "tracks": tracks}
 
 
@@ -117,7 +121,7 @@ def main():
           scene("ten balls at one point", [ball([0, 0, 0]) for _ in range(10)]))
     write("blob-1000.json", scene("a blob of 1000 balls", blob1000()))
     balls, anim = drops38()
-    drops = scene("Sect. 5: drops fall from a sheet of 38 balls", balls, threshold=0.6, animation=anim,
+    drops = scene("Sect. 5: drops fall from a sheet of 38 balls", balls, threshold=0.05, animation=anim,
                   preserve={"mode": "global", "coefficients": [4, 4, 2, 0.2], "tolerance": 1e-4})
     write("drops-38.json", drops)
     write("default.json", drops)
