@@ -73,13 +73,7 @@ public:
     {
         root_ = subdivisionRoot(field.bounds(), options, depth_);
         rootEdge_ = root_.size().x();
-        if (options.eps > 0) {
-            origin_ = Vec3::Zero();
-            for (int a = 0; a < 3; ++a)
-                rootIndex_[a] = int64_t(std::llround(root_.lo[a] / rootEdge_));
-        } else {
-            origin_ = root_.lo;
-        }
+        origin_ = root_.lo;
     }
 
     VolumeResult run()
@@ -346,13 +340,13 @@ Box subdivisionRoot(const Box& bounds, const SubdivisionOptions& options, int& d
     }
     const double extent = bounds.size().maxCoeff();
     if (options.eps > 0) {
-        // The smallest cube of edge eps * 2^D, aligned to multiples of its edge, that holds the bounds.
-        for (int d = 0; d <= kMaxDepth; ++d) {
+        // The smallest cube of edge eps * 2^D with its corner on the eps lattice that holds the bounds. (A cube
+        // aligned to multiples of its own edge can never straddle a coordinate plane through the origin.)
+        const Vec3 lo = (bounds.lo / options.eps).array().floor().matrix() * options.eps;
+        const double need = (bounds.hi - lo).maxCoeff();
+        for (int d = 0; d <= kMaxDepth && lo.allFinite() && std::isfinite(need); ++d) {
             const double edge = std::ldexp(options.eps, d);
-            if (edge < extent)
-                continue;
-            const Vec3 lo = (bounds.lo / edge).array().floor().matrix() * edge;
-            if (((lo.array() + edge) >= bounds.hi.array()).all()) {
+            if (edge >= need) {
                 depthOut = d;
                 return Box{lo, lo + Vec3::Constant(edge)};
             }
