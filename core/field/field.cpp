@@ -1,5 +1,7 @@
 #include "field/field.h"
 
+#include <algorithm>
+
 namespace mv {
 
 Field::Field(std::vector<Ball> balls, const Kernel& kernel, double threshold)
@@ -34,16 +36,24 @@ double Field::valueOver(const Vec3& p, const uint32_t* ids, size_t count) const
 
 FieldSample Field::sampleOver(const Vec3& p, const uint32_t* ids, size_t count) const
 {
+    constexpr size_t kChunk = 64;
+    double dx[kChunk], dy[kChunk], dz[kChunk], u[kChunk], q[kChunk], factor[kChunk];
     FieldSample s;
     double sum = 0;
-    for (size_t k = 0; k < count; ++k) {
-        const uint32_t i = ids[k];
-        const Vec3 d(p.x() - arrays_.x[i], p.y() - arrays_.y[i], p.z() - arrays_.z[i]);
-        const double u = d.squaredNorm() * arrays_.invRadiusSq[i];
-        if (u < 1) {
-            const double q = arrays_.density[i];
-            sum += q * kernel_->valueSq(u);
-            s.gradient += (q * kernel_->gradientFactorSq(u) * arrays_.invRadiusSq[i]) * d;
+    for (size_t start = 0; start < count; start += kChunk) {
+        const size_t n = std::min(kChunk, count - start);
+        for (size_t k = 0; k < n; ++k) {
+            const uint32_t i = ids[start + k];
+            dx[k] = p.x() - arrays_.x[i];
+            dy[k] = p.y() - arrays_.y[i];
+            dz[k] = p.z() - arrays_.z[i];
+            u[k] = (dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k]) * arrays_.invRadiusSq[i];
+            q[k] = arrays_.density[i];
+        }
+        sum += kernel_->weightedSampleSq(u, q, n, factor);
+        for (size_t k = 0; k < n; ++k) {
+            const double w = factor[k] * arrays_.invRadiusSq[ids[start + k]];
+            s.gradient += Vec3(w * dx[k], w * dy[k], w * dz[k]);
         }
     }
     s.value = sum - threshold_;

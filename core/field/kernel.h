@@ -22,6 +22,8 @@ public:
     virtual double valueSq(double u) const = 0;
     // sum_k q[k] f(u[k]): the subdivision's inner loop, one virtual call per cell instead of one per ball.
     virtual double weightedSumSq(const double* u, const double* q, size_t n) const = 0;
+    // The same sum, and factor[k] = q[k] * gradientFactorSq(u[k]) for the gradient.
+    virtual double weightedSampleSq(const double* u, const double* q, size_t n, double* factor) const = 0;
     // f'(s) / s at u = s^2 (finite at 0 for a C1 kernel with f'(0) = 0); 0 for u >= 1.
     // The gradient of q f(|p - c| / R) is q * gradientFactorSq(u) * (p - c) / R^2.
     virtual double gradientFactorSq(double u) const = 0;
@@ -37,17 +39,28 @@ public:
     virtual double radiusAtLevel(double level) const;
 };
 
-// Gives a kernel its batched sum from one inline static function f(u) (u = s^2, 0 for u >= 1), so the
-// compiler can vectorize the loop. A new kernel derives from KernelWith<NewKernel>.
+// Gives a kernel its virtual and batched members from two inline static functions, f(u) = f(s) and
+// g(u) = f'(s) / s at u = s^2 (both 0 for u >= 1), so the compiler can inline and vectorize the loops.
+// A new kernel derives from KernelWith<NewKernel>.
 template <typename Derived>
 class KernelWith : public Kernel {
 public:
     double valueSq(double u) const final { return Derived::f(u); }
+    double gradientFactorSq(double u) const final { return Derived::g(u); }
     double weightedSumSq(const double* u, const double* q, size_t n) const final
     {
         double sum = 0;
         for (size_t k = 0; k < n; ++k)
             sum += q[k] * Derived::f(u[k]);
+        return sum;
+    }
+    double weightedSampleSq(const double* u, const double* q, size_t n, double* factor) const final
+    {
+        double sum = 0;
+        for (size_t k = 0; k < n; ++k) {
+            sum += q[k] * Derived::f(u[k]);
+            factor[k] = q[k] * Derived::g(u[k]);
+        }
         return sum;
     }
 };

@@ -15,7 +15,7 @@ public:
         return t * t;
     }
     const char* name() const override { return "murakami"; }
-    double gradientFactorSq(double u) const override { return u >= 1 ? 0.0 : -4 * (1 - u); }
+    static double g(double u) { return u < 1 ? -4 * (1 - u) : 0.0; }
     Range naturalRangeSq(double uLo, double uHi) const override
     {
         // (1 - U) * (1 - U) by the rules of Eqs. (6)-(8), not as a square.

@@ -24,7 +24,7 @@ public:
         return 1.5 * t * t;
     }
     const char* name() const override { return "nishimura"; }
-    double gradientFactorSq(double u) const override
+    static double g(double u)
     {
         if (u >= 1)
             return 0;

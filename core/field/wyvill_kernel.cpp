@@ -17,12 +17,11 @@ public:
         return u < 1 ? p : 0.0;
     }
     const char* name() const override { return "wyvill"; }
-    double gradientFactorSq(double u) const override
+    static double g(double u)
     {
         // d/ds of the polynomial divided by s: -24/9 s^4 + 68/9 s^2 - 44/9.
-        if (u >= 1)
-            return 0;
-        return (-24.0 / 9.0 * u + 68.0 / 9.0) * u - 44.0 / 9.0;
+        const double p = (-24.0 / 9.0 * u + 68.0 / 9.0) * u - 44.0 / 9.0;
+        return u < 1 ? p : 0.0;
     }
     Range naturalRangeSq(double uLo, double uHi) const override
     {

@@ -17,27 +17,29 @@ Range tightInclusion(const Field& field, const Box& box, const uint32_t* ids, si
     const Kernel& kernel = field.kernel();
     // Chunks of per-ball u = r^2 / R^2 at the box's farthest and nearest points, then one batched kernel
     // call each: f decreases with r, so a ball's range over the box is [f(u_far), f(u_near)].
-    constexpr size_t kChunk = 128;
-    double uFar[kChunk], uNear[kChunk], q[kChunk];
-    const double mid[3] = {0.5 * (box.lo.x() + box.hi.x()), 0.5 * (box.lo.y() + box.hi.y()),
-                           0.5 * (box.lo.z() + box.hi.z())};
+    constexpr size_t kChunk = 64;
+    double cx[kChunk], cy[kChunk], cz[kChunk], inv[kChunk], q[kChunk], uFar[kChunk], uNear[kChunk];
+    const double lox = box.lo.x(), loy = box.lo.y(), loz = box.lo.z();
+    const double hix = box.hi.x(), hiy = box.hi.y(), hiz = box.hi.z();
     double lb = 0, ub = 0;
     for (size_t start = 0; start < count; start += kChunk) {
         const size_t n = std::min(kChunk, count - start);
         for (size_t k = 0; k < n; ++k) {
             const uint32_t i = ids[start + k];
-            const double c[3] = {a.x[i], a.y[i], a.z[i]};
-            double far2 = 0, near2 = 0;
-            for (int axis = 0; axis < 3; ++axis) {
-                const double lo = box.lo[axis], hi = box.hi[axis], x = c[axis];
-                const double far = x < mid[axis] ? hi - x : lo - x;
-                const double near = x < lo ? lo - x : (x > hi ? x - hi : 0.0);
-                far2 += far * far;
-                near2 += near * near;
-            }
-            uFar[k] = far2 * a.invRadiusSq[i];
-            uNear[k] = near2 * a.invRadiusSq[i];
+            cx[k] = a.x[i];
+            cy[k] = a.y[i];
+            cz[k] = a.z[i];
+            inv[k] = a.invRadiusSq[i];
             q[k] = a.density[i];
+        }
+        // Branch-free so that it vectorizes: the farthest point of an axis is the farther end, the nearest
+        // is 0 inside the slab.
+        for (size_t k = 0; k < n; ++k) {
+            const double fx = std::max(hix - cx[k], cx[k] - lox), nx = std::max(0.0, std::max(lox - cx[k], cx[k] - hix));
+            const double fy = std::max(hiy - cy[k], cy[k] - loy), ny = std::max(0.0, std::max(loy - cy[k], cy[k] - hiy));
+            const double fz = std::max(hiz - cz[k], cz[k] - loz), nz = std::max(0.0, std::max(loz - cz[k], cz[k] - hiz));
+            uFar[k] = (fx * fx + fy * fy + fz * fz) * inv[k];
+            uNear[k] = (nx * nx + ny * ny + nz * nz) * inv[k];
         }
         lb += kernel.weightedSumSq(uFar, q, n);
         ub += kernel.weightedSumSq(uNear, q, n);

@@ -46,8 +46,8 @@ struct Sums {
     }
 };
 
-// A cell by integer coordinates at its level, so that every frame and every path computes the same
-// bounds for the same cell.
+// A cell by the integer coordinates of its lower corner on the finest lattice, and its level, so that
+// every path computes the same bounds for the same cell.
 struct CellKey {
     int64_t i = 0, j = 0, k = 0;
     int level = 0;
@@ -73,7 +73,22 @@ public:
     {
         root_ = subdivisionRoot(field.bounds(), options, depth_);
         rootEdge_ = root_.size().x();
-        origin_ = root_.lo;
+        for (int level = 0; level <= kMaxDepth + 1; ++level) {
+            edges_[level] = std::ldexp(rootEdge_, -level);
+            units_[level] = std::ldexp(1.0, 3 * std::max(0, depth_ - level));
+            span_[level] = level <= depth_ ? int64_t(1) << (depth_ - level) : 0;
+        }
+        leafEdge_ = edges_[depth_];
+        if (options.eps > 0) {
+            // Corners are integer multiples of eps from the origin, so a cell has the same bounds, to the
+            // bit, whatever the root: frames whose bounds differ still share their finest cells.
+            origin_ = Vec3::Zero();
+            leafEdge_ = options.eps;
+            for (int a = 0; a < 3; ++a)
+                rootIndex_[a] = int64_t(std::llround(root_.lo[a] / options.eps));
+        } else {
+            origin_ = root_.lo;
+        }
     }
 
     VolumeResult run()
@@ -111,20 +126,22 @@ public:
     }
 
 private:
-    double edgeAt(int level) const { return std::ldexp(rootEdge_, -level); }
-    double leafEdge() const { return edgeAt(depth_); }
+    double edgeAt(int level) const { return edges_[level]; }
+    double leafEdge() const { return leafEdge_; }
 
     Box boxOf(const CellKey& key) const
     {
-        const double e = edgeAt(key.level);
+        const double e = leafEdge_;
+        const int64_t n = span_[key.level];
         const Vec3 lo = origin_ + Vec3(double(key.i) * e, double(key.j) * e, double(key.k) * e);
-        const Vec3 hi = origin_ + Vec3(double(key.i + 1) * e, double(key.j + 1) * e, double(key.k + 1) * e);
+        const Vec3 hi = origin_ + Vec3(double(key.i + n) * e, double(key.j + n) * e, double(key.k + n) * e);
         return Box{lo, hi};
     }
 
-    static CellKey child(const CellKey& key, int c)
+    CellKey child(const CellKey& key, int c) const
     {
-        return {2 * key.i + (c & 1), 2 * key.j + ((c >> 1) & 1), 2 * key.k + ((c >> 2) & 1), key.level + 1};
+        const int64_t h = span_[key.level + 1];
+        return {key.i + h * (c & 1), key.j + h * ((c >> 1) & 1), key.k + h * ((c >> 2) & 1), key.level + 1};
     }
 
     // Appends to out the balls of ids[begin, end) whose influence sphere meets the box.
@@ -198,10 +215,10 @@ private:
         OctreeCell* cell = recordCell(key, box, state, enclosure, count);
         if (state == CellState::Inside) {
             ++sums.cells.inside;
-            sums.insideUnits += std::ldexp(1.0, 3 * (depth_ - key.level));
+            sums.insideUnits += units_[key.level];
             for (int k = 1; k <= kCoarseLevels; ++k)
                 if (key.level <= depth_ - k)
-                    sums.coarseInside[k] += std::ldexp(1.0, 3 * (depth_ - k - key.level));
+                    sums.coarseInside[k] += units_[key.level + k];
             if (cell)
                 cell->fraction = 1;
             return;
@@ -261,12 +278,16 @@ private:
             const CellKey ck = child(key, c);
             const int hx = c & 1, hy = (c >> 1) & 1, hz = (c >> 2) & 1;
             const size_t childBegin = ids.size();
-            for (size_t k = begin; k < end; ++k) {
-                const HalfDistances& h = halves[halvesBegin + (k - begin)];
+            ids.resize(childBegin + (end - begin));
+            uint32_t* out = ids.data() + childBegin;
+            const HalfDistances* h = halves.data() + halvesBegin;
+            size_t kept = 0;
+            for (size_t k = begin; k < end; ++k, ++h) {
                 const uint32_t i = ids[k];
-                if (h.d[0][hx] + h.d[1][hy] + h.d[2][hz] < a.radiusSq[i])
-                    ids.push_back(i);
+                out[kept] = i;
+                kept += h->d[0][hx] + h->d[1][hy] + h->d[2][hz] < a.radiusSq[i];
             }
+            ids.resize(childBegin + kept);
             if (ids.size() > childBegin)
                 visit(ck, scratch, childBegin, ids.size(), sums);
             else if (countVisit(sums)) // a child that meets no sphere is outside: F = -T0 there
@@ -326,6 +347,10 @@ private:
     double rootEdge_ = 1;
     Vec3 origin_ = Vec3::Zero();
     int64_t rootIndex_[3] = {0, 0, 0};
+    double edges_[kMaxDepth + 2] = {};  // cell edge per level
+    double units_[kMaxDepth + 2] = {};  // finest cells per cell, per level
+    int64_t span_[kMaxDepth + 2] = {};  // finest cells along an edge, per level
+    double leafEdge_ = 1;
     std::atomic<uint64_t> visitedShared_{0};
     std::atomic<bool> overBudget_{false};
 };
