@@ -64,14 +64,14 @@ def drops38():
     """Sect. 5's demo: three drops leave the sheet of 38 together and fall. R = 0.8 < sqrt(3) / 2 keeps
     Condition I to the six nearest neighbours, so hop distances run across the sheet; T0 = 0.05 makes the
     balls' spheres overlap so much that a drop alone holds more volume than it adds to the sheet: as in the
-    paper, the sheet must shrink. The drops are balls 0, 15 and 30 on the left edge, sqrt(3) apart, so they
-    never touch one another; the balls from x = 4 on are more than 3 hops away from them."""
+    paper, the sheet must shrink. The drops are balls 1, 16 and 31 (x = 1 in rows 0, 2 and 4), sqrt(3) apart,
+    so they never touch one another; the balls from x = 5 on are more than 3 hops away from them."""
     balls = sheet38(r=0.8)
     tracks = []
-    for b in [0, 15, 30]:
+    for b in [1, 16, 31]:
         c = balls[b]["center"]
         tracks.append({"ball": b, "keys": [{"frame": 0, "center": c},
-                                           {"frame": 50, "center": [c[0] - 0.6, c[1], -5.0]}]})
+                                           {"frame": 50, "center": [c[0], c[1], -5.0]}]})
     return balls, {"frames": 60, "tracks": tracks}
 
 

@@ -1,0 +1,126 @@
+#include "mesh/frame_series_exporter.h"
+
+#include "error.h"
+#include "field/kernel.h"
+#include "io/atomic_file.h"
+#include "mesh/mesh_io.h"
+#include "scene/scene_io.h"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace mv {
+
+namespace {
+
+std::string number(double v)
+{
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+std::string frameName(int frame, const char* ending)
+{
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "frame_%04d%s", frame, ending);
+    return buf;
+}
+
+} // namespace
+
+Scene frameScene(const Scene& scene, int frame, const std::vector<Ball>& balls)
+{
+    Scene s;
+    s.name = (scene.name.empty() ? std::string("scene") : scene.name) + ", frame " + std::to_string(frame);
+    s.kernel = scene.kernel;
+    s.threshold = scene.threshold;
+    s.balls = balls;
+    s.animation.frames = 1;
+    s.preserve = scene.preserve;
+    return s;
+}
+
+std::string volumesCsvHeader()
+{
+    return "frame,balls,subdivision_volume,subdivision_lower,subdivision_upper,subdivision_error,volume_cgal,"
+           "volume_vtk,relative_difference,allowed_difference,within_expected_error,closed,triangles,surfaces,"
+           "graph_components,several_surfaces,cell_edge,extraction_seconds,check_seconds";
+}
+
+std::string volumesCsvRow(int frame, size_t balls, const FrameCrossCheck& c)
+{
+    std::string several;
+    for (size_t k = 0; k < c.components.severalSurfaces.size(); ++k)
+        several += (k ? ";" : "") + std::to_string(c.components.severalSurfaces[k]);
+    std::string row = std::to_string(frame) + "," + std::to_string(balls);
+    for (double v : {c.subdivision.volume, c.subdivision.lower, c.subdivision.upper, c.subdivision.error})
+        row += "," + number(v);
+    row += "," + (c.volumeCgal ? number(*c.volumeCgal) : std::string());
+    row += "," + number(c.volumeVtk);
+    row += "," + (c.relativeDifference ? number(*c.relativeDifference) : std::string());
+    row += "," + number(c.allowedDifference);
+    row += std::string(",") + (c.withinExpectedError ? "1" : "0") + "," + (c.closed ? "1" : "0");
+    row += "," + std::to_string(c.triangles) + "," + std::to_string(c.components.surfaces) + "," +
+           std::to_string(c.components.graphComponents) + "," + several;
+    row += "," + number(c.cellEdge) + "," + number(c.extractionSeconds) + "," + number(c.checkSeconds);
+    return row;
+}
+
+FrameSeriesExporter::FrameSeriesExporter(std::string directory, Scene scene, FrameExportOptions options)
+    : directory_(std::move(directory)), scene_(std::move(scene)), options_(std::move(options))
+{
+    std::error_code ec;
+    std::filesystem::create_directories(directory_, ec);
+    if (ec || !std::filesystem::is_directory(directory_))
+        throw IoError("cannot write " + directory_ + ": " + (ec ? ec.message() : std::string("not a directory")));
+    csv_ = volumesCsvHeader() + "\n";
+}
+
+std::string FrameSeriesExporter::meshPath(int frame) const
+{
+    return (std::filesystem::path(directory_) / frameName(frame, ".vtp")).string();
+}
+
+std::string FrameSeriesExporter::scenePath(int frame) const
+{
+    return (std::filesystem::path(directory_) / frameName(frame, ".json")).string();
+}
+
+std::string FrameSeriesExporter::seriesPath() const
+{
+    return (std::filesystem::path(directory_) / "metavol.pvd").string();
+}
+
+std::string FrameSeriesExporter::csvPath() const
+{
+    return (std::filesystem::path(directory_) / "volumes.csv").string();
+}
+
+const FrameCrossCheck& FrameSeriesExporter::addFrame(int frame, const std::vector<Ball>& balls,
+                                                     const SubdivisionVolume& subdivision)
+{
+    const Field field(balls, kernelByName(scene_.kernel), scene_.threshold);
+    const Isosurface surface = extractIsosurface(field, options_.extraction);
+    checks_.push_back(crossCheckSurface(field, surface, subdivision));
+    frameNumbers_.push_back(frame);
+
+    writeMesh(surface.mesh, meshPath(frame), MeshFormat::Vtp);
+    if (options_.sceneJson)
+        writeScene(frameScene(scene_, frame, balls), scenePath(frame));
+
+    std::string pvd = "<?xml version=\"1.0\"?>\n"
+                      "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                      "  <Collection>\n";
+    for (int f : frameNumbers_)
+        pvd += "    <DataSet timestep=\"" + std::to_string(f) + "\" group=\"\" part=\"0\" file=\"" +
+               frameName(f, ".vtp") + "\"/>\n";
+    pvd += "  </Collection>\n</VTKFile>\n";
+    writeFileAtomically(seriesPath(), pvd);
+
+    csv_ += volumesCsvRow(frame, balls.size(), checks_.back()) + "\n";
+    writeFileAtomically(csvPath(), csv_);
+    return checks_.back();
+}
+
+} // namespace mv

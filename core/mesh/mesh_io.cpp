@@ -1,0 +1,194 @@
+#include "mesh/mesh_io.h"
+
+#include "error.h"
+#include "io/atomic_file.h"
+#include "mesh/vtk_conversion.h"
+
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include <vtkOBJWriter.h>
+#include <vtkPLYReader.h>
+#include <vtkPLYWriter.h>
+#include <vtkPolyData.h>
+#include <vtkSTLReader.h>
+#include <vtkSTLWriter.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <stdlib.h>
+#include <unistd.h>
+
+namespace mv {
+
+namespace {
+
+std::string lowerExtension(const std::string& path)
+{
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
+
+// VTK's writers and readers report failures through the output window; the caller gets an exception instead.
+class QuietVtk {
+public:
+    QuietVtk() : previous_(vtkObject::GetGlobalWarningDisplay()) { vtkObject::GlobalWarningDisplayOff(); }
+    ~QuietVtk() { vtkObject::SetGlobalWarningDisplay(previous_); }
+
+private:
+    int previous_;
+};
+
+// A temporary file of VTK's, removed when this goes.
+class TemporaryFile {
+public:
+    explicit TemporaryFile(const std::string& extension)
+    {
+        std::string tmpl = (std::filesystem::temp_directory_path() / ("metavol-mesh-XXXXXX" + extension)).string();
+        const int fd = ::mkstemps(tmpl.data(), int(extension.size()));
+        if (fd < 0)
+            throw IoError("cannot create a temporary file in " + std::filesystem::temp_directory_path().string());
+        ::close(fd);
+        path_ = tmpl;
+    }
+    ~TemporaryFile()
+    {
+        std::error_code ec;
+        std::filesystem::remove(path_, ec);
+    }
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+};
+
+template <typename Writer>
+bool writeWith(Writer* writer, vtkPolyData* poly, const std::string& path)
+{
+    writer->SetInputData(poly);
+    writer->SetFileName(path.c_str());
+    return writer->Write() == 1 && writer->GetErrorCode() == 0;
+}
+
+} // namespace
+
+MeshFormat meshFormatOf(const std::string& path)
+{
+    const std::string ext = lowerExtension(path);
+    if (ext == ".vtp")
+        return MeshFormat::Vtp;
+    if (ext == ".ply")
+        return MeshFormat::Ply;
+    if (ext == ".obj")
+        return MeshFormat::Obj;
+    if (ext == ".stl")
+        return MeshFormat::Stl;
+    throw InputError(path + ": unknown mesh format '" + ext + "': the file must end in .vtp, .ply, .obj or .stl");
+}
+
+const char* extensionOf(MeshFormat format)
+{
+    switch (format) {
+    case MeshFormat::Vtp: return ".vtp";
+    case MeshFormat::Ply: return ".ply";
+    case MeshFormat::Obj: return ".obj";
+    case MeshFormat::Stl: return ".stl";
+    }
+    return "";
+}
+
+void writeMesh(const TriangleMesh& mesh, const std::string& path, MeshFormat format)
+{
+    if (!mesh.isValid())
+        throw IoError("cannot write " + path + ": the mesh is malformed (sizes or indices out of range)");
+    const vtkSmartPointer<vtkPolyData> poly = toPolyData(mesh);
+    const TemporaryFile tmp(extensionOf(format));
+    bool ok = false;
+    {
+        QuietVtk quiet;
+        switch (format) {
+        case MeshFormat::Vtp: {
+            vtkNew<vtkXMLPolyDataWriter> w;
+            w->SetDataModeToAppended();
+            ok = writeWith(w.Get(), poly, tmp.path());
+            break;
+        }
+        case MeshFormat::Ply: {
+            vtkNew<vtkPLYWriter> w;
+            w->SetFileTypeToBinary();
+            ok = writeWith(w.Get(), poly, tmp.path());
+            break;
+        }
+        case MeshFormat::Obj: {
+            vtkNew<vtkOBJWriter> w;
+            ok = writeWith(w.Get(), poly, tmp.path());
+            break;
+        }
+        case MeshFormat::Stl: {
+            vtkNew<vtkSTLWriter> w;
+            w->SetFileTypeToBinary();
+            ok = writeWith(w.Get(), poly, tmp.path());
+            break;
+        }
+        }
+    }
+    if (!ok)
+        throw IoError("cannot write " + path + ": VTK's " + std::string(extensionOf(format)) +
+                      " writer failed on a temporary file in " + std::filesystem::temp_directory_path().string());
+    writeFileAtomically(path, readWholeFile(tmp.path()));
+}
+
+void writeMesh(const TriangleMesh& mesh, const std::string& path)
+{
+    writeMesh(mesh, path, meshFormatOf(path));
+}
+
+TriangleMesh readMesh(const std::string& path)
+{
+    const MeshFormat format = meshFormatOf(path);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw InputError(path + ": no such file");
+    QuietVtk quiet;
+    vtkSmartPointer<vtkPolyData> poly;
+    auto run = [&](auto* reader) {
+        reader->SetFileName(path.c_str());
+        reader->Update();
+        if (reader->GetErrorCode() != 0)
+            throw InputError(path + ": VTK's reader failed");
+        poly = reader->GetOutput();
+    };
+    switch (format) {
+    case MeshFormat::Vtp: {
+        vtkNew<vtkXMLPolyDataReader> r;
+        run(r.Get());
+        break;
+    }
+    case MeshFormat::Ply: {
+        vtkNew<vtkPLYReader> r;
+        run(r.Get());
+        break;
+    }
+    case MeshFormat::Obj: {
+        vtkNew<vtkOBJReader> r;
+        run(r.Get());
+        break;
+    }
+    case MeshFormat::Stl: {
+        vtkNew<vtkSTLReader> r;
+        r->MergingOn();
+        run(r.Get());
+        break;
+    }
+    }
+    try {
+        return toTriangleMesh(poly);
+    } catch (const IoError& e) {
+        throw InputError(path + ": " + e.what());
+    }
+}
+
+} // namespace mv
