@@ -246,9 +246,9 @@ Action addAnimateCommand(CLI::App& app)
         ->check(CLI::IsMember({"rq", "q", "r"}))
         ->capture_default_str();
     cmd->add_option("--tolerance", o->tolerance, "relative volume error per set and frame; default: the scene's")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cmd->add_option("--frames", o->frames, "frames to run (frame 0 included); default: the scene's")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cmd->add_option("--solver", o->solver,
                     "mu search: illinois (model first step, secant, Illinois regula falsi) or bisection (the paper)")
         ->check(CLI::IsMember({"illinois", "bisection"}))
@@ -259,10 +259,10 @@ Action addAnimateCommand(CLI::App& app)
         ->check(CLI::IsMember({"carried", "measured"}))
         ->capture_default_str();
     cmd->add_option("--eps", o->eps, "leaf edge of the volume lattice (scene units); default: chosen at frame 0")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cmd->add_option("--lattice-rel-error", o->latticeRelError,
                     "choose the lattice by refining frame 0 to this estimated relative error (default 2e-3)")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cmd->add_option("--csv", o->csvPath, "per frame and set: frame,set,balls,target,volume,rel_error,mu,evaluations,seconds");
     cmd->add_option("--params", o->paramsPath, "per frame and ball: frame,ball,x,y,z,radius,density,weight,set");
     addThreadsOption(*cmd, o->common);

@@ -6,11 +6,42 @@
 
 #include <tbb/global_control.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <unistd.h>
 
 namespace mv::app {
+
+namespace {
+
+CLI::Validator numberAtLeast(bool allowZero)
+{
+    return CLI::Validator(
+        [allowZero](std::string& input) -> std::string {
+            double v = 0;
+            if (!CLI::detail::lexical_cast(input, v) || std::isnan(v))
+                return "must be a number, got " + input;
+            if (allowZero ? !(v >= 0) : !(v > 0))
+                return std::string(allowZero ? "must be >= 0" : "must be > 0") + ", got " + input;
+            return {};
+        },
+        allowZero ? "NONNEGATIVE" : "POSITIVE");
+}
+
+} // namespace
+
+const CLI::Validator& positiveNumber()
+{
+    static const CLI::Validator v = numberAtLeast(false);
+    return v;
+}
+
+const CLI::Validator& nonNegativeNumber()
+{
+    static const CLI::Validator v = numberAtLeast(true);
+    return v;
+}
 
 void addSceneArgument(CLI::App& cmd, CommonOptions& o)
 {
@@ -20,7 +51,7 @@ void addSceneArgument(CLI::App& cmd, CommonOptions& o)
 void addFrameOption(CLI::App& cmd, CommonOptions& o)
 {
     cmd.add_option("--frame", o.frame, "frame of the scene's animation (keyframed centres, the file's R and q)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegativeNumber());
 }
 
 void addThreadsOption(CLI::App& cmd, CommonOptions& o)

@@ -19,6 +19,14 @@ struct CommonOptions {
     bool json = false;
 };
 
+// CLI::PositiveNumber and CLI::NonNegativeNumber print their bounds in full ("not in range 0.000000 to
+// 179769313486231570814527423731704356798070567525844996598917476803157260780028538760589558632766878171540458
+// 953514382464234321326889464182768467546703537516986049910576551282076245490090389328944075868508455133942304
+// 583236903222948165808559332123348274797826204144723168738177180919299881250404026184124858368.000000"); these
+// say the rule.
+const CLI::Validator& positiveNumber();
+const CLI::Validator& nonNegativeNumber();
+
 void addSceneArgument(CLI::App& cmd, CommonOptions& o);
 void addFrameOption(CLI::App& cmd, CommonOptions& o);
 void addThreadsOption(CLI::App& cmd, CommonOptions& o);

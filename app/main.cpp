@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <string>
 #include <vector>
 
 namespace {
@@ -36,6 +37,21 @@ int main(int argc, char** argv)
 #ifdef METAVOL_WITH_GUI
     add(addRenderCommand);
 #endif
+
+    // CLI11 answers a mistyped subcommand with "A subcommand is required"; name it and the known ones.
+    if (argv[1][0] != '-') {
+        std::string known;
+        bool found = false;
+        for (const CLI::App* sub : app.get_subcommands({})) {
+            found = found || sub->get_name() == argv[1];
+            known += (known.empty() ? "" : ", ") + sub->get_name();
+        }
+        if (!found) {
+            std::cerr << "metavol: unknown subcommand '" << argv[1] << "' (known: " << known << ")\n";
+            std::cerr << "Run 'metavol --help' for the subcommands, 'metavol SUBCOMMAND --help' for their options.\n";
+            return kExitBadInput;
+        }
+    }
 
     try {
         app.parse(argc, argv);

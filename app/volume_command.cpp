@@ -155,7 +155,7 @@ Action addVolumeCommand(CLI::App& app)
     addSceneArgument(*cmd, o->common);
     addFrameOption(*cmd, o->common);
     cmd->add_option("--eps", o->eps, "smallest cell edge (scene units); cells lie on a lattice aligned to eps")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cmd->add_option("--depth", o->depth, "smallest cell = bounding cube / 2^D")->check(CLI::Range(0, 40));
     cmd->add_option("--rel-error", o->relError,
                     "refine depth by depth until the estimated relative error is at most R (the default, with "
@@ -164,7 +164,7 @@ Action addVolumeCommand(CLI::App& app)
                     "(the linear rule's h^2 regime) the volume is Richardson-extrapolated to V_d + D1/3 with "
                     "error max(|4 D1 - D0|/21, |D1|/30), else it is V_d with error max(|D1|/3, |D0|/12); "
                     "capped by the guaranteed max(V - lower, upper - V)")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     cmd->add_option("--criterion", o->criterion,
                     "cell test: tight (Sect. 3.2, exact per-ball ranges), range (Fig. 2, influence spheres only), "
                     "interval (Sect. 3.1, natural interval arithmetic); same estimate, different work")
@@ -176,7 +176,7 @@ Action addVolumeCommand(CLI::App& app)
         ->check(CLI::IsMember({"half", "linear"}))
         ->capture_default_str();
     cmd->add_option("--cell-budget", o->cellBudget, "refuse or stop a job that would visit more cells than this")
-        ->check(CLI::PositiveNumber)
+        ->check(positiveNumber())
         ->capture_default_str();
     addThreadsOption(*cmd, o->common);
     cmd->add_flag("--json", o->common.json, "print the result as JSON (keys as in CLI.md)");
