@@ -26,6 +26,12 @@ if(METAVOL_CLI_TESTS)
   gtest_discover_tests(metavol_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 endif()
 
+# Not run by ctest: the mu solver's benchmark table (per-frame time, volume evaluations; bisection vs Illinois).
+add_executable(metavol_preserve_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/preserve_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+target_include_directories(metavol_preserve_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(metavol_preserve_bench PRIVATE metavol_core)
+target_compile_definitions(metavol_preserve_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
 # Mesh tests (VTK extraction, the CGAL cross-check, the writers) and the mesh benchmark: only with the mesh module.
 if(TARGET metavol_mesh)
   file(GLOB METAVOL_MESH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp)

@@ -3,8 +3,6 @@
 #include "error.h"
 #include "field/field.h"
 
-#include <cmath>
-
 namespace mv {
 
 SetVolume setVolume(const std::vector<Ball>& balls, const Kernel& kernel, double threshold,
@@ -15,14 +13,7 @@ SetVolume setVolume(const std::vector<Ball>& balls, const Kernel& kernel, double
     SetVolume out;
     if (balls.empty())
         return out;
-    const Box bounds = influenceBounds(balls);
-    Vec3 shift;
-    for (int a = 0; a < 3; ++a)
-        shift[a] = -std::floor(bounds.lo[a] / options.eps) * options.eps;
-    std::vector<Ball> moved = balls;
-    for (Ball& b : moved)
-        b.center += shift;
-    const Field field(std::move(moved), kernel, threshold);
+    const Field field(balls, kernel, threshold);
     SubdivisionOptions s;
     s.eps = options.eps;
     s.criterion = options.criterion;

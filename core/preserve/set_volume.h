@@ -23,9 +23,7 @@ struct SetVolume {
 };
 
 // Volume of the field of these balls alone (a set's influence spheres meet no other set's, so the other
-// balls add nothing there). The balls are moved by a whole number of lattice steps before subdividing so
-// that their bounds start in the first lattice cell: the lattice seen by the balls is unchanged, and the
-// aligned root cube always exists, however the set straddles the lattice's coarse multiples.
+// balls add nothing there), on the eps lattice: the same balls give the same cells, wherever the root lies.
 SetVolume setVolume(const std::vector<Ball>& balls, const Kernel& kernel, double threshold,
                     const SetVolumeOptions& options);
 

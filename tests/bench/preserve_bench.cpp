@@ -1,0 +1,110 @@
+// The solver's benchmark (issue 3): per-frame solve time and volume evaluations at tolerance 1e-4, the paper's
+// bisection against the faster Illinois search, on drops-38 (Sect. 5) and on the 1000-ball blob with ten balls
+// moving. Goal: drops-38 at <= 40 ms per frame on 2 cores with <= 5 volume evaluations per solved set.
+//
+// Run: build/bin/metavol_preserve_bench [--threads N] [--frames-blob N]
+#include "preserve/animation.h"
+#include "test_support.h"
+
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
+
+namespace {
+
+using namespace mv;
+
+// blob-1000 with every 100th ball drifting 0.15 per frame along x: a few moving balls in one large set.
+Scene movingBlob(int frames)
+{
+    Scene scene = test::loadData("blob-1000.json");
+    scene.animation.frames = frames;
+    for (int b = 0; b < 1000; b += 100) {
+        const Vec3 c = scene.balls[size_t(b)].center;
+        scene.animation.tracks.push_back(
+            Track{b, {TrackKey{0, c}, TrackKey{frames - 1, c + Vec3(0.15 * (frames - 1), 0, 0)}}});
+    }
+    return scene;
+}
+
+struct Row {
+    std::string scene;
+    std::string method;
+    int frames = 0;
+    long setFrames = 0, solved = 0, evaluations = 0, solvedEvaluations = 0;
+    double meanMs = 0, maxMs = 0, drift = 0, leafEdge = 0;
+    int unreached = 0;
+};
+
+Row measure(const std::string& name, const Scene& scene, SolverMethod method)
+{
+    PreserveOptions o = preserveOptionsOf(scene);
+    o.solver.method = method;
+    o.solver.tolerance = 1e-4;
+    Row row;
+    row.scene = name;
+    row.method = toString(method);
+    PreservingAnimation animation(scene, o);
+    double first = 0, seconds = 0;
+    while (!animation.finished()) {
+        const FrameResult f = animation.next();
+        if (f.frame == 0) {
+            first = f.totalVolume;
+            continue;
+        }
+        ++row.frames;
+        seconds += f.seconds;
+        row.maxMs = std::max(row.maxMs, 1000 * f.seconds);
+        row.drift = std::max(row.drift, std::abs(f.totalVolume - first) / first);
+        for (const SetResult& s : f.sets) {
+            ++row.setFrames;
+            row.evaluations += s.evaluations;
+            if (s.solved) {
+                ++row.solved;
+                row.solvedEvaluations += s.evaluations;
+            }
+            row.unreached += s.reached ? 0 : 1;
+        }
+    }
+    row.meanMs = row.frames ? 1000 * seconds / row.frames : 0;
+    row.leafEdge = animation.leafEdge();
+    return row;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    int threads = 2, blobFrames = 6;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        if (!std::strcmp(argv[i], "--threads"))
+            threads = std::atoi(argv[i + 1]);
+        else if (!std::strcmp(argv[i], "--frames-blob"))
+            blobFrames = std::atoi(argv[i + 1]);
+    }
+    std::unique_ptr<tbb::global_control> limit;
+    if (threads > 0)
+        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(threads));
+
+    const Scene drops = test::loadData("drops-38.json");
+    const Scene blob = movingBlob(blobFrames);
+    std::printf("tolerance 1e-4, %d thread(s); global mode (the scenes' preserve block), R and q controlled\n", threads);
+    std::printf("| scene | solver | frames | leaf edge | ms/frame (mean) | ms/frame (max) | solved set-frames | "
+                "evaluations per solved set | evaluations per set-frame | largest drift | missed |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const auto& [name, scene] : {std::pair<std::string, const Scene*>{"drops-38", &drops},
+                                      std::pair<std::string, const Scene*>{"blob-1000, 10 moving", &blob}})
+        for (SolverMethod m : {SolverMethod::Bisection, SolverMethod::Illinois}) {
+            const Row r = measure(name, *scene, m);
+            std::printf("| %s | %s | %d | %.4g | %.1f | %.1f | %ld | %.2f | %.2f | %.2g | %d |\n", r.scene.c_str(),
+                        r.method.c_str(), r.frames, r.leafEdge, r.meanMs, r.maxMs, r.solved,
+                        r.solved ? double(r.solvedEvaluations) / double(r.solved) : 0.0,
+                        r.setFrames ? double(r.evaluations) / double(r.setFrames) : 0.0, r.drift, r.unreached);
+            std::fflush(stdout);
+        }
+    return 0;
+}
