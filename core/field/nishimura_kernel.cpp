@@ -46,8 +46,7 @@ public:
         }
         if (uHi > kJoin) {
             const Interval s = boost::numeric::sqrt(Interval(std::fmax(uLo, kJoin), uHi));
-            const Interval t = Interval(1.0) - s;
-            const Interval piece = Interval(1.5) * t * t;
+            const Interval piece = Interval(1.5) * (Interval(1.0) - Interval(2.0) * s + s * s);
             hull = any ? boost::numeric::hull(hull, piece) : piece;
         }
         return {hull.lower(), hull.upper()};

@@ -58,8 +58,9 @@ Range intervalInclusion(const Field& field, const Box& box, const uint32_t* ids,
         // Natural extension: (X - x_i) * (X - x_i), not a square, as Eqs. (6)-(8) would evaluate it.
         const Interval dx = X - a.x[i], dy = Y - a.y[i], dz = Z - a.z[i];
         const Interval u = (dx * dx + dy * dy + dz * dz) * a.invRadiusSq[i];
-        // The formula holds on [0, 1] only; beyond, f is 0, so clip and widen to take 0 in.
-        const double uLo = std::max(0.0, u.lower());
+        // The formula holds up to u = 1 only; beyond, f is 0, so cut there and widen to take 0 in. The lower
+        // end is left as the arithmetic gives it (it may be below 0), as a natural extension would.
+        const double uLo = u.lower();
         Range f{0, 0};
         if (uLo < 1) {
             f = kernel.naturalRangeSq(uLo, std::min(1.0, u.upper()));

@@ -161,3 +161,98 @@ TEST(EmptyLiquidSect3, ThresholdAboveMaximumGivesZero)
 
 } // namespace
 } // namespace mv
+
+namespace mv {
+namespace {
+
+// Sect. 3's pseudocode as written, with every ball in every cell: no culling, no index, one thread.
+void bruteForce(const Field& field, const Box& box, int level, int depth, std::vector<uint32_t>& all, double& inside,
+                double& estimate, uint64_t& undetermined)
+{
+    const Range r = inclusion(field, box, all.data(), all.size(), Criterion::Tight);
+    const CellState state = classify(r);
+    if (state == CellState::Inside) {
+        inside += box.volume();
+        estimate += box.volume();
+        return;
+    }
+    if (state == CellState::Outside)
+        return;
+    if (level == depth) {
+        ++undetermined;
+        estimate += box.volume() * leafFraction(field, box, all.data(), all.size(), LeafRule::Linear);
+        return;
+    }
+    const Vec3 mid = box.center();
+    for (int c = 0; c < 8; ++c) {
+        Box child = box;
+        for (int a = 0; a < 3; ++a)
+            ((c >> a) & 1 ? child.lo[a] : child.hi[a]) = mid[a];
+        bruteForce(field, child, level + 1, depth, all, inside, estimate, undetermined);
+    }
+}
+
+// Culling, the spatial index and the parallel sum give the brute-force numbers.
+TEST(CullingSect3, SameNumbersAsBruteForce)
+{
+    for (const char* name : {"fig3-five-balls.json", "sheet-38.json"}) {
+        const Field field = test::fieldOf(test::loadData(name));
+        SubdivisionOptions o;
+        o.depth = 6;
+        const VolumeResult r = subdivisionVolume(field, o);
+        std::vector<uint32_t> all(field.balls().size());
+        for (uint32_t i = 0; i < all.size(); ++i)
+            all[i] = i;
+        double inside = 0, estimate = 0;
+        uint64_t undetermined = 0;
+        bruteForce(field, r.root, 0, 6, all, inside, estimate, undetermined);
+        EXPECT_EQ(r.cells.undetermined, undetermined) << name;
+        EXPECT_NEAR(r.lower, inside, 1e-12 * inside) << name;
+        EXPECT_NEAR(r.volume, estimate, 1e-12 * estimate) << name;
+    }
+}
+
+// The eps lattice: cells lie on multiples of eps from the origin whatever the bounds, so a far ball
+// that changes the root leaves the finest cells of the others, and their volume, unchanged.
+TEST(EpsLatticeSect3, FarChangeLeavesTheOthersVolumeUnchanged)
+{
+    const Kernel& k = kernelByName("murakami");
+    std::vector<Ball> balls = {Ball{Vec3(0.1, 0.2, 0.3), 1.0, 1.0}};
+    SubdivisionOptions o;
+    o.eps = 1.0 / 64;
+    const VolumeResult alone = subdivisionVolume(Field(balls, k, 0.25), o);
+    balls.push_back(Ball{Vec3(9.25, -4.125, 2.0), 0.7, 1.0});
+    const double far = test::singleBallVolume(k, 0.7, 1.0, 0.25);
+    const VolumeResult both = subdivisionVolume(Field(balls, k, 0.25), o);
+    EXPECT_NE(alone.root.lo, both.root.lo);
+    EXPECT_EQ(alone.leafEdge, both.leafEdge);
+    EXPECT_NEAR(both.volume - alone.volume, far, 2e-3 * far);
+    // A move by whole lattice steps changes the root but not the cells either ball sees: the estimate is
+    // reproduced to rounding.
+    balls.back().center = Vec3(-7.75, 5.0, -3.0);
+    const VolumeResult moved = subdivisionVolume(Field(balls, k, 0.25), o);
+    EXPECT_NEAR(moved.volume, both.volume, 1e-12 * both.volume);
+}
+
+// One pass gives the estimates of depth - 1 and depth - 2 exactly as their own runs would.
+TEST(CoarserEstimatesSect3, MatchSeparateRuns)
+{
+    const Field field = test::fieldOf(test::loadData("fig3-five-balls.json"));
+    SubdivisionOptions o;
+    o.depth = 7;
+    const VolumeResult r = subdivisionVolume(field, o);
+    for (int k = 1; k <= 2; ++k) {
+        o.depth = 7 - k;
+        EXPECT_NEAR(r.coarser[k - 1], subdivisionVolume(field, o).volume, 1e-12 * r.volume) << k;
+    }
+    for (Criterion c : {Criterion::Range, Criterion::Interval}) {
+        o.depth = 6;
+        o.criterion = c;
+        const VolumeResult other = subdivisionVolume(field, o);
+        o.criterion = Criterion::Tight;
+        EXPECT_NEAR(other.coarser[0], subdivisionVolume(field, o).coarser[0], 1e-12 * r.volume);
+    }
+}
+
+} // namespace
+} // namespace mv
