@@ -42,6 +42,11 @@ if(TARGET metavol_mesh)
   gtest_discover_tests(metavol_mesh_tests PROPERTIES LABELS mesh DISCOVERY_TIMEOUT 60)
 
   # Not run by ctest: prints the extraction and cross-check times per frame.
+  # Issue 2's table: the subdivision against uniform sampling and the VTK pipeline at equal error.
+  add_executable(metavol_volume_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/volume_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+  target_include_directories(metavol_volume_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(metavol_volume_bench PRIVATE metavol_mesh)
+  target_compile_definitions(metavol_volume_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data" METAVOL_WITH_MESH=1)
   add_executable(metavol_mesh_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/mesh_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
   target_include_directories(metavol_mesh_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(metavol_mesh_bench PRIVATE metavol_mesh)
