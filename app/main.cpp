@@ -34,6 +34,9 @@ int main(int argc, char** argv)
     add(addVolumeCommand);
     add(addGraphCommand);
     add(addAnimateCommand);
+#ifdef METAVOL_WITH_MESH
+    add(addMeshCommand);
+#endif
 #ifdef METAVOL_WITH_GUI
     add(addRenderCommand);
 #endif

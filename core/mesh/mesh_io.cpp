@@ -4,6 +4,7 @@
 #include "io/atomic_file.h"
 #include "mesh/vtk_conversion.h"
 
+#include <vtkCommand.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
 #include <vtkOBJWriter.h>
@@ -32,14 +33,19 @@ std::string lowerExtension(const std::string& path)
     return ext;
 }
 
-// VTK's writers and readers report failures through the output window; the caller gets an exception instead.
-class QuietVtk {
+// Hears a VTK algorithm's ErrorEvent, which some readers raise for a bad file with no error code. An observed
+// error is not printed: the caller gets an exception instead.
+class ErrorObserver : public vtkCommand {
 public:
-    QuietVtk() : previous_(vtkObject::GetGlobalWarningDisplay()) { vtkObject::GlobalWarningDisplayOff(); }
-    ~QuietVtk() { vtkObject::SetGlobalWarningDisplay(previous_); }
-
-private:
-    int previous_;
+    static ErrorObserver* New() { return new ErrorObserver; }
+    void Execute(vtkObject*, unsigned long, void* data) override
+    {
+        failed = true;
+        if (data && message.empty())
+            message = static_cast<const char*>(data);
+    }
+    bool failed = false;
+    std::string message;
 };
 
 // A temporary file of VTK's, removed when this goes.
@@ -68,9 +74,11 @@ private:
 template <typename Writer>
 bool writeWith(Writer* writer, vtkPolyData* poly, const std::string& path)
 {
+    vtkNew<ErrorObserver> errors;
+    writer->AddObserver(vtkCommand::ErrorEvent, errors);
     writer->SetInputData(poly);
     writer->SetFileName(path.c_str());
-    return writer->Write() == 1 && writer->GetErrorCode() == 0;
+    return writer->Write() == 1 && writer->GetErrorCode() == 0 && !errors->failed;
 }
 
 } // namespace
@@ -108,7 +116,6 @@ void writeMesh(const TriangleMesh& mesh, const std::string& path, MeshFormat for
     const TemporaryFile tmp(extensionOf(format));
     bool ok = false;
     {
-        QuietVtk quiet;
         switch (format) {
         case MeshFormat::Vtp: {
             vtkNew<vtkXMLPolyDataWriter> w;
@@ -152,13 +159,14 @@ TriangleMesh readMesh(const std::string& path)
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         throw InputError(path + ": no such file");
-    QuietVtk quiet;
     vtkSmartPointer<vtkPolyData> poly;
     auto run = [&](auto* reader) {
+        vtkNew<ErrorObserver> errors;
+        reader->AddObserver(vtkCommand::ErrorEvent, errors);
         reader->SetFileName(path.c_str());
         reader->Update();
-        if (reader->GetErrorCode() != 0)
-            throw InputError(path + ": VTK's reader failed");
+        if (reader->GetErrorCode() != 0 || errors->failed)
+            throw InputError(path + ": VTK's reader failed" + (errors->message.empty() ? "" : ": " + errors->message));
         poly = reader->GetOutput();
     };
     switch (format) {
