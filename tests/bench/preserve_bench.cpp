@@ -31,6 +31,54 @@ Scene movingBlob(int frames)
     return scene;
 }
 
+// Long animations for the target rule: Fig. 3's V4 swings to and fro 20 times (S1's volume goes up and down),
+// and a drop of drops-38 bobs, leaving the sheet and joining it again 5 times (sets split and merge).
+Scene swingingV4(int swings)
+{
+    Scene scene = test::loadData("fig3-animation.json");
+    Track track{3, {}};
+    for (int k = 0; k <= 2 * swings; ++k)
+        track.keys.push_back(TrackKey{12 * k, Vec3(2.4, k % 2 ? -0.9 : 0.9, 0)});
+    track.keys.front().center = Vec3(3.0, 0, 0);
+    scene.animation.tracks = {track};
+    scene.animation.frames = 24 * swings + 1;
+    return scene;
+}
+
+Scene bobbingDrop(int bobs)
+{
+    Scene scene = test::loadData("drops-38.json");
+    const Vec3 c = scene.balls[16].center;
+    Track track{16, {}};
+    for (int k = 0; k <= 2 * bobs; ++k)
+        track.keys.push_back(TrackKey{20 * k, k % 2 ? Vec3(c.x(), c.y(), -2.5) : c});
+    scene.animation.tracks = {track};
+    scene.animation.frames = 40 * bobs + 1;
+    return scene;
+}
+
+struct Drift {
+    double last = 0, largest = 0;
+    int frames = 0;
+};
+
+Drift drift(const Scene& scene, TargetRule rule)
+{
+    PreserveOptions o = preserveOptionsOf(scene);
+    o.mode = PreserveMode::Global;
+    o.target = rule;
+    Drift d;
+    double first = 0;
+    runAnimation(scene, o, [&](const FrameResult& f) {
+        if (f.frame == 0)
+            first = f.totalVolume;
+        d.last = (f.totalVolume - first) / first;
+        d.largest = std::max(d.largest, std::abs(d.last));
+        ++d.frames;
+    });
+    return d;
+}
+
 struct Row {
     std::string scene;
     std::string method;
@@ -106,5 +154,18 @@ int main(int argc, char** argv)
                         r.setFrames ? double(r.evaluations) / double(r.setFrames) : 0.0, r.drift, r.unreached);
             std::fflush(stdout);
         }
+
+    std::printf("\ntotal volume drift against frame 0 (global mode, tolerance 1e-4), by target rule\n");
+    std::printf("| animation | frames | carried: last | carried: largest | measured: last | measured: largest |\n");
+    std::printf("|---|---|---|---|---|---|\n");
+    for (const auto& [name, scene] :
+         {std::pair<std::string, Scene>{"drops-38", drops}, std::pair<std::string, Scene>{"ten-merge", test::loadData("ten-merge.json")},
+          std::pair<std::string, Scene>{"Fig. 3, V4 swings 20 times", swingingV4(20)},
+          std::pair<std::string, Scene>{"drops-38, a drop bobs 5 times", bobbingDrop(5)}}) {
+        const Drift c = drift(scene, TargetRule::Carried), m = drift(scene, TargetRule::Measured);
+        std::printf("| %s | %d | %.2g | %.2g | %.2g | %.2g |\n", name.c_str(), c.frames, c.last, c.largest, m.last,
+                    m.largest);
+        std::fflush(stdout);
+    }
     return 0;
 }
