@@ -32,6 +32,17 @@ target_include_directories(metavol_preserve_bench PRIVATE ${CMAKE_CURRENT_SOURCE
 target_link_libraries(metavol_preserve_bench PRIVATE metavol_core)
 target_compile_definitions(metavol_preserve_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
+# Every seed and every crash the fuzzer ever found (tests/fuzz/corpus) replays through the fuzz target.
+add_executable(metavol_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scene_fuzzer.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay_main.cpp)
+target_link_libraries(metavol_fuzz_replay PRIVATE metavol_core)
+add_test(NAME fuzz_corpus_replay COMMAND metavol_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+set_tests_properties(fuzz_corpus_replay PROPERTIES LABELS core TIMEOUT 60)
+
+# Not run by ctest: drops-38 for 10,000 frames, resident memory and volume drift (tests/soak/soak.cpp).
+add_executable(metavol_soak ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.cpp)
+target_link_libraries(metavol_soak PRIVATE metavol_core)
+target_compile_definitions(metavol_soak PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
 # Mesh tests (VTK extraction, the CGAL cross-check, the writers) and the mesh benchmark: only with the mesh module.
 if(TARGET metavol_mesh)
   file(GLOB METAVOL_MESH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp)

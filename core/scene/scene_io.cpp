@@ -272,10 +272,15 @@ private:
             const Frame& f = frames_[d];
             if (f.array) {
                 const size_t n = f.index + (pending && d + 1 == frames_.size() ? 1 : 0);
-                if (n > 0)
-                    p += "[" + std::to_string(n - 1) + "]";
+                if (n > 0) {
+                    p += '[';
+                    p += std::to_string(n - 1);
+                    p += ']';
+                }
             } else if (!f.key.empty() || !f.keys.empty()) {
-                p += (p.empty() ? "" : ".") + f.key;
+                if (!p.empty())
+                    p += '.';
+                p += f.key;
             }
         }
         return p;

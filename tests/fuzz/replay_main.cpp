@@ -1,0 +1,37 @@
+// Runs the fuzz target once on every file named on the command line or held in the directories named, so
+// that the seed corpus and every crash ever found replay as a test in builds without libFuzzer.
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
+
+int main(int argc, char** argv)
+{
+    std::vector<std::filesystem::path> files;
+    for (int i = 1; i < argc; ++i) {
+        const std::filesystem::path p(argv[i]);
+        if (std::filesystem::is_directory(p)) {
+            for (const auto& e : std::filesystem::directory_iterator(p))
+                if (e.is_regular_file())
+                    files.push_back(e.path());
+        } else {
+            files.push_back(p);
+        }
+    }
+    if (files.empty()) {
+        std::fprintf(stderr, "scene_fuzzer_replay: no input files\n");
+        return 1;
+    }
+    for (const auto& f : files) {
+        std::ifstream in(f, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+    }
+    std::printf("scene_fuzzer_replay: %zu inputs, no crash\n", files.size());
+    return 0;
+}
