@@ -5,13 +5,18 @@
 #include "error.h"
 #include "io/atomic_file.h"
 #include "preserve/animation.h"
+#ifdef METAVOL_WITH_MESH
+#include "mesh/frame_series_exporter.h"
+#endif
 
 #include <nlohmann/json.hpp>
 
 #include <charconv>
 #include <chrono>
 #include <iostream>
+#include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -33,6 +38,8 @@ struct AnimateOptions {
     double latticeRelError = 0;
     std::string csvPath;
     std::string paramsPath;
+    std::string exportDir;      // --export: one mesh per frame and a ParaView time series
+    int exportResolution = 128; // cells along the longest axis of each frame's grid
     bool quiet = false;
 };
 
@@ -132,6 +139,18 @@ int run(const AnimateOptions& o)
     const PreserveOptions options = optionsFrom(o, scene);
     const auto start = std::chrono::steady_clock::now();
     PreservingAnimation animation(scene, options);
+#ifdef METAVOL_WITH_MESH
+    std::unique_ptr<FrameSeriesExporter> exporter;
+    if (!o.exportDir.empty()) {
+        FrameExportOptions exportOptions;
+        exportOptions.extraction.grid.resolution = o.exportResolution;
+        exporter = std::make_unique<FrameSeriesExporter>(o.exportDir, scene, exportOptions);
+    }
+    long exportMisses = 0;
+#else
+    if (!o.exportDir.empty())
+        throw InputError("--export: this metavol was built without the mesh module (VTK and CGAL)");
+#endif
 
     std::string setsCsv = "frame,set,balls,target,volume,rel_error,mu,evaluations,seconds\n";
     std::string ballsCsv = "frame,ball,x,y,z,radius,density,weight,set\n";
@@ -167,6 +186,28 @@ int run(const AnimateOptions& o)
                           << human(-r.relativeError()) << " relative)\n";
             }
         }
+#ifdef METAVOL_WITH_MESH
+        if (exporter) {
+            std::vector<Ball> balls;
+            balls.reserve(f.balls.size());
+            for (const BallResult& b : f.balls)
+                balls.push_back(b.ball);
+            // The animation measures each set on its lattice; it keeps no enclosure of the whole frame, and
+            // frame 0's estimated relative error stands for every frame's.
+            const double unknown = std::numeric_limits<double>::quiet_NaN();
+            const FrameCrossCheck& c = exporter->addFrame(
+                f.frame, balls, SubdivisionVolume{f.totalVolume, unknown, unknown, animation.latticeError() * f.totalVolume});
+            if (!c.withinExpectedError) {
+                ++exportMisses;
+                std::cerr << "metavol animate: warning: frame " << f.frame << ": the mesh "
+                          << (c.closed ? "volume " + human(*c.volumeCgal) + " differs from the frame's volume " +
+                                             human(f.totalVolume) + " by more than the " +
+                                             human(c.allowedDifference) + " the error models allow"
+                                       : std::string("is not closed; its volume is not measured"))
+                          << "\n";
+            }
+        }
+#endif
         if (!o.csvPath.empty())
             appendSetRows(setsCsv, f);
         if (!o.paramsPath.empty())
@@ -202,6 +243,13 @@ int run(const AnimateOptions& o)
         j["drift_max"] = maxDrift;
         j["worst_set_rel_error"] = worstSetError;
         j["unreached"] = unreached;
+#ifdef METAVOL_WITH_MESH
+        if (exporter)
+            j["export"] = {{"folder", o.exportDir},
+                           {"frames", exporter->frames().size()},
+                           {"series", exporter->seriesPath()},
+                           {"outside_expected_error", exportMisses}};
+#endif
         j["evaluations"] = evaluations;
         j["evaluations_per_solved_set"] = solvedSets > 0 ? double(solvedEvaluations) / double(solvedSets) : 0.0;
         j["seconds_per_frame"] = stepped > 0 ? solveSeconds / stepped : 0.0;
@@ -265,6 +313,13 @@ Action addAnimateCommand(CLI::App& app)
         ->check(positiveNumber());
     cmd->add_option("--csv", o->csvPath, "per frame and set: frame,set,balls,target,volume,rel_error,mu,evaluations,seconds");
     cmd->add_option("--params", o->paramsPath, "per frame and ball: frame,ball,x,y,z,radius,density,weight,set");
+    cmd->add_option("--export", o->exportDir,
+                    "write into DIR one mesh per frame (frame_NNNN.vtp), the ParaView time series metavol.pvd, each "
+                    "frame's scene with its adjusted R and q (frame_NNNN.json) and volumes.csv (each frame's volume "
+                    "against the CGAL and VTK volumes of its mesh)");
+    cmd->add_option("--export-resolution", o->exportResolution, "cells along the longest axis of each exported frame's grid")
+        ->check(CLI::Range(4, 4096))
+        ->capture_default_str();
     addThreadsOption(*cmd, o->common);
     cmd->add_flag("--json", o->common.json, "print the summary as JSON");
     cmd->add_flag("--quiet", o->quiet, "no progress on stderr");

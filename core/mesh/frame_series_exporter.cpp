@@ -6,6 +6,7 @@
 #include "mesh/mesh_io.h"
 #include "scene/scene_io.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -13,8 +14,11 @@ namespace mv {
 
 namespace {
 
+// Exact for a double; empty for a value that is not known (NaN).
 std::string number(double v)
 {
+    if (std::isnan(v))
+        return "";
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.17g", v);
     return buf;
