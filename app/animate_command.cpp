@@ -309,7 +309,8 @@ Action addAnimateCommand(CLI::App& app)
     cmd->add_option("--eps", o->eps, "leaf edge of the volume lattice (scene units); default: chosen at frame 0")
         ->check(positiveNumber());
     cmd->add_option("--lattice-rel-error", o->latticeRelError,
-                    "choose the lattice by refining frame 0 to this estimated relative error (default 2e-3)")
+                    "choose the lattice by refining frame 0 to this estimated relative error (default: 20 times the "
+                    "tolerance, 2e-3 at 1e-4); the tolerance is met in that lattice's measure")
         ->check(positiveNumber());
     cmd->add_option("--csv", o->csvPath, "per frame and set: frame,set,balls,target,volume,rel_error,mu,evaluations,seconds");
     cmd->add_option("--params", o->paramsPath, "per frame and ball: frame,ball,x,y,z,radius,density,weight,set");

@@ -129,7 +129,8 @@ struct PreservingAnimation::State {
         SubdivisionOptions s;
         s.cellBudget = options.cellBudget;
         ErrorControlOptions c;
-        c.relError = options.latticeRelError;
+        c.relError = options.latticeRelError > 0 ? options.latticeRelError
+                                                  : kLatticeErrorPerTolerance * options.solver.tolerance;
         const ControlledVolume v = refineToRelativeError(field, s, c);
         volume.eps = v.result.leafEdge > 0 ? v.result.leafEdge : 1.0;
         latticeError = v.result.volume > 0 ? v.estimatedError / v.result.volume : 0;

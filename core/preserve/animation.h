@@ -27,11 +27,17 @@ struct PreserveOptions {
     SolverOptions solver;                             // method, control, tolerance
     TargetRule target = TargetRule::Carried;
     double eps = 0;            // lattice leaf edge (scene units); 0: chosen at frame 0 from latticeRelError
-    double latticeRelError = 2e-3; // frame 0's whole scene is refined until its estimated relative error is
-                                   // at most this; that leaf edge then stays for every frame
+    double latticeRelError = 0; // frame 0's whole scene is refined until its estimated relative error is at
+                                // most this, and that leaf edge stays for every frame; 0: kLatticeErrorPerTolerance
+                                // times the tolerance. The lattice's error is a bias shared by targets and
+                                // volumes: the solver meets the tolerance in the lattice's measure.
     int frames = 0;            // frames to run; 0: the scene's animation.frames
     uint64_t cellBudget = kDefaultCellBudget; // per volume measurement
 };
+
+// The default lattice error per unit of tolerance: 20 gives 2e-3 at the default tolerance 1e-4, which keeps
+// drops-38 within 40 ms per frame on 2 cores; the true drift it leaves is measured in the README.
+constexpr double kLatticeErrorPerTolerance = 20;
 
 // The scene's preserve block over the program's defaults.
 PreserveOptions preserveOptionsOf(const Scene& scene);
