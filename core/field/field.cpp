@@ -36,27 +36,11 @@ double Field::valueOver(const Vec3& p, const uint32_t* ids, size_t count) const
 
 FieldSample Field::sampleOver(const Vec3& p, const uint32_t* ids, size_t count) const
 {
-    constexpr size_t kChunk = 64;
-    double dx[kChunk], dy[kChunk], dz[kChunk], u[kChunk], q[kChunk], factor[kChunk];
+    const double at[3] = {p.x(), p.y(), p.z()};
+    double g[3];
     FieldSample s;
-    double sum = 0;
-    for (size_t start = 0; start < count; start += kChunk) {
-        const size_t n = std::min(kChunk, count - start);
-        for (size_t k = 0; k < n; ++k) {
-            const uint32_t i = ids[start + k];
-            dx[k] = p.x() - arrays_.x[i];
-            dy[k] = p.y() - arrays_.y[i];
-            dz[k] = p.z() - arrays_.z[i];
-            u[k] = (dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k]) * arrays_.invRadiusSq[i];
-            q[k] = arrays_.density[i];
-        }
-        sum += kernel_->weightedSampleSq(u, q, n, factor);
-        for (size_t k = 0; k < n; ++k) {
-            const double w = factor[k] * arrays_.invRadiusSq[ids[start + k]];
-            s.gradient += Vec3(w * dx[k], w * dy[k], w * dz[k]);
-        }
-    }
-    s.value = sum - threshold_;
+    s.value = kernel_->sampleSum(at, arrays_.view(), ids, count, g) - threshold_;
+    s.gradient = Vec3(g[0], g[1], g[2]);
     return s;
 }
 

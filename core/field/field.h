@@ -15,6 +15,7 @@ struct BallArrays {
     std::vector<double> density;     // q
 
     size_t size() const { return x.size(); }
+    BallView view() const { return {x.data(), y.data(), z.data(), invRadiusSq.data(), density.data()}; }
 };
 
 struct FieldSample {

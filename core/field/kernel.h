@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace mv {
@@ -8,6 +9,15 @@ namespace mv {
 struct Range {
     double lo = 0;
     double hi = 0;
+};
+
+// The balls as the inner loops read them: one array per quantity, indexed by ball id.
+struct BallView {
+    const double* x;
+    const double* y;
+    const double* z;
+    const double* invRadiusSq; // 1 / R^2
+    const double* density;     // q
 };
 
 // A metaball density function f(s), s = r / R (paper Sect. 2, Fig. 1): f(0) = 1, f(1) = 0,
@@ -24,6 +34,13 @@ public:
     virtual double weightedSumSq(const double* u, const double* q, size_t n) const = 0;
     // The same sum, and factor[k] = q[k] * gradientFactorSq(u[k]) for the gradient.
     virtual double weightedSampleSq(const double* u, const double* q, size_t n, double* factor) const = 0;
+    // Sect. 3.2 over the box [lo, hi] for the balls ids[0..n): sum of q f at each ball's farthest point (lb)
+    // and nearest point (ub). One virtual call per cell, with f inlined in the loop over balls.
+    virtual Range tightSum(const double lo[3], const double hi[3], const BallView& balls, const uint32_t* ids,
+                           size_t n) const = 0;
+    // sum q f and its gradient at p over the balls ids[0..n).
+    virtual double sampleSum(const double p[3], const BallView& balls, const uint32_t* ids, size_t n,
+                             double gradient[3]) const = 0;
     // f'(s) / s at u = s^2 (finite at 0 for a C1 kernel with f'(0) = 0); 0 for u >= 1.
     // The gradient of q f(|p - c| / R) is q * gradientFactorSq(u) * (p - c) / R^2.
     virtual double gradientFactorSq(double u) const = 0;
@@ -61,6 +78,48 @@ public:
             sum += q[k] * Derived::f(u[k]);
             factor[k] = q[k] * Derived::g(u[k]);
         }
+        return sum;
+    }
+    Range tightSum(const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids,
+                   size_t n) const final
+    {
+        double lb = 0, ub = 0;
+        for (size_t k = 0; k < n; ++k) {
+            const uint32_t i = ids[k];
+            const double c[3] = {b.x[i], b.y[i], b.z[i]};
+            double far2 = 0, near2 = 0;
+            for (int a = 0; a < 3; ++a) {
+                // Per axis as the printed code: the farther end, and 0 inside the slab.
+                const double toLo = c[a] - lo[a], toHi = hi[a] - c[a];
+                const double far = toLo > toHi ? toLo : toHi;
+                const double near = toLo < 0 ? -toLo : (toHi < 0 ? -toHi : 0.0);
+                far2 += far * far;
+                near2 += near * near;
+            }
+            const double q = b.density[i], inv = b.invRadiusSq[i];
+            lb += q * Derived::f(far2 * inv);
+            ub += q * Derived::f(near2 * inv);
+        }
+        return {lb, ub};
+    }
+    double sampleSum(const double p[3], const BallView& b, const uint32_t* ids, size_t n,
+                     double gradient[3]) const final
+    {
+        double sum = 0, gx = 0, gy = 0, gz = 0;
+        for (size_t k = 0; k < n; ++k) {
+            const uint32_t i = ids[k];
+            const double dx = p[0] - b.x[i], dy = p[1] - b.y[i], dz = p[2] - b.z[i];
+            const double inv = b.invRadiusSq[i], q = b.density[i];
+            const double u = (dx * dx + dy * dy + dz * dz) * inv;
+            sum += q * Derived::f(u);
+            const double w = q * Derived::g(u) * inv;
+            gx += w * dx;
+            gy += w * dy;
+            gz += w * dz;
+        }
+        gradient[0] = gx;
+        gradient[1] = gy;
+        gradient[2] = gz;
         return sum;
     }
 };

@@ -1,4 +1,4 @@
-#include "mesh/field_implicit_function.h"
+#include "mesh/internal/field_implicit_function.h"
 
 #include <vtkObjectFactory.h>
 

@@ -1,7 +1,7 @@
 #include "mesh/isosurface.h"
 
-#include "mesh/field_implicit_function.h"
-#include "mesh/vtk_conversion.h"
+#include "mesh/internal/field_implicit_function.h"
+#include "mesh/internal/vtk_conversion.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

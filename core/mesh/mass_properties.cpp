@@ -1,6 +1,6 @@
 #include "mesh/mass_properties.h"
 
-#include "mesh/vtk_conversion.h"
+#include "mesh/internal/vtk_conversion.h"
 
 #include <vtkMassProperties.h>
 #include <vtkNew.h>

@@ -2,7 +2,7 @@
 
 #include "error.h"
 #include "io/atomic_file.h"
-#include "mesh/vtk_conversion.h"
+#include "mesh/internal/vtk_conversion.h"
 
 #include <vtkCommand.h>
 #include <vtkNew.h>

@@ -1,4 +1,4 @@
-#include "mesh/vtk_conversion.h"
+#include "mesh/internal/vtk_conversion.h"
 
 #include "error.h"
 

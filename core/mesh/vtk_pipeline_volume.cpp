@@ -1,6 +1,6 @@
 #include "mesh/vtk_pipeline_volume.h"
 
-#include "mesh/field_implicit_function.h"
+#include "mesh/internal/field_implicit_function.h"
 #include "mesh/sample_grid.h"
 
 #include <vtkFlyingEdges3D.h>

@@ -8,7 +8,7 @@ namespace mv {
 
 struct ErrorControlOptions {
     double relError = 1e-4; // target estimated relative error of the volume
-    int startDepth = 7;     // first depth tried
+    int startDepth = 8;     // first depth tried: resolves most scenes in one run
     int maxDepth = 24;      // never refine past this
 };
 

@@ -13,38 +13,11 @@ using Interval = boost::numeric::interval<double>;
 
 Range tightInclusion(const Field& field, const Box& box, const uint32_t* ids, size_t count)
 {
-    const BallArrays& a = field.arrays();
-    const Kernel& kernel = field.kernel();
-    // Chunks of per-ball u = r^2 / R^2 at the box's farthest and nearest points, then one batched kernel
-    // call each: f decreases with r, so a ball's range over the box is [f(u_far), f(u_near)].
-    constexpr size_t kChunk = 64;
-    double cx[kChunk], cy[kChunk], cz[kChunk], inv[kChunk], q[kChunk], uFar[kChunk], uNear[kChunk];
-    const double lox = box.lo.x(), loy = box.lo.y(), loz = box.lo.z();
-    const double hix = box.hi.x(), hiy = box.hi.y(), hiz = box.hi.z();
-    double lb = 0, ub = 0;
-    for (size_t start = 0; start < count; start += kChunk) {
-        const size_t n = std::min(kChunk, count - start);
-        for (size_t k = 0; k < n; ++k) {
-            const uint32_t i = ids[start + k];
-            cx[k] = a.x[i];
-            cy[k] = a.y[i];
-            cz[k] = a.z[i];
-            inv[k] = a.invRadiusSq[i];
-            q[k] = a.density[i];
-        }
-        // Branch-free so that it vectorizes: the farthest point of an axis is the farther end, the nearest
-        // is 0 inside the slab.
-        for (size_t k = 0; k < n; ++k) {
-            const double fx = std::max(hix - cx[k], cx[k] - lox), nx = std::max(0.0, std::max(lox - cx[k], cx[k] - hix));
-            const double fy = std::max(hiy - cy[k], cy[k] - loy), ny = std::max(0.0, std::max(loy - cy[k], cy[k] - hiy));
-            const double fz = std::max(hiz - cz[k], cz[k] - loz), nz = std::max(0.0, std::max(loz - cz[k], cz[k] - hiz));
-            uFar[k] = (fx * fx + fy * fy + fz * fz) * inv[k];
-            uNear[k] = (nx * nx + ny * ny + nz * nz) * inv[k];
-        }
-        lb += kernel.weightedSumSq(uFar, q, n);
-        ub += kernel.weightedSumSq(uNear, q, n);
-    }
-    return {lb - field.threshold(), ub - field.threshold()};
+    // f decreases with r: a ball's range over the box is [f(r_max), f(r_min)] (Sect. 3.2, Eqs. 10-11).
+    const double lo[3] = {box.lo.x(), box.lo.y(), box.lo.z()};
+    const double hi[3] = {box.hi.x(), box.hi.y(), box.hi.z()};
+    const Range sum = field.kernel().tightSum(lo, hi, field.arrays().view(), ids, count);
+    return {sum.lo - field.threshold(), sum.hi - field.threshold()};
 }
 
 Range intervalInclusion(const Field& field, const Box& box, const uint32_t* ids, size_t count)

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <cstdio>
 
 namespace mv {
@@ -53,6 +54,44 @@ struct CellKey {
     int level = 0;
 };
 
+// A stack of plain values that grows without zero-filling: the recursion pushes and pops the kept balls of
+// each level millions of times, and std::vector::resize would clear every slot it adds.
+template <typename T>
+class PodStack {
+public:
+    size_t size() const { return size_; }
+    bool empty() const { return size_ == 0; }
+    T* data() { return data_.get(); }
+    const T* data() const { return data_.get(); }
+    T& operator[](size_t i) { return data_[i]; }
+    const T& operator[](size_t i) const { return data_[i]; }
+    void resize(size_t n)
+    {
+        reserve(n);
+        size_ = n;
+    }
+    void push_back(const T& v)
+    {
+        reserve(size_ + 1);
+        data_[size_++] = v;
+    }
+    void reserve(size_t n)
+    {
+        if (n <= capacity_)
+            return;
+        const size_t grown = std::max(n, 2 * capacity_ + 16);
+        std::unique_ptr<T[]> bigger(new T[grown]);
+        std::copy(data_.get(), data_.get() + size_, bigger.get());
+        data_ = std::move(bigger);
+        capacity_ = grown;
+    }
+
+private:
+    std::unique_ptr<T[]> data_;
+    size_t size_ = 0;
+    size_t capacity_ = 0;
+};
+
 class Subdivision {
     // For each ball of a parent and each axis, its squared distance to the lower and the upper half of the
     // parent: a child's distance is the sum of three of them, so culling for the eight children is one pass
@@ -63,8 +102,8 @@ class Subdivision {
 
     // One task's stacks: the kept balls of the cells on the current path, and their half distances.
     struct Scratch {
-        std::vector<uint32_t> ids;
-        std::vector<HalfDistances> halves;
+        PodStack<uint32_t> ids;
+        PodStack<HalfDistances> halves;
     };
 
 public:
@@ -145,8 +184,8 @@ private:
     }
 
     // Appends to out the balls of ids[begin, end) whose influence sphere meets the box.
-    void keepMeeting(const Box& box, const std::vector<uint32_t>& ids, size_t begin, size_t end,
-                     std::vector<uint32_t>& out) const
+    void keepMeeting(const Box& box, const PodStack<uint32_t>& ids, size_t begin, size_t end,
+                     PodStack<uint32_t>& out) const
     {
         const BallArrays& a = field_.arrays();
         for (size_t k = begin; k < end; ++k) {
@@ -158,8 +197,8 @@ private:
 
     // Appends one HalfDistances per ball of ids[begin, end) to out. The midplanes are the children's own
     // faces, so the culling agrees bit for bit with a box test against each child.
-    void halfDistances(const CellKey& key, const std::vector<uint32_t>& ids, size_t begin, size_t end,
-                       std::vector<HalfDistances>& out) const
+    void halfDistances(const CellKey& key, const PodStack<uint32_t>& ids, size_t begin, size_t end,
+                       PodStack<HalfDistances>& out) const
     {
         const BallArrays& a = field_.arrays();
         const Box parent = boxOf(key);
@@ -192,7 +231,7 @@ private:
 
     void visit(const CellKey& key, Scratch& scratch, size_t begin, size_t end, Sums& sums)
     {
-        std::vector<uint32_t>& ids = scratch.ids;
+        PodStack<uint32_t>& ids = scratch.ids;
         if (!countVisit(sums))
             return;
         const Box box = boxOf(key);
@@ -269,8 +308,8 @@ private:
 
     void visitChildren(const CellKey& key, Scratch& scratch, size_t begin, size_t end, Sums& sums)
     {
-        std::vector<uint32_t>& ids = scratch.ids;
-        std::vector<HalfDistances>& halves = scratch.halves;
+        PodStack<uint32_t>& ids = scratch.ids;
+        PodStack<HalfDistances>& halves = scratch.halves;
         const size_t halvesBegin = halves.size();
         halfDistances(key, ids, begin, end, halves);
         const BallArrays& a = field_.arrays();
@@ -297,7 +336,7 @@ private:
         halves.resize(halvesBegin);
     }
 
-    void visitChildrenInParallel(const CellKey& key, const std::vector<uint32_t>& ids, size_t begin, size_t end,
+    void visitChildrenInParallel(const CellKey& key, const PodStack<uint32_t>& ids, size_t begin, size_t end,
                                  Sums& sums)
     {
         Sums childSums[8];

@@ -1,5 +1,5 @@
 #pragma once
-// Internal to the mesh module: included by its .cpp files only, never by a public header.
+// Internal to the mesh module (it includes VTK): included by core/mesh/*.cpp only, never by a public header.
 #include "field/field.h"
 
 #include <vtkImplicitFunction.h>
