@@ -38,6 +38,7 @@ int main(int argc, char** argv)
     add(addMeshCommand);
 #endif
 #ifdef METAVOL_WITH_GUI
+    add(addGuiCommand);
     add(addRenderCommand);
 #endif
 

@@ -63,3 +63,17 @@ if(TARGET metavol_mesh)
   target_link_libraries(metavol_mesh_bench PRIVATE metavol_mesh)
   target_compile_definitions(metavol_mesh_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
+
+# The window (issue 5): QtWidgets under Xvfb (scripts/test.sh runs ctest in xvfb-run) and render baselines.
+if(TARGET metavol_ui)
+  find_package(Qt5 REQUIRED COMPONENTS Widgets Test)
+  find_package(VTK REQUIRED COMPONENTS GUISupportQt)
+  file(GLOB METAVOL_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
+  add_executable(metavol_ui_tests ${METAVOL_UI_TESTS})
+  target_include_directories(metavol_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/ui)
+  target_link_libraries(metavol_ui_tests PRIVATE metavol_ui Qt5::Widgets Qt5::Test VTK::GUISupportQt
+    GTest::gtest GTest::gtest_main)
+  target_compile_definitions(metavol_ui_tests PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    METAVOL_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/ui/baselines")
+  gtest_discover_tests(metavol_ui_tests PROPERTIES LABELS ui TIMEOUT 60 DISCOVERY_TIMEOUT 60)
+endif()

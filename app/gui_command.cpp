@@ -1,0 +1,47 @@
+// metavol gui [SCENE]: the window (../shared/CLI.md).
+#ifdef METAVOL_WITH_GUI
+#include "command_common.h"
+#include "commands.h"
+
+#include "ui/gui.h"
+
+namespace mv::app {
+
+namespace {
+
+struct GuiCommandOptions {
+    std::string scenePath;
+    int measureDrag = 0;
+    int dragBall = 0;
+    std::string screenshot;
+};
+
+} // namespace
+
+Action addGuiCommand(CLI::App& app)
+{
+    auto o = std::make_shared<GuiCommandOptions>();
+    CLI::App* cmd = app.add_subcommand("gui", "open the window, on SCENE or on the bundled default scene");
+    cmd->add_option("scene", o->scenePath, "scene file (metavol-scene JSON); default: " + defaultScenePath());
+    cmd->add_option("--measure-drag", o->measureDrag,
+                    "drag a ball N steps around a circle through the same path as the mouse (edit, recompute, "
+                    "redraw), print the updates per second and quit")
+        ->check(CLI::Range(1, 100000));
+    cmd->add_option("--ball", o->dragBall, "ball dragged by --measure-drag")->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    cmd->add_option("--screenshot", o->screenshot, "save a PNG of the whole window once it is shown, and quit");
+    return [o, cmd] {
+        ui::GuiOptions g;
+        g.scenePath = o->scenePath.empty() ? defaultScenePath() : o->scenePath;
+        g.measureDragSteps = o->measureDrag;
+        g.measureDragBall = o->dragBall;
+        g.screenshotPath = o->screenshot;
+        char name[] = "metavol";
+        char* argv[] = {name, nullptr};
+        int argc = 1;
+        return ui::runGui(argc, argv, g);
+    };
+}
+
+} // namespace mv::app
+#endif // METAVOL_WITH_GUI

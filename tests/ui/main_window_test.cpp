@@ -1,0 +1,174 @@
+// The window (issue 5): it opens on the default scene, each layer toggles, undo restores the scene exactly,
+// open then save round-trips the file, a bad file leaves the scene untouched.
+#include "ui_test_support.h"
+
+#include "scene/scene_io.h"
+#include "ui/balls_panel.h"
+#include "ui/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QUndoStack>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace mv::ui {
+namespace {
+
+class MainWindowTest : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        test::ensureApplication();
+        window = std::make_unique<MainWindow>();
+        window->setQuietErrors(true);
+        window->resize(1000, 700);
+        window->show();
+        QApplication::processEvents();
+    }
+    void TearDown() override
+    {
+        window->undoStack()->setClean();
+        window->close();
+        window.reset();
+    }
+    QImage viewImage()
+    {
+        const QString path = dir.filePath("view.png");
+        EXPECT_TRUE(window->saveViewScreenshot(path)) << window->lastError().toStdString();
+        return QImage(path);
+    }
+    std::unique_ptr<MainWindow> window;
+    QTemporaryDir dir;
+};
+
+std::string fileText(const QString& path)
+{
+    std::ifstream in(path.toStdString(), std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+TEST_F(MainWindowTest, OpensOnTheDefaultScene)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("default.json"))) << window->lastError().toStdString();
+    EXPECT_EQ(window->snapshot().balls.size(), 38u);
+    EXPECT_EQ(window->snapshot().sets.size(), 1u);
+    EXPECT_GT(window->snapshot().volume.volume, 0.0);
+    EXPECT_LE(window->snapshot().volume.lower, window->snapshot().volume.volume);
+    EXPECT_EQ(window->ballsPanel()->table()->rowCount(), 38);
+    EXPECT_TRUE(window->windowTitle().contains("default.json"));
+    // Something is drawn: the picture is not one flat colour.
+    const QImage image = viewImage();
+    ASSERT_FALSE(image.isNull());
+    const QRgb corner = image.pixel(image.width() / 2, image.height() / 2);
+    bool varied = false;
+    for (int y = 0; y < image.height() && !varied; y += 7)
+        for (int x = 0; x < image.width() && !varied; x += 7)
+            varied = std::abs(qGray(image.pixel(x, y)) - qGray(corner)) > 40;
+    EXPECT_TRUE(varied);
+}
+
+TEST_F(MainWindowTest, EachLayerTogglesTheViewAndThePicture)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("fig3-five-balls.json")));
+    for (size_t i = 0; i < kLayerCount; ++i) {
+        const Layer layer = Layer(i);
+        QAction* action = window->layerAction(layer);
+        if (!action->isEnabled())
+            continue; // a build without the mesh module has no isosurface layer
+        const bool before = window->view().layers()[layer];
+        const QImage a = viewImage();
+        action->trigger();
+        EXPECT_EQ(window->view().layers()[layer], !before) << layerName(layer);
+        const QImage b = viewImage();
+        EXPECT_GT(test::differingFraction(a, b, 8), 0.0005) << layerName(layer) << " did not change the picture";
+        action->trigger();
+        EXPECT_EQ(window->view().layers()[layer], before) << layerName(layer);
+    }
+}
+
+TEST_F(MainWindowTest, UndoRestoresTheSceneExactly)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("fig3-five-balls.json")));
+    const std::string original = sceneToJson(window->scene());
+    // An edit through the table, as a user types it.
+    QTableWidget* table = window->ballsPanel()->table();
+    table->item(1, BallsPanel::Radius)->setText("1.37");
+    EXPECT_DOUBLE_EQ(window->scene().balls[1].radius, 1.37);
+    // A drag: many moves, one undo step.
+    for (int k = 1; k <= 5; ++k)
+        window->moveBall(2, Vec3(0.1 * k, 4.0, 0.05 * k));
+    EXPECT_NE(sceneToJson(window->scene()), original);
+    EXPECT_EQ(window->undoStack()->count(), 2);
+    EXPECT_TRUE(window->isWindowModified());
+    const std::string edited = sceneToJson(window->scene());
+    window->undoStack()->undo();
+    window->undoStack()->undo();
+    EXPECT_EQ(sceneToJson(window->scene()), original);
+    EXPECT_DOUBLE_EQ(window->snapshot().balls[1].radius, 1.0);
+    EXPECT_FALSE(window->isWindowModified());
+    window->undoStack()->redo();
+    window->undoStack()->redo();
+    EXPECT_EQ(sceneToJson(window->scene()), edited);
+}
+
+TEST_F(MainWindowTest, RefusesABadValueInTheTable)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("fig3-five-balls.json")));
+    window->ballsPanel()->table()->item(0, BallsPanel::Radius)->setText("-2");
+    window->ballsPanel()->table()->item(0, BallsPanel::Density)->setText("abc");
+    EXPECT_DOUBLE_EQ(window->scene().balls[0].radius, 1.0);
+    EXPECT_DOUBLE_EQ(window->scene().balls[0].density, 1.0);
+    EXPECT_EQ(window->undoStack()->count(), 0);
+    EXPECT_EQ(window->ballsPanel()->table()->item(0, BallsPanel::Radius)->text(), "1");
+}
+
+TEST_F(MainWindowTest, OpenThenSaveRoundTripsTheFile)
+{
+    for (const char* name : {"drops-38.json", "fig3-five-balls.json"}) {
+        const QString source = test::dataFile(name);
+        ASSERT_TRUE(window->openScene(source));
+        const QString copy = dir.filePath(QString("copy-") + name);
+        ASSERT_TRUE(window->saveSceneAs(copy)) << window->lastError().toStdString();
+        EXPECT_EQ(sceneToJson(readScene(copy.toStdString())), sceneToJson(readScene(source.toStdString()))) << name;
+        // Saving what was read writes the same bytes as the writer does for the file's scene.
+        EXPECT_EQ(fileText(copy), sceneToJson(readScene(source.toStdString()))) << name;
+        EXPECT_FALSE(window->isWindowModified());
+    }
+}
+
+TEST_F(MainWindowTest, ABadFileIsReportedAndLeavesTheSceneUntouched)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("fig3-five-balls.json")));
+    const std::string before = sceneToJson(window->scene());
+    const QString bad = dir.filePath("bad.json");
+    {
+        std::ofstream out(bad.toStdString());
+        out << R"({"format": "metavol-scene", "version": 1, "kernel": "murakami", "threshold": 0.25,
+                   "balls": [{"center": [0, 0, 0], "radius": -1, "density": 1}]})";
+    }
+    EXPECT_FALSE(window->openScene(bad));
+    EXPECT_TRUE(window->lastError().contains("balls[0].radius")) << window->lastError().toStdString();
+    EXPECT_FALSE(window->openScene(dir.filePath("missing.json")));
+    EXPECT_EQ(sceneToJson(window->scene()), before);
+    EXPECT_TRUE(window->scenePath().endsWith("fig3-five-balls.json"));
+    EXPECT_EQ(window->snapshot().balls.size(), 5u);
+}
+
+TEST_F(MainWindowTest, SaveToAnUnwritablePlaceIsReported)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("fig3-five-balls.json")));
+    EXPECT_FALSE(window->saveSceneAs(dir.filePath("no/such/dir/scene.json")));
+    EXPECT_FALSE(window->lastError().isEmpty());
+    EXPECT_TRUE(window->scenePath().endsWith("fig3-five-balls.json"));
+}
+
+} // namespace
+} // namespace mv::ui

@@ -1,0 +1,53 @@
+#include "ui_test_support.h"
+
+#include <QApplication>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <memory>
+
+namespace mv::test {
+
+void ensureApplication()
+{
+    static QApplication* app = nullptr;
+    if (app)
+        return;
+    // Recent files and window state go to a throw-away place, not the user's settings.
+    QStandardPaths::setTestModeEnabled(true);
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+    QApplication::setOrganizationName("MetaVolTests");
+    QApplication::setApplicationName("metavol_ui_tests");
+    static int argc = 1;
+    static char name[] = "metavol_ui_tests";
+    static char* argv[] = {name, nullptr};
+    // Never destroyed: VTK and Qt statics go down at exit in an order that a destroyed QApplication breaks.
+    app = new QApplication(argc, argv);
+}
+
+QString dataFile(const std::string& name) { return QString::fromStdString(std::string(METAVOL_DATA_DIR) + "/" + name); }
+
+double differingFraction(const QImage& a, const QImage& b, int channelTolerance)
+{
+    if (a.size() != b.size() || a.isNull())
+        return 1.0;
+    const QImage x = a.convertToFormat(QImage::Format_RGB32);
+    const QImage y = b.convertToFormat(QImage::Format_RGB32);
+    long differing = 0;
+    for (int row = 0; row < x.height(); ++row) {
+        const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(row));
+        const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(row));
+        for (int col = 0; col < x.width(); ++col) {
+            const int d = std::max({std::abs(qRed(p[col]) - qRed(q[col])), std::abs(qGreen(p[col]) - qGreen(q[col])),
+                                    std::abs(qBlue(p[col]) - qBlue(q[col]))});
+            differing += d > channelTolerance;
+        }
+    }
+    return double(differing) / (double(x.width()) * x.height());
+}
+
+} // namespace mv::test

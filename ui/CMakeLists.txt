@@ -1,0 +1,23 @@
+# The window: Qt Widgets and a QVTKOpenGLNativeWidget. It only adapts core results into actors and
+# widgets; every number it shows comes from core/.
+find_package(Qt5 REQUIRED COMPONENTS Widgets OpenGL)
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel
+  FiltersCore FiltersSources FiltersGeneral
+  RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
+  RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D
+  InteractionStyle InteractionWidgets
+  IOImage GUISupportQt)
+
+file(GLOB METAVOL_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+add_library(metavol_ui STATIC ${METAVOL_UI_SOURCES})
+set_target_properties(metavol_ui PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
+target_include_directories(metavol_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(metavol_ui
+  PUBLIC metavol_core Qt5::Widgets
+  PRIVATE Qt5::OpenGL ${VTK_LIBRARIES} metavol_warnings)
+if(TARGET metavol_mesh)
+  target_link_libraries(metavol_ui PRIVATE metavol_mesh)
+  target_compile_definitions(metavol_ui PRIVATE METAVOL_WITH_MESH=1)
+endif()
+vtk_module_autoinit(TARGETS metavol_ui MODULES ${VTK_LIBRARIES})

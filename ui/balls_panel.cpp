@@ -1,0 +1,115 @@
+#include "ui/balls_panel.h"
+
+#include "ui/palette.h"
+
+#include <QHeaderView>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace mv::ui {
+
+namespace {
+
+QTableWidgetItem* numberItem(double v, bool editable)
+{
+    auto* item = new QTableWidgetItem(QString::number(v, 'g', 10));
+    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    if (!editable)
+        item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+    return item;
+}
+
+QColor toQColor(const Rgb& c) { return QColor::fromRgbF(c[0], c[1], c[2]); }
+
+} // namespace
+
+BallsPanel::BallsPanel(QWidget* parent) : QWidget(parent), table_(new QTableWidget(this))
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(table_);
+    table_->setColumnCount(ColumnCount);
+    table_->setHorizontalHeaderLabels({"#", "x", "y", "z", "R", "q", "weight", "set"});
+    table_->verticalHeader()->hide();
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
+    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table_->setSelectionMode(QAbstractItemView::SingleSelection);
+    table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
+                            QAbstractItemView::AnyKeyPressed);
+
+    connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        if (filling_)
+            return;
+        const int column = item->column();
+        if (column < X || column > Density)
+            return;
+        bool ok = false;
+        const double v = item->text().toDouble(&ok);
+        // A value that does not parse is handed on as NaN, so the window refuses it in one place.
+        emit ballEdited(item->row(), column, ok ? v : std::nan(""));
+    });
+    connect(table_, &QTableWidget::currentCellChanged, this, [this](int row, int, int previousRow, int) {
+        if (!filling_ && row != previousRow && row >= 0)
+            emit ballSelected(row);
+    });
+}
+
+void BallsPanel::setSnapshot(const FrameSnapshot& snapshot, const std::vector<double>& weights)
+{
+    filling_ = true;
+    const int rows = int(snapshot.balls.size());
+    const bool reshaped = rows != table_->rowCount();
+    if (reshaped) {
+        table_->setRowCount(rows);
+        for (int r = 0; r < rows; ++r)
+            for (int c = 0; c < ColumnCount; ++c)
+                table_->setItem(r, c, numberItem(0, c >= X && c <= Density));
+    }
+    table_->setColumnHidden(Weight, weights.empty());
+    // Only changed texts are set: a drag updates the table at every mouse move.
+    auto set = [this](int r, int c, double v) {
+        QTableWidgetItem* item = table_->item(r, c);
+        const QString text = QString::number(v, 'g', 10);
+        if (item->text() != text)
+            item->setText(text);
+    };
+    for (int r = 0; r < rows; ++r) {
+        const Ball& b = snapshot.balls[size_t(r)];
+        set(r, Index, r);
+        set(r, X, b.center.x());
+        set(r, Y, b.center.y());
+        set(r, Z, b.center.z());
+        set(r, Radius, b.radius);
+        set(r, Density, b.density);
+        if (!weights.empty())
+            set(r, Weight, size_t(r) < weights.size() ? weights[size_t(r)] : 0.0);
+        const uint32_t s = size_t(r) < snapshot.setOf.size() ? snapshot.setOf[size_t(r)] : 0;
+        set(r, Set, double(s + 1));
+        QTableWidgetItem* setItem = table_->item(r, Set);
+        const QColor colour = toQColor(setColour(s));
+        if (setItem->background().color() != colour) {
+            setItem->setBackground(colour);
+            setItem->setForeground(Qt::white);
+        }
+    }
+    if (reshaped)
+        table_->resizeColumnsToContents();
+    filling_ = false;
+}
+
+void BallsPanel::selectBall(int ball)
+{
+    filling_ = true;
+    if (ball >= 0 && ball < table_->rowCount()) {
+        table_->setCurrentCell(ball, 0);
+        table_->scrollToItem(table_->item(ball, 0));
+    } else {
+        table_->clearSelection();
+    }
+    filling_ = false;
+}
+
+} // namespace mv::ui

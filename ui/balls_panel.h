@@ -1,0 +1,35 @@
+#pragma once
+#include "ui/frame_snapshot.h"
+
+#include <QWidget>
+
+#include <vector>
+
+class QTableWidget;
+
+namespace mv::ui {
+
+// The balls of the current frame: centre, R and q are editable; weight and set are shown.
+class BallsPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit BallsPanel(QWidget* parent = nullptr);
+
+    // weights: one per ball, or empty when the frame has none (no preservation computed).
+    void setSnapshot(const FrameSnapshot& snapshot, const std::vector<double>& weights = {});
+    void selectBall(int ball);
+    QTableWidget* table() const { return table_; }
+
+    enum Column { Index, X, Y, Z, Radius, Density, Weight, Set, ColumnCount };
+
+signals:
+    // A cell of an editable column was changed by the user to value.
+    void ballEdited(int ball, int column, double value);
+    void ballSelected(int ball);
+
+private:
+    QTableWidget* table_;
+    bool filling_ = false;
+};
+
+} // namespace mv::ui

@@ -1,0 +1,50 @@
+#pragma once
+#include "graph/metaball_graph.h"
+#include "scene/scene.h"
+#include "ui/view_parameters.h"
+#include "volume/octree_volume.h"
+
+#include <array>
+#include <optional>
+#include <vector>
+
+namespace mv::ui {
+
+// Cells recorded at one octree level, by the state the subdivision gave them there.
+struct LevelCounts {
+    uint64_t inside = 0;
+    uint64_t outside = 0;
+    uint64_t undetermined = 0; // finest undetermined cells
+    uint64_t split = 0;        // undetermined above the finest level: subdivided further
+};
+
+// Everything the view and the panels draw for one frame: core results only, as plain structs, so a
+// picture can be redrawn without recomputing.
+struct FrameSnapshot {
+    int frame = 0;
+    std::vector<Ball> balls;
+    MetaballGraph graph;
+    Partition sets;              // connected components (Sect. 4.1)
+    std::vector<uint32_t> setOf; // ball -> index in sets
+    VolumeResult volume;         // at the parameters' depth or relative error
+    double estimatedError = -1;  // with a relative error target; -1 otherwise
+    OctreeRecord octree;         // recorded at min(depth, maxRecordedDepth)
+    std::vector<LevelCounts> levels;
+    double seconds = 0;          // computing this snapshot
+
+    // The isosurface {F = 0} when asked for and the mesh module is built: triangles as plain arrays.
+    bool hasSurface = false;
+    std::vector<float> surfacePoints;      // x y z per point
+    std::vector<uint32_t> surfaceTriangles; // three point indices per triangle, outward
+    std::vector<float> surfaceNormals;     // per point, outward
+    std::optional<double> cgalVolume;      // CGAL's volume of the mesh, when it is closed
+    double surfaceSeconds = 0;
+};
+
+// Whether this build can extract isosurfaces (the mesh module is linked).
+bool surfaceAvailable();
+
+// Computes a frame's snapshot of the scene; throws InputError on an unknown kernel.
+FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameters& parameters);
+
+} // namespace mv::ui

@@ -1,0 +1,17 @@
+#pragma once
+#include <string>
+
+// The window's entry points for app/: no Qt or VTK in this header.
+namespace mv::ui {
+
+struct GuiOptions {
+    std::string scenePath;      // opened at start; empty: an empty scene
+    int measureDragSteps = 0;   // > 0: drag a ball that many steps, print the rate, and quit
+    int measureDragBall = 0;
+    std::string screenshotPath; // non-empty: save a screenshot of the whole window, and quit
+};
+
+// Runs the window until it is closed; returns the exit code. Throws Error when there is no display.
+int runGui(int argc, char** argv, const GuiOptions& options);
+
+} // namespace mv::ui

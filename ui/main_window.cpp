@@ -1,0 +1,715 @@
+#include "ui/main_window.h"
+
+#include "error.h"
+#include "field/field.h"
+#include "field/kernel.h"
+#include "io/atomic_file.h"
+#include "scene/scene_edit.h"
+#include "scene/scene_io.h"
+#include "ui/ball_dragger.h"
+#include "ui/balls_panel.h"
+#include "ui/components_panel.h"
+#include "ui/octree_panel.h"
+#include "ui/parameters_panel.h"
+#include "ui/scene_edit_command.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QBuffer>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMouseEvent>
+#include <QSettings>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QStyle>
+#include <QTimer>
+#include <QToolBar>
+#include <QUndoStack>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace mv::ui {
+
+namespace {
+
+constexpr int kMaxRecent = 8;
+constexpr int kMergeThreshold = 1;
+constexpr int kPlayIntervalMs = 1000 / 24;
+
+QString human(double v) { return QString::number(v, 'g', 6); }
+
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
+{
+    vtkWidget_ = new QVTKOpenGLNativeWidget(this);
+    vtkNew<vtkGenericOpenGLRenderWindow> window;
+    vtkWidget_->setRenderWindow(window);
+    renderWindow_ = window;
+    // Multisampling costs more than the whole frame's computation on a software renderer (llvmpipe).
+    renderWindow_->SetMultiSamples(0);
+    renderWindow_->AddRenderer(view_.renderer());
+    vtkNew<vtkInteractorStyleTrackballCamera> style;
+    renderWindow_->GetInteractor()->SetInteractorStyle(style);
+    setCentralWidget(vtkWidget_);
+    vtkWidget_->installEventFilter(this);
+
+    dragger_ = std::make_unique<BallDragger>(renderWindow_->GetInteractor(), view_.renderer());
+    dragger_->onMove = [this](const Vec3& p) {
+        if (selectedBall_ >= 0) {
+            dragging_ = true;
+            moveBall(selectedBall_, p);
+        }
+    };
+    dragger_->onEnd = [this] { dragging_ = false; ++dragSerial_; };
+
+    undo_ = new QUndoStack(this);
+    connect(undo_, &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
+
+    createActions();
+    createDocks();
+    createTimeline();
+
+    volumeLabel_ = new QLabel(this);
+    setsLabel_ = new QLabel(this);
+    timeLabel_ = new QLabel(this);
+    statusBar()->addPermanentWidget(volumeLabel_);
+    statusBar()->addPermanentWidget(setsLabel_);
+    statusBar()->addPermanentWidget(timeLabel_);
+
+    resize(1500, 950);
+    readSettings();
+    view_.setLayers(view_.layers());
+    refresh();
+    view_.resetCamera();
+    updateTitle();
+}
+
+MainWindow::~MainWindow()
+{
+    dragger_.reset();
+}
+
+void MainWindow::createActions()
+{
+    QMenu* file = menuBar()->addMenu("&File");
+    QAction* open = file->addAction("&Open...", this, &MainWindow::open);
+    open->setShortcut(QKeySequence::Open);
+    recentMenu_ = file->addMenu("Open &Recent");
+    QAction* save = file->addAction("&Save", this, [this] { this->save(); });
+    save->setShortcut(QKeySequence::Save);
+    QAction* saveAs = file->addAction("Save &As...", this, [this] { this->saveAs(); });
+    saveAs->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    QAction* quit = file->addAction("&Quit", this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+
+    QMenu* edit = menuBar()->addMenu("&Edit");
+    QAction* undo = undo_->createUndoAction(this, "&Undo");
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = undo_->createRedoAction(this, "&Redo");
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+
+    QMenu* viewMenu = viewMenu_ = menuBar()->addMenu("&View");
+    QToolBar* layers = addToolBar("Layers");
+    layers->setObjectName("layers");
+    for (size_t i = 0; i < kLayerCount; ++i) {
+        const Layer layer = Layer(i);
+        auto* a = new QAction(layerTitle(layer), this);
+        a->setCheckable(true);
+        a->setChecked(view_.layers()[layer]);
+        a->setShortcut(QKeySequence(Qt::CTRL | Qt::Key(Qt::Key_1 + int(i))));
+        a->setToolTip(QString("%1 (%2)").arg(layerTitle(layer), a->shortcut().toString()));
+        connect(a, &QAction::toggled, this, [this, layer](bool on) { setLayer(layer, on); });
+        layerActions_[i] = a;
+        // The isosurface needs the mesh module; a build without it offers no such layer.
+        if (layer == Layer::Surface && !surfaceAvailable()) {
+            a->setEnabled(false);
+            a->setVisible(false);
+        }
+        viewMenu->addAction(a);
+        layers->addAction(a);
+    }
+    viewMenu->addSeparator();
+    wireframeAction_ = viewMenu->addAction("Influence spheres as &wireframe");
+    wireframeAction_->setCheckable(true);
+    wireframeAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_W));
+    connect(wireframeAction_, &QAction::toggled, this, [this](bool on) {
+        view_.setInfluenceWireframe(on);
+        redraw();
+    });
+    QAction* reset = viewMenu->addAction("&Reset camera", this, [this] {
+        view_.resetCamera();
+        redraw();
+    });
+    reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+
+    QMenu* exportMenu = menuBar()->addMenu("E&xport");
+    QAction* shot = exportMenu->addAction("&Screenshot of the view (PNG)...", this, &MainWindow::exportScreenshot);
+    shot->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
+    exportMenu->addAction("Screenshot of the &window (PNG)...", this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, "Window screenshot", "metavol-window.png",
+                                                          "PNG images (*.png)");
+        if (!path.isEmpty())
+            saveWindowScreenshot(path);
+    });
+
+    QMenu* help = menuBar()->addMenu("&Help");
+    help->addAction("&About MetaVol", this, [this] {
+        QMessageBox::about(this, "About MetaVol",
+                           "<b>MetaVol</b><br>Volume-preserving metaball liquids after Tong, Kaneda and Yamashita, "
+                           "<i>The Visual Computer</i> 2002.<br><br>Click a ball to select it and drag its yellow "
+                           "handle; Ctrl+click an octree cell to inspect it; Ctrl+1..8 toggle the layers.");
+    });
+    updateRecentMenu();
+}
+
+void MainWindow::createDocks()
+{
+    balls_ = new BallsPanel(this);
+    components_ = new ComponentsPanel(this);
+    octree_ = new OctreePanel(this);
+    paramsPanel_ = new ParametersPanel(this);
+    paramsPanel_->setViewParameters(parameters_);
+    auto dock = [this](QWidget* w, const QString& title, const char* name, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(w);
+        addDockWidget(area, d);
+        return d;
+    };
+    QDockWidget* ballsDock = dock(balls_, "Balls", "balls", Qt::RightDockWidgetArea);
+    QDockWidget* setsDock = dock(components_, "Sets (components)", "components", Qt::RightDockWidgetArea);
+    QDockWidget* paramsDock = dock(paramsPanel_, "Parameters", "parameters", Qt::LeftDockWidgetArea);
+    QDockWidget* octreeDock = dock(octree_, "Octree", "octree", Qt::LeftDockWidgetArea);
+    splitDockWidget(ballsDock, setsDock, Qt::Vertical);
+    splitDockWidget(paramsDock, octreeDock, Qt::Vertical);
+    resizeDocks({ballsDock, paramsDock}, {430, 330}, Qt::Horizontal);
+    resizeDocks({ballsDock, setsDock}, {620, 200}, Qt::Vertical);
+    for (QDockWidget* d : {ballsDock, setsDock, paramsDock, octreeDock})
+        viewMenu_->addAction(d->toggleViewAction());
+
+    connect(balls_, &BallsPanel::ballEdited, this, &MainWindow::onBallEdited);
+    connect(balls_, &BallsPanel::ballSelected, this, &MainWindow::selectBall);
+    connect(components_, &ComponentsPanel::ballSelected, this, &MainWindow::selectBall);
+    connect(octree_, &OctreePanel::depthLimitChanged, this, [this](int level) {
+        view_.setDepthLimit(level);
+        redraw();
+    });
+    connect(paramsPanel_, &ParametersPanel::kernelEdited, this, [this](const QString& k) {
+        Scene after = scene_;
+        after.kernel = k.toStdString();
+        editScene(after, "Kernel " + k);
+    });
+    connect(paramsPanel_, &ParametersPanel::thresholdEdited, this, [this](double t) {
+        Scene after = scene_;
+        after.threshold = t;
+        editScene(after, "T0 " + human(t), kMergeThreshold);
+    });
+    connect(paramsPanel_, &ParametersPanel::viewParametersChanged, this, [this](const ViewParameters& p) {
+        parameters_ = p;
+        refresh();
+    });
+}
+
+void MainWindow::createTimeline()
+{
+    QToolBar* bar = new QToolBar("Timeline", this);
+    bar->setObjectName("timeline");
+    addToolBar(Qt::BottomToolBarArea, bar);
+    playTimer_ = new QTimer(this);
+    playTimer_->setInterval(kPlayIntervalMs);
+    connect(playTimer_, &QTimer::timeout, this, [this] {
+        const int frames = std::max(1, scene_.animation.frames);
+        setFrame((frame_ + 1) % frames);
+    });
+    QAction* back = bar->addAction(style()->standardIcon(QStyle::SP_MediaSeekBackward), "Previous frame",
+                                   this, [this] { setFrame(frame_ - 1); });
+    back->setShortcut(QKeySequence(Qt::Key_Comma));
+    playAction_ = bar->addAction(style()->standardIcon(QStyle::SP_MediaPlay), "Play");
+    playAction_->setCheckable(true);
+    playAction_->setShortcut(QKeySequence(Qt::Key_Space));
+    connect(playAction_, &QAction::toggled, this, [this](bool on) {
+        playAction_->setIcon(style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+        playAction_->setText(on ? "Pause" : "Play");
+        if (on)
+            playTimer_->start();
+        else
+            playTimer_->stop();
+    });
+    QAction* next = bar->addAction(style()->standardIcon(QStyle::SP_MediaSeekForward), "Next frame", this,
+                                   [this] { setFrame(frame_ + 1); });
+    next->setShortcut(QKeySequence(Qt::Key_Period));
+    bar->addWidget(new QLabel(" frame ", this));
+    frameBox_ = new QSpinBox(this);
+    bar->addWidget(frameBox_);
+    frameSlider_ = new QSlider(Qt::Horizontal, this);
+    frameSlider_->setMinimumWidth(400);
+    bar->addWidget(frameSlider_);
+    connect(frameSlider_, &QSlider::valueChanged, this, &MainWindow::setFrame);
+    connect(frameBox_, qOverload<int>(&QSpinBox::valueChanged), this, &MainWindow::setFrame);
+}
+
+void MainWindow::readSettings()
+{
+    QSettings settings;
+    const QByteArray geometry = settings.value("window/geometry").toByteArray();
+    if (!geometry.isEmpty())
+        restoreGeometry(geometry);
+    const QByteArray state = settings.value("window/state").toByteArray();
+    if (!state.isEmpty())
+        restoreState(state);
+}
+
+void MainWindow::writeSettings()
+{
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+}
+
+void MainWindow::updateRecentMenu()
+{
+    recentMenu_->clear();
+    const QStringList files = QSettings().value("recentFiles").toStringList();
+    for (const QString& f : files)
+        recentMenu_->addAction(QFileInfo(f).fileName() + "   " + f, this, [this, f] {
+            if (maybeSave())
+                openScene(f);
+        });
+    recentMenu_->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::addRecent(const QString& path)
+{
+    QSettings settings;
+    QStringList files = settings.value("recentFiles").toStringList();
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    files.removeAll(absolute);
+    files.prepend(absolute);
+    while (files.size() > kMaxRecent)
+        files.removeLast();
+    settings.setValue("recentFiles", files);
+    updateRecentMenu();
+}
+
+bool MainWindow::openScene(const QString& path)
+{
+    Scene loaded;
+    try {
+        loaded = readScene(path.toStdString());
+        kernelByName(loaded.kernel);
+    } catch (const std::exception& e) {
+        reportError("Cannot open scene", QString::fromStdString(e.what()));
+        return false;
+    }
+    scene_ = std::move(loaded);
+    path_ = path;
+    frame_ = 0;
+    selectedBall_ = -1;
+    selectedCell_ = -1;
+    dragger_->detach();
+    view_.setSelectedBall(-1);
+    view_.setSelectedCell(-1);
+    octree_->clearCell();
+    undo_->clear();
+    paramsPanel_->setScene(scene_);
+    {
+        const QSignalBlocker a(frameSlider_), b(frameBox_);
+        frameSlider_->setRange(0, std::max(0, scene_.animation.frames - 1));
+        frameBox_->setRange(0, std::max(0, scene_.animation.frames - 1));
+        frameSlider_->setValue(0);
+        frameBox_->setValue(0);
+    }
+    refresh();
+    view_.resetCamera();
+    redraw();
+    addRecent(path);
+    updateTitle();
+    statusBar()->showMessage("Opened " + path, 4000);
+    return true;
+}
+
+bool MainWindow::saveSceneAs(const QString& path)
+{
+    try {
+        writeScene(scene_, path.toStdString());
+    } catch (const std::exception& e) {
+        reportError("Cannot save scene", QString::fromStdString(e.what()));
+        return false;
+    }
+    path_ = path;
+    undo_->setClean();
+    addRecent(path);
+    updateTitle();
+    statusBar()->showMessage("Saved " + path, 4000);
+    return true;
+}
+
+void MainWindow::editScene(const Scene& after, const QString& text, int mergeKey)
+{
+    undo_->push(new SceneEditCommand(text, scene_, after, [this](const Scene& s) { applyScene(s); }, mergeKey));
+}
+
+void MainWindow::moveBall(int ball, const Vec3& centre)
+{
+    if (ball < 0 || size_t(ball) >= scene_.balls.size())
+        return;
+    Scene after = scene_;
+    moveBallAtFrame(after, size_t(ball), frame_, centre);
+    editScene(after, QString("Move ball %1").arg(ball), kMergeDragBase + (dragSerial_ & 0xfffff));
+}
+
+void MainWindow::applyScene(const Scene& scene)
+{
+    scene_ = scene;
+    paramsPanel_->setScene(scene_);
+    refresh();
+    updateTitle();
+}
+
+void MainWindow::setFrame(int frame)
+{
+    const int last = std::max(0, scene_.animation.frames - 1);
+    frame = std::clamp(frame, 0, last);
+    if (frame == frame_ && frame == frameSlider_->value() && frame == frameBox_->value())
+        return;
+    frame_ = frame;
+    {
+        const QSignalBlocker a(frameSlider_), b(frameBox_);
+        frameSlider_->setValue(frame);
+        frameBox_->setValue(frame);
+    }
+    refresh();
+}
+
+void MainWindow::setLayer(Layer layer, bool on)
+{
+    QAction* a = layerActions_[size_t(layer)];
+    if (a->isChecked() != on) {
+        a->setChecked(on); // comes back here through toggled
+        return;
+    }
+    LayerSet layers = view_.layers();
+    layers[layer] = on;
+    view_.setLayers(layers);
+    if (layer == Layer::Surface && parameters_.surface != on) {
+        parameters_.surface = on; // extracted only while shown: it costs more than the rest of a frame
+        refresh();
+        view_.setLayers(layers);
+    }
+    redraw();
+}
+
+void MainWindow::selectBall(int ball)
+{
+    if (ball >= int(snapshot_.balls.size()))
+        ball = -1;
+    selectedBall_ = ball;
+    view_.setSelectedBall(ball);
+    balls_->selectBall(ball);
+    if (ball >= 0)
+        dragger_->attach(snapshot_.balls[size_t(ball)].center, 0.2 * snapshot_.balls[size_t(ball)].radius);
+    else
+        dragger_->detach();
+    redraw();
+}
+
+void MainWindow::selectCell(int cell)
+{
+    if (cell >= int(snapshot_.octree.cells.size()))
+        cell = -1;
+    selectedCell_ = cell;
+    view_.setSelectedCell(cell);
+    if (cell < 0) {
+        octree_->clearCell();
+    } else {
+        try {
+            const Field field(snapshot_.balls, kernelByName(scene_.kernel), scene_.threshold);
+            octree_->showCell(snapshot_, cell,
+                              inspectCell(field, snapshot_.octree.cells[size_t(cell)].box,
+                                          parameters_.subdivision.criterion));
+        } catch (const std::exception& e) {
+            reportError("Cannot inspect the cell", QString::fromStdString(e.what()));
+        }
+    }
+    redraw();
+}
+
+void MainWindow::refresh()
+{
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        snapshot_ = computeSnapshot(scene_, frame_, parameters_);
+    } catch (const std::exception& e) {
+        reportError("Cannot compute the frame", QString::fromStdString(e.what()));
+        return;
+    }
+    view_.setSnapshot(scene_, snapshot_);
+    balls_->setSnapshot(snapshot_);
+    components_->setSnapshot(snapshot_);
+    octree_->setSnapshot(snapshot_);
+    view_.setDepthLimit(octree_->depthLimit());
+    if (selectedBall_ >= int(snapshot_.balls.size()))
+        selectedBall_ = -1;
+    view_.setSelectedBall(selectedBall_);
+    if (selectedBall_ >= 0 && !dragging_)
+        dragger_->place(snapshot_.balls[size_t(selectedBall_)].center);
+    if (selectedCell_ >= int(snapshot_.octree.cells.size()))
+        selectedCell_ = -1;
+    redraw();
+    lastFrameSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    updateStatus();
+}
+
+void MainWindow::redraw()
+{
+    // The widget renders when it paints: one render per event-loop turn however many edits came in.
+    view_.prepareRender();
+    vtkWidget_->update();
+}
+
+void MainWindow::updateStatus()
+{
+    const VolumeResult& v = snapshot_.volume;
+    QString volume = QString("V = %1  [%2, %3]").arg(human(v.volume), human(v.lower), human(v.upper));
+    if (snapshot_.estimatedError >= 0 && v.volume > 0)
+        volume += QString("  est. rel. error %1").arg(human(snapshot_.estimatedError / v.volume));
+    else
+        volume += QString("  depth %1").arg(v.depth);
+    volumeLabel_->setText(volume);
+    if (snapshot_.hasSurface)
+        volume += snapshot_.cgalVolume ? QString("  |  mesh (CGAL) %1").arg(human(*snapshot_.cgalVolume))
+                                       : QString("  |  mesh not closed");
+    setsLabel_->setText(QString("%1 set%2").arg(snapshot_.sets.size()).arg(snapshot_.sets.size() == 1 ? "" : "s"));
+    timeLabel_->setText(QString("frame time %1 ms").arg(lastFrameSeconds_ * 1e3, 0, 'f', 1));
+}
+
+void MainWindow::updateTitle()
+{
+    const QString name = path_.isEmpty() ? QString("untitled") : QFileInfo(path_).fileName();
+    setWindowTitle(name + "[*] - MetaVol");
+    setWindowModified(!undo_->isClean());
+}
+
+bool MainWindow::maybeSave()
+{
+    if (undo_->isClean() || quietErrors_)
+        return true;
+    const auto answer =
+        QMessageBox::warning(this, "MetaVol", "The scene has unsaved changes. Save them?",
+                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::open()
+{
+    if (!maybeSave())
+        return;
+    const QString dir = path_.isEmpty() ? QString() : QFileInfo(path_).absolutePath();
+    const QString path =
+        QFileDialog::getOpenFileName(this, "Open scene", dir, "MetaVol scenes (*.json);;All files (*)");
+    if (!path.isEmpty())
+        openScene(path);
+}
+
+bool MainWindow::save()
+{
+    if (path_.isEmpty())
+        return saveAs();
+    return saveSceneAs(path_);
+}
+
+bool MainWindow::saveAs()
+{
+    const QString path = QFileDialog::getSaveFileName(this, "Save scene", path_.isEmpty() ? "scene.json" : path_,
+                                                      "MetaVol scenes (*.json)");
+    return !path.isEmpty() && saveSceneAs(path);
+}
+
+bool MainWindow::saveViewScreenshot(const QString& path)
+{
+    try {
+        view_.render();
+        vtkNew<vtkWindowToImageFilter> grab;
+        grab->SetInput(renderWindow_);
+        grab->SetInputBufferTypeToRGB();
+        grab->ReadFrontBufferOff();
+        grab->Update();
+        vtkNew<vtkPNGWriter> writer;
+        writer->SetInputConnection(grab->GetOutputPort());
+        writer->WriteToMemoryOn();
+        writer->Write();
+        vtkUnsignedCharArray* bytes = writer->GetResult();
+        if (!bytes || bytes->GetNumberOfTuples() == 0)
+            throw IoError(path.toStdString() + ": PNG encoding failed");
+        writeFileAtomically(path.toStdString(), std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                                                            size_t(bytes->GetNumberOfTuples())));
+    } catch (const std::exception& e) {
+        reportError("Cannot save the screenshot", QString::fromStdString(e.what()));
+        return false;
+    }
+    statusBar()->showMessage("Wrote " + path, 4000);
+    return true;
+}
+
+bool MainWindow::saveWindowScreenshot(const QString& path)
+{
+    redraw();
+    QApplication::processEvents();
+    const QImage image = grab().toImage();
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    if (!image.save(&buffer, "PNG")) {
+        reportError("Cannot save the screenshot", path + ": PNG encoding failed");
+        return false;
+    }
+    try {
+        writeFileAtomically(path.toStdString(), bytes.toStdString());
+    } catch (const std::exception& e) {
+        reportError("Cannot save the screenshot", QString::fromStdString(e.what()));
+        return false;
+    }
+    return true;
+}
+
+void MainWindow::exportScreenshot()
+{
+    const QString path =
+        QFileDialog::getSaveFileName(this, "View screenshot", "metavol-view.png", "PNG images (*.png)");
+    if (!path.isEmpty())
+        saveViewScreenshot(path);
+}
+
+void MainWindow::reportError(const QString& title, const QString& text)
+{
+    lastError_ = text;
+    statusBar()->showMessage(title + ": " + text, 10000);
+    if (!quietErrors_)
+        QMessageBox::warning(this, title, text);
+}
+
+void MainWindow::onBallEdited(int ball, int column, double value)
+{
+    if (ball < 0 || size_t(ball) >= scene_.balls.size())
+        return;
+    const bool positive = column == BallsPanel::Radius || column == BallsPanel::Density;
+    if (!std::isfinite(value) || (positive && value <= 0)) {
+        statusBar()->showMessage(QString("ball %1: %2 must be a finite number%3")
+                                     .arg(ball)
+                                     .arg(column == BallsPanel::Radius    ? "R"
+                                          : column == BallsPanel::Density ? "q"
+                                                                          : "a coordinate")
+                                     .arg(positive ? " > 0" : ""),
+                                 8000);
+        balls_->setSnapshot(snapshot_); // back to the value in force
+        return;
+    }
+    Scene after = scene_;
+    QString what;
+    if (column == BallsPanel::Radius) {
+        after.balls[size_t(ball)].radius = value;
+        what = "R";
+    } else if (column == BallsPanel::Density) {
+        after.balls[size_t(ball)].density = value;
+        what = "q";
+    } else {
+        Vec3 c = snapshot_.balls[size_t(ball)].center;
+        c[column - BallsPanel::X] = value;
+        moveBallAtFrame(after, size_t(ball), frame_, c);
+        what = QString("xyz").at(column - BallsPanel::X);
+    }
+    editScene(after, QString("Ball %1: %2 = %3").arg(ball).arg(what, human(value)));
+}
+
+void MainWindow::handleClick(int x, int y, bool cellPick)
+{
+    const double ratio = vtkWidget_->devicePixelRatioF();
+    const int px = int(std::lround(x * ratio));
+    const int py = int(std::lround((vtkWidget_->height() - 1 - y) * ratio));
+    const bool octreeShown = view_.layers()[Layer::Octree] || view_.layers()[Layer::OutsideCells];
+    if (cellPick && octreeShown) {
+        selectCell(view_.pickCell(px, py));
+        return;
+    }
+    const int ball = view_.pickBall(px, py);
+    if (ball >= 0 || !octreeShown)
+        selectBall(ball);
+    else
+        selectCell(view_.pickCell(px, py));
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == vtkWidget_) {
+        if (event->type() == QEvent::MouseButtonPress) {
+            auto* e = static_cast<QMouseEvent*>(event);
+            if (e->button() == Qt::LeftButton)
+                pressPos_ = e->pos();
+        } else if (event->type() == QEvent::MouseButtonRelease) {
+            auto* e = static_cast<QMouseEvent*>(event);
+            // A click, not the end of a rotation or a drag.
+            if (e->button() == Qt::LeftButton && (e->pos() - pressPos_).manhattanLength() < 4 && !dragging_)
+                handleClick(e->pos().x(), e->pos().y(), e->modifiers() & Qt::ControlModifier);
+        }
+    }
+    return QMainWindow::eventFilter(watched, event);
+}
+
+double MainWindow::measureDragRate(int ball, int steps)
+{
+    if (ball < 0 || size_t(ball) >= snapshot_.balls.size() || steps <= 0)
+        return 0;
+    selectBall(ball);
+    const Vec3 start = snapshot_.balls[size_t(ball)].center;
+    const double r = 0.5 * snapshot_.balls[size_t(ball)].radius;
+    QApplication::processEvents();
+    QElapsedTimer timer;
+    timer.start();
+    dragging_ = true;
+    for (int k = 1; k <= steps; ++k) {
+        const double a = 2 * M_PI * k / steps;
+        moveBall(ball, start + Vec3(r * std::sin(a), 0, r * (1 - std::cos(a))));
+        QApplication::processEvents();
+    }
+    dragging_ = false;
+    ++dragSerial_;
+    const double seconds = timer.nsecsElapsed() * 1e-9;
+    return seconds > 0 ? steps / seconds : 0;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (maybeSave()) {
+        writeSettings();
+        event->accept();
+    } else {
+        event->ignore();
+    }
+}
+
+} // namespace mv::ui

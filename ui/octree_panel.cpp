@@ -1,0 +1,152 @@
+#include "ui/octree_panel.h"
+
+#include "ui/palette.h"
+
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSlider>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace mv::ui {
+
+namespace {
+
+void setCount(QTableWidget* table, int row, int column, uint64_t v)
+{
+    const QString text = QString::number(qulonglong(v));
+    if (QTableWidgetItem* item = table->item(row, column)) {
+        if (item->text() != text)
+            item->setText(text);
+        return;
+    }
+    auto* item = new QTableWidgetItem(text);
+    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+    table->setItem(row, column, item);
+}
+
+QString number(double v) { return QString::number(v, 'g', 6); }
+
+QString colourHeader(const QString& text, const Rgb& c)
+{
+    return QString("<span style='color:%1'>&#9632;</span> %2").arg(QColor::fromRgbF(c[0], c[1], c[2]).name(), text);
+}
+
+} // namespace
+
+OctreePanel::OctreePanel(QWidget* parent)
+    : QWidget(parent), table_(new QTableWidget(this)), slider_(new QSlider(Qt::Horizontal, this)),
+      sliderLabel_(new QLabel(this)), previous_(new QPushButton("< level", this)),
+      next_(new QPushButton("level >", this)), cellText_(new QLabel(this))
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    auto* stepRow = new QHBoxLayout;
+    stepRow->addWidget(new QLabel("Show levels up to", this));
+    stepRow->addWidget(slider_, 1);
+    stepRow->addWidget(sliderLabel_);
+    layout->addLayout(stepRow);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(previous_);
+    buttons->addWidget(next_);
+    layout->addLayout(buttons);
+    layout->addWidget(table_, 1);
+    cellText_->setTextFormat(Qt::RichText);
+    cellText_->setWordWrap(true);
+    cellText_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    cellText_->setText("<i>Ctrl+click a cell in the view (octree layer on) to inspect it.</i>");
+    layout->addWidget(cellText_);
+
+    table_->setColumnCount(5);
+    table_->setHorizontalHeaderLabels({"level", "inside", "undetermined", "split", "outside"});
+    table_->verticalHeader()->hide();
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    slider_->setRange(0, 0);
+    slider_->setPageStep(1);
+    connect(slider_, &QSlider::valueChanged, this, [this](int level) {
+        sliderLabel_->setText(QString::number(level));
+        emit depthLimitChanged(level);
+    });
+    connect(previous_, &QPushButton::clicked, this, [this] { slider_->setValue(slider_->value() - 1); });
+    connect(next_, &QPushButton::clicked, this, [this] { slider_->setValue(slider_->value() + 1); });
+}
+
+void OctreePanel::setSnapshot(const FrameSnapshot& snapshot)
+{
+    const auto& levels = snapshot.levels;
+    table_->setRowCount(int(levels.size()) + 1);
+    LevelCounts total;
+    for (size_t l = 0; l < levels.size(); ++l) {
+        const LevelCounts& c = levels[l];
+        setCount(table_, int(l), 0, l);
+        setCount(table_, int(l), 1, c.inside);
+        setCount(table_, int(l), 2, c.undetermined);
+        setCount(table_, int(l), 3, c.split);
+        setCount(table_, int(l), 4, c.outside);
+        total.inside += c.inside;
+        total.undetermined += c.undetermined;
+        total.split += c.split;
+        total.outside += c.outside;
+    }
+    const int last = int(levels.size());
+    if (!table_->item(last, 0) || table_->item(last, 0)->text() != "all") {
+        auto* label = new QTableWidgetItem("all");
+        label->setFlags(label->flags() & ~Qt::ItemIsEditable);
+        table_->setItem(last, 0, label);
+    }
+    setCount(table_, last, 1, total.inside);
+    setCount(table_, last, 2, total.undetermined);
+    setCount(table_, last, 3, total.split);
+    setCount(table_, last, 4, total.outside);
+
+    const int deepest = std::max(0, int(levels.size()) - 1);
+    const bool wasAtEnd = slider_->value() >= slider_->maximum();
+    const QSignalBlocker block(slider_);
+    slider_->setRange(0, deepest);
+    if (wasAtEnd)
+        slider_->setValue(deepest);
+    sliderLabel_->setText(QString::number(slider_->value()));
+}
+
+void OctreePanel::showCell(const FrameSnapshot& snapshot, int index, const CellInspection& c)
+{
+    if (index < 0 || size_t(index) >= snapshot.octree.cells.size()) {
+        clearCell();
+        return;
+    }
+    const OctreeCell& cell = snapshot.octree.cells[size_t(index)];
+    QString balls;
+    for (size_t k = 0; k < c.balls.size() && k < 40; ++k)
+        balls += (k ? ", " : "") + QString::number(c.balls[k]);
+    if (c.balls.size() > 40)
+        balls += ", ...";
+    const Rgb colour = cell.state == CellState::Inside    ? kInsideColour
+                       : cell.state == CellState::Outside ? kOutsideColour
+                                                          : kUndeterminedColour;
+    const QString state = cell.split ? "undetermined, split" : toString(cell.state);
+    cellText_->setText(
+        QString("<b>cell %1</b>, level %2: %3<br>"
+                "box [%4, %5] x [%6, %7] x [%8, %9]<br>"
+                "inclusion [lb, ub] = [%10, %11]<br>"
+                "F sampled inside (9<sup>3</sup> points): [%12, %13]<br>"
+                "balls kept (%14): %15")
+            .arg(index)
+            .arg(cell.level)
+            .arg(colourHeader(state, colour))
+            .arg(number(cell.box.lo.x()), number(cell.box.hi.x()), number(cell.box.lo.y()), number(cell.box.hi.y()),
+                 number(cell.box.lo.z()), number(cell.box.hi.z()))
+            .arg(number(cell.enclosure.lo), number(cell.enclosure.hi), number(c.sampled.lo), number(c.sampled.hi))
+            .arg(c.balls.size())
+            .arg(balls.isEmpty() ? QString("none") : balls));
+}
+
+void OctreePanel::clearCell() { cellText_->setText("<i>Ctrl+click a cell in the view (octree layer on) to inspect it.</i>"); }
+
+void OctreePanel::setDepthLimit(int level) { slider_->setValue(level); }
+
+int OctreePanel::depthLimit() const { return slider_->value(); }
+
+} // namespace mv::ui

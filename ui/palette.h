@@ -1,0 +1,20 @@
+#pragma once
+#include <array>
+#include <cstddef>
+
+namespace mv::ui {
+
+using Rgb = std::array<double, 3>; // 0..1
+
+// One colour per set (connected component), cycling after ten; the same in the view, the tables and plots.
+Rgb setColour(size_t set);
+
+// Octree cell states, as in the legend.
+constexpr Rgb kInsideColour{0.16, 0.42, 0.80};
+constexpr Rgb kUndeterminedColour{0.95, 0.55, 0.10};
+constexpr Rgb kOutsideColour{0.62, 0.62, 0.62};
+constexpr Rgb kEdgeColour{0.15, 0.15, 0.15};
+constexpr Rgb kCubeColour{0.25, 0.25, 0.30};
+constexpr Rgb kSelectionColour{1.0, 0.85, 0.0};
+
+} // namespace mv::ui

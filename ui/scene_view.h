@@ -1,0 +1,58 @@
+#pragma once
+#include "scene/scene.h"
+#include "ui/frame_snapshot.h"
+#include "ui/view_parameters.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+
+class vtkRenderer;
+class vtkRenderWindow;
+
+namespace mv::ui {
+
+// The 3D view's content: one renderer holding an actor per layer, built from a FrameSnapshot. The window
+// and `metavol render` both draw through it, so they show the same picture. VTK stays behind the pimpl.
+class SceneView {
+public:
+    SceneView();
+    ~SceneView();
+    SceneView(const SceneView&) = delete;
+    SceneView& operator=(const SceneView&) = delete;
+
+    // Rebuilds the layers for this frame; the camera is kept (resetCamera() frames the scene).
+    void setSnapshot(const Scene& scene, const FrameSnapshot& snapshot);
+    void setLayers(const LayerSet& layers);
+    const LayerSet& layers() const;
+    // The octree layer shows the subdivision as it stood after this level: inside and outside cells of
+    // levels <= limit, and the undetermined cells at the limit.
+    void setDepthLimit(int level);
+    int depthLimit() const;
+    void setInfluenceWireframe(bool wireframe);
+    // -1 for none.
+    void setSelectedBall(int ball);
+    // Index into the snapshot's octree cells, -1 for none.
+    void setSelectedCell(int cell);
+    // One line at the top of the view; empty for the scene's name and frame.
+    void setCaption(const std::string& caption);
+    void setFontScale(double scale);
+
+    void resetCamera();
+    vtkRenderer* renderer() const;
+    // Renders into the window the renderer was added to.
+    void render();
+    // Places the overlays for the window's size; a widget that renders on paint calls this first.
+    void prepareRender();
+
+    // Index of the ball whose centre sphere or influence sphere is under the display position, or -1.
+    int pickBall(int x, int y) const;
+    // Index into the snapshot's octree cells of the visible cell under the display position, or -1.
+    int pickCell(int x, int y) const;
+
+private:
+    struct Internals;
+    std::unique_ptr<Internals> d_;
+};
+
+} // namespace mv::ui

@@ -1,0 +1,45 @@
+#pragma once
+#include "volume/octree_volume.h"
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+
+namespace mv::ui {
+
+// What the window computes for a frame; not part of the scene file.
+struct ViewParameters {
+    SubdivisionOptions subdivision = [] {
+        SubdivisionOptions s;
+        s.depth = 6; // interactive at drops-38: about 20k cells, a few ms
+        return s;
+    }();
+    double relError = 0;            // > 0: refine the volume until this estimated relative error (depth ignored)
+    int maxRecordedDepth = 7;       // the octree layer and the cell counts stop here (memory and drawing)
+    size_t maxRecordedCells = 2'000'000;
+    bool surface = false;           // extract the isosurface (the window asks while its layer is on)
+    int meshResolution = 64;        // isosurface grid cells along the longest axis
+};
+
+// The 3D view's layers, in toolbar and --layers order.
+enum class Layer { Centres, Influence, Edges, Octree, OutsideCells, Cube, Legend, Surface, Count };
+
+constexpr size_t kLayerCount = size_t(Layer::Count);
+
+// Name for --layers and menus: centres, influence, edges, octree, outside, cube, legend, surface.
+const char* layerName(Layer layer);
+const char* layerTitle(Layer layer);
+std::optional<Layer> layerFromName(const std::string& name);
+
+struct LayerSet {
+    std::array<bool, kLayerCount> on{true, true, true, false, false, true, true, false};
+    bool operator[](Layer l) const { return on[size_t(l)]; }
+    bool& operator[](Layer l) { return on[size_t(l)]; }
+};
+
+// "centres,edges,octree" -> that set; throws InputError naming an unknown layer.
+LayerSet parseLayers(const std::string& list);
+std::string layerList();
+
+} // namespace mv::ui
