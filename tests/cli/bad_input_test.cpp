@@ -34,7 +34,15 @@ struct BadInput {
     int exitCode;
     std::string err;                    // exact stderr; {scene} is replaced
     std::string outContains = {};       // a piece stdout must hold, when not empty
+    const char* subcommand = nullptr;   // skipped in builds without it (mesh needs the GUI build's VTK)
+    std::function<void(const TempDir&)> setup = {}; // makes what the case needs beside the scene
 };
+
+// An output name that leads to /dev/full: a mesh's name must end in its format, so /dev/full itself won't do.
+std::function<void(const TempDir&)> linkToDevFull(const std::string& name)
+{
+    return [name](const TempDir& dir) { std::filesystem::create_symlink("/dev/full", dir.file(name)); };
+}
 
 std::string valid()
 {
@@ -274,6 +282,25 @@ std::vector<BadInput> cases()
         {"AnimateParamsDiskFull", valid,
          {"animate", "{scene}", "--frames", "2", "--params", "/dev/full", "--quiet"}, 1,
          "metavol: cannot write /dev/full: No space left on device\n"},
+        {"AnimateCsvDiskFullByLink", valid,
+         {"animate", "{scene}", "--frames", "2", "--csv", "{dir}/full.csv", "--quiet"}, 1,
+         "metavol: cannot write {dir}/full.csv: No space left on device\n", "", "animate", linkToDevFull("full.csv")},
+
+        // mesh writes --out (and --scene-out): the same promises, and a grid past the memory budget is refused.
+        {"MeshBadSceneWritesNothing", [] { return edited(R"("threshold": 0.25)", R"("threshold": -1)"); },
+         {"mesh", "{scene}", "--resolution", "16", "--out", "{dir}/m.vtp", "--quiet"}, 2,
+         "metavol: {scene}: threshold: must be > 0, got -1\n", "", "mesh"},
+        {"MeshUnknownFormat", valid, {"mesh", "{scene}", "--resolution", "16", "--out", "{dir}/m.xyz", "--quiet"}, 2,
+         "metavol: {dir}/m.xyz: unknown mesh format '.xyz': the file must end in .vtp, .ply, .obj or .stl\n", "", "mesh"},
+        {"MeshPastMemoryBudget", valid, {"mesh", "{scene}", "--resolution", "4096", "--out", "{dir}/m.vtp"}, 2,
+         "metavol: isosurface: a grid of 4096 x 2561 x 2561 cells needs about 276675 MB, past the budget of 2000 MB; "
+         "use a smaller resolution\n",
+         "", "mesh"},
+        {"MeshMissingDirectory", valid,
+         {"mesh", "{scene}", "--resolution", "16", "--out", "{dir}/missing/m.vtp", "--quiet"}, 1,
+         "metavol: cannot write {dir}/missing/m.vtp: No such file or directory\n", "", "mesh"},
+        {"MeshDiskFull", valid, {"mesh", "{scene}", "--resolution", "16", "--out", "{dir}/full.vtp", "--quiet"}, 1,
+         "metavol: cannot write {dir}/full.vtp: No space left on device\n", "", "mesh", linkToDevFull("full.vtp")},
     };
 }
 
@@ -287,8 +314,12 @@ class BadInputTable : public ::testing::TestWithParam<BadInput> {};
 TEST_P(BadInputTable, GivesTheExactMessageAndExitCodeAndLeavesNothingBehind)
 {
     const BadInput& c = GetParam();
+    if (c.subcommand && !hasSubcommand(c.subcommand))
+        GTEST_SKIP() << "this build has no " << c.subcommand;
     TempDir dir;
     const std::string scene = dir.write("scene.json", c.scene());
+    if (c.setup)
+        c.setup(dir);
     const std::vector<std::string> before = dir.entries();
     std::vector<std::string> args;
     for (const std::string& a : c.args)

@@ -28,7 +28,9 @@ RunResult runMetavol(const std::vector<std::string>& args)
     // The captures live outside any test's directory, so that they never count as an output left behind.
     TempDir capture;
     const std::string outPath = capture.file("stdout"), errPath = capture.file("stderr");
-    std::vector<std::string> argvStore = {METAVOL_EXE};
+    // METAVOL_TEST_EXE runs the tests against another build's executable (a GUI build's, with mesh and render).
+    const char* exe = std::getenv("METAVOL_TEST_EXE");
+    std::vector<std::string> argvStore = {exe && *exe ? exe : METAVOL_EXE};
     argvStore.insert(argvStore.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& a : argvStore)

@@ -11,7 +11,7 @@ struct RunResult {
     std::string err;
 };
 
-// Runs build/bin/metavol (METAVOL_EXE) with the arguments, stdin from /dev/null, and captures its output.
+// Runs build/bin/metavol (METAVOL_EXE, or the environment's METAVOL_TEST_EXE when set) with the arguments, stdin from /dev/null, and captures its output.
 RunResult runMetavol(const std::vector<std::string>& args);
 
 // Whether this build's metavol has the subcommand (mesh and render need the GUI build, for instance).
