@@ -129,6 +129,7 @@ struct PreservingAnimation::State {
         SubdivisionOptions s;
         s.cellBudget = options.cellBudget;
         ErrorControlOptions c;
+        c.startDepth = 4; // the coarsest lattice that meets the error: each measurement costs its cells
         c.relError = options.latticeRelError > 0 ? options.latticeRelError
                                                   : kLatticeErrorPerTolerance * options.solver.tolerance;
         const ControlledVolume v = refineToRelativeError(field, s, c);

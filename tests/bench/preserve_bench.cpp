@@ -4,7 +4,9 @@
 //
 // Run: build/bin/metavol_preserve_bench [--threads N] [--frames-blob N]
 #include "preserve/animation.h"
+#include "field/kernel.h"
 #include "test_support.h"
+#include "volume/error_control.h"
 
 #include <tbb/global_control.h>
 
@@ -76,6 +78,46 @@ Drift drift(const Scene& scene, TargetRule rule)
         d.largest = std::max(d.largest, std::abs(d.last));
         ++d.frames;
     });
+    return d;
+}
+
+// The volume of a frame's balls refined to 1e-5 estimated relative error: a reference far finer than the lattice.
+double referenceVolume(const Scene& scene, const std::vector<BallResult>& balls)
+{
+    std::vector<Ball> b;
+    for (const BallResult& r : balls)
+        b.push_back(r.ball);
+    ErrorControlOptions c;
+    c.relError = 1e-5;
+    return refineToRelativeError(Field(b, kernelByName(scene.kernel), scene.threshold), SubdivisionOptions{}, c)
+        .result.volume;
+}
+
+struct TrueDrift {
+    double leafEdge = 0, latticeDrift = 0, referenceDrift = 0, msPerFrame = 0;
+};
+
+// The drift from frame 0 to the last frame in the lattice's measure and against the reference.
+TrueDrift trueDrift(const Scene& scene, double latticeRelError)
+{
+    PreserveOptions o = preserveOptionsOf(scene);
+    o.latticeRelError = latticeRelError;
+    PreservingAnimation animation(scene, o);
+    FrameResult first, last;
+    double seconds = 0;
+    while (!animation.finished()) {
+        last = animation.next();
+        if (last.frame == 0)
+            first = last;
+        else
+            seconds += last.seconds;
+    }
+    TrueDrift d;
+    d.leafEdge = animation.leafEdge();
+    d.latticeDrift = (last.totalVolume - first.totalVolume) / first.totalVolume;
+    const double v0 = referenceVolume(scene, first.balls);
+    d.referenceDrift = (referenceVolume(scene, last.balls) - v0) / v0;
+    d.msPerFrame = 1000 * seconds / std::max(1, animation.frames() - 1);
     return d;
 }
 
@@ -167,5 +209,18 @@ int main(int argc, char** argv)
                     m.largest);
         std::fflush(stdout);
     }
+
+    std::printf("\ndrift from frame 0 to the last frame: in the lattice's measure and against a reference refined to "
+                "1e-5 (tolerance 1e-4, Illinois, the scenes' preserve block)\n");
+    std::printf("| animation | lattice rel. error | leaf edge | ms/frame | drift (lattice) | drift (reference) |\n");
+    std::printf("|---|---|---|---|---|---|\n");
+    for (const auto& [name, scene] : {std::pair<std::string, Scene>{"drops-38", drops},
+                                      std::pair<std::string, Scene>{"ten-merge", test::loadData("ten-merge.json")}})
+        for (double e : {2e-3, 5e-4}) {
+            const TrueDrift d = trueDrift(scene, e);
+            std::printf("| %s | %.0e | %.4g | %.1f | %.2g | %.2g |\n", name.c_str(), e, d.leafEdge, d.msPerFrame,
+                        d.latticeDrift, d.referenceDrift);
+            std::fflush(stdout);
+        }
     return 0;
 }
