@@ -15,7 +15,10 @@ struct BallArrays {
     std::vector<double> density;     // q
 
     size_t size() const { return x.size(); }
-    BallView view() const { return {x.data(), y.data(), z.data(), invRadiusSq.data(), density.data()}; }
+    BallView view() const
+    {
+        return {x.data(), y.data(), z.data(), invRadiusSq.data(), density.data(), radiusSq.data()};
+    }
 };
 
 struct FieldSample {

@@ -18,6 +18,7 @@ struct BallView {
     const double* z;
     const double* invRadiusSq; // 1 / R^2
     const double* density;     // q
+    const double* radiusSq;    // R^2
 };
 
 // A metaball density function f(s), s = r / R (paper Sect. 2, Fig. 1): f(0) = 1, f(1) = 0,
@@ -38,6 +39,11 @@ public:
     // and nearest point (ub). One virtual call per cell, with f inlined in the loop over balls.
     virtual Range tightSum(const double lo[3], const double hi[3], const BallView& balls, const uint32_t* ids,
                            size_t n) const = 0;
+    // tightSum for the eight octants of the box [lo, hi] split at mid, in one pass over the balls: octant o
+    // (x half o & 1, y half (o >> 1) & 1, z half o >> 2) gets out[o] and meets[o], the number of balls whose
+    // influence sphere meets it; the others are skipped, exactly as culling would drop them.
+    virtual void tightSumOctants(const double lo[3], const double mid[3], const double hi[3], const BallView& balls,
+                                 const uint32_t* ids, size_t n, Range out[8], uint32_t meets[8]) const = 0;
     // sum q f and its gradient at p over the balls ids[0..n).
     virtual double sampleSum(const double p[3], const BallView& balls, const uint32_t* ids, size_t n,
                              double gradient[3]) const = 0;
@@ -101,6 +107,43 @@ public:
             ub += q * Derived::f(near2 * inv);
         }
         return {lb, ub};
+    }
+    void tightSumOctants(const double lo[3], const double mid[3], const double hi[3], const BallView& b,
+                         const uint32_t* ids, size_t n, Range out[8], uint32_t meets[8]) const final
+    {
+        double lb[8] = {}, ub[8] = {};
+        uint32_t m[8] = {};
+        for (size_t k = 0; k < n; ++k) {
+            const uint32_t i = ids[k];
+            const double c[3] = {b.x[i], b.y[i], b.z[i]};
+            double near[3][2], far[3][2];
+            for (int a = 0; a < 3; ++a) {
+                // The same arithmetic as tightSum on each half, so the sums agree to the bit.
+                const double bounds[3] = {lo[a], mid[a], hi[a]};
+                for (int h = 0; h < 2; ++h) {
+                    const double toLo = c[a] - bounds[h], toHi = bounds[h + 1] - c[a];
+                    const double f = toLo > toHi ? toLo : toHi;
+                    const double d = toLo < 0 ? -toLo : (toHi < 0 ? -toHi : 0.0);
+                    far[a][h] = f * f;
+                    near[a][h] = d * d;
+                }
+            }
+            const double q = b.density[i], inv = b.invRadiusSq[i], r2 = b.radiusSq[i];
+            for (int o = 0; o < 8; ++o) {
+                const int hx = o & 1, hy = (o >> 1) & 1, hz = o >> 2;
+                const double nearSq = near[0][hx] + near[1][hy] + near[2][hz];
+                if (!(nearSq < r2))
+                    continue;
+                const double farSq = far[0][hx] + far[1][hy] + far[2][hz];
+                lb[o] += q * Derived::f(farSq * inv);
+                ub[o] += q * Derived::f(nearSq * inv);
+                ++m[o];
+            }
+        }
+        for (int o = 0; o < 8; ++o) {
+            out[o] = {lb[o], ub[o]};
+            meets[o] = m[o];
+        }
     }
     double sampleSum(const double p[3], const BallView& b, const uint32_t* ids, size_t n,
                      double gradient[3]) const final

@@ -282,6 +282,8 @@ private:
             addCoarseEstimate(k, box, kept, count, enclosure, sums);
         if (key.level < kSpawnLevels && !record_)
             visitChildrenInParallel(key, ids, begin, end, sums);
+        else if (key.level + 1 == depth_ && !record_)
+            visitFinestChildren(key, scratch, begin, end, sums);
         else
             visitChildren(key, scratch, begin, end, sums);
     }
@@ -334,6 +336,47 @@ private:
             ids.resize(childBegin);
         }
         halves.resize(halvesBegin);
+    }
+
+    // The eight finest children at once: most visits are finest cells, and judging them in one pass over the
+    // parent's balls (with the tight inclusion, as every finest cell is judged) saves the per-child
+    // culling, recursion and per-ball distance work. The numbers are those of visiting each child.
+    void visitFinestChildren(const CellKey& key, Scratch& scratch, size_t begin, size_t end, Sums& sums)
+    {
+        const Box parent = boxOf(key);
+        const Vec3 mid = boxOf(child(key, 0)).hi;
+        const double lo[3] = {parent.lo.x(), parent.lo.y(), parent.lo.z()};
+        const double m[3] = {mid.x(), mid.y(), mid.z()};
+        const double hi[3] = {parent.hi.x(), parent.hi.y(), parent.hi.z()};
+        Range sumsOf[8];
+        uint32_t meets[8];
+        field_.kernel().tightSumOctants(lo, m, hi, field_.arrays().view(), scratch.ids.data() + begin, end - begin, sumsOf,
+                                        meets);
+        const double t0 = field_.threshold();
+        for (int c = 0; c < 8; ++c) {
+            if (!countVisit(sums) || meets[c] == 0)
+                continue; // a child that meets no sphere is outside: F = -T0 there
+            sums.evaluations += 2;
+            sums.ballTerms += 2 * meets[c];
+            const CellState state = classify(Range{sumsOf[c].lo - t0, sumsOf[c].hi - t0});
+            if (state == CellState::Inside) {
+                ++sums.cells.inside;
+                sums.insideUnits += 1;
+            } else if (state == CellState::Undetermined) {
+                ++sums.cells.undetermined;
+                const CellKey ck = child(key, c);
+                const Box box = boxOf(ck);
+                const size_t childBegin = scratch.ids.size();
+                keepMeeting(box, scratch.ids, begin, end, scratch.ids);
+                const size_t count = scratch.ids.size() - childBegin;
+                sums.fractionSum += leafFraction(field_, box, scratch.ids.data() + childBegin, count, options_.leaf);
+                if (options_.leaf != LeafRule::Half) {
+                    ++sums.evaluations;
+                    sums.ballTerms += count;
+                }
+                scratch.ids.resize(childBegin);
+            }
+        }
     }
 
     void visitChildrenInParallel(const CellKey& key, const PodStack<uint32_t>& ids, size_t begin, size_t end,
