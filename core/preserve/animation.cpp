@@ -4,7 +4,6 @@
 #include "field/field.h"
 #include "field/kernel.h"
 #include "graph/partition_union.h"
-#include "volume/error_control.h"
 
 #include <tbb/parallel_for.h>
 
@@ -119,22 +118,34 @@ struct PreservingAnimation::State {
         return w;
     }
 
+    // The coarsest lattice whose own estimate (not an extrapolation of it: the solver measures on the lattice)
+    // has an estimated relative error within the request. Each run at depth d also gives the estimates at d - 1
+    // and d - 2; with the linear leaf rule's h^2 convergence, V_d is off by about (V_d - V_(d-1)) / 3.
     void chooseLattice(const std::vector<Ball>& frame0)
     {
         if (options.eps > 0) {
             volume.eps = options.eps;
             return;
         }
+        const double wanted = options.latticeRelError > 0 ? options.latticeRelError
+                                                          : kLatticeErrorPerTolerance * options.solver.tolerance;
         const Field field(frame0, kernel, scene.threshold);
         SubdivisionOptions s;
         s.cellBudget = options.cellBudget;
-        ErrorControlOptions c;
-        c.startDepth = 4; // the coarsest lattice that meets the error: each measurement costs its cells
-        c.relError = options.latticeRelError > 0 ? options.latticeRelError
-                                                  : kLatticeErrorPerTolerance * options.solver.tolerance;
-        const ControlledVolume v = refineToRelativeError(field, s, c);
-        volume.eps = v.result.leafEdge > 0 ? v.result.leafEdge : 1.0;
-        latticeError = v.result.volume > 0 ? v.estimatedError / v.result.volume : 0;
+        VolumeResult r;
+        double error = 0;
+        for (int depth = 4; depth <= 24; ++depth) {
+            s.depth = depth;
+            r = subdivisionVolume(field, s);
+            const double d1 = r.volume - r.coarser[0], d0 = r.coarser[0] - r.coarser[1];
+            error = std::isnan(d0) ? r.upper - r.lower : std::max(std::fabs(d1) / 3, std::fabs(d0) / 12);
+            if (r.upper == 0 || error <= wanted * r.volume)
+                break;
+            if (double(r.cells.visited) * 4.5 > double(options.cellBudget))
+                break; // the next depth would pass the budget: keep this one, its error is reported
+        }
+        volume.eps = r.leafEdge > 0 ? r.leafEdge : 1.0;
+        latticeError = r.volume > 0 ? error / r.volume : 0;
     }
 
     // Solves one set from the frame's balls (before any adjustment of this frame).

@@ -35,8 +35,9 @@ struct PreserveOptions {
     uint64_t cellBudget = kDefaultCellBudget; // per volume measurement
 };
 
-// The default lattice error per unit of tolerance: 20 gives 2e-3 at the default tolerance 1e-4, which keeps
-// drops-38 within 40 ms per frame on 2 cores; the true drift it leaves is measured in the README.
+// The default lattice error per unit of tolerance: 20 gives 2e-3 at the default tolerance 1e-4. The lattice's
+// bias changes as sets change shape, so it shows as true drift (measured in the README); a finer lattice costs
+// four times the cells per halving.
 constexpr double kLatticeErrorPerTolerance = 20;
 
 // The scene's preserve block over the program's defaults.
