@@ -14,6 +14,8 @@ struct GuiCommandOptions {
     int measureDrag = 0;
     int dragBall = 0;
     std::string screenshot;
+    int frame = 0;
+    std::string layers;
 };
 
 } // namespace
@@ -29,13 +31,18 @@ Action addGuiCommand(CLI::App& app)
         ->check(CLI::Range(1, 100000));
     cmd->add_option("--ball", o->dragBall, "ball dragged by --measure-drag")->check(CLI::NonNegativeNumber)
         ->capture_default_str();
-    cmd->add_option("--screenshot", o->screenshot, "save a PNG of the whole window once it is shown, and quit");
+    cmd->add_option("--screenshot", o->screenshot,
+                    "save a PNG of the whole window once the preserved frames are computed, and quit");
+    cmd->add_option("--frame", o->frame, "frame shown first")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--layers", o->layers, "layers shown (as for metavol render --layers)");
     return [o, cmd] {
         ui::GuiOptions g;
         g.scenePath = o->scenePath.empty() ? defaultScenePath() : o->scenePath;
         g.measureDragSteps = o->measureDrag;
         g.measureDragBall = o->dragBall;
         g.screenshotPath = o->screenshot;
+        g.frame = o->frame;
+        g.layers = o->layers;
         char name[] = "metavol";
         char* argv[] = {name, nullptr};
         int argc = 1;

@@ -23,12 +23,13 @@ bool surfaceAvailable()
 #endif
 }
 
-FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameters& parameters)
+FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameters& parameters,
+                              const std::vector<Ball>* balls)
 {
     const auto start = std::chrono::steady_clock::now();
     FrameSnapshot s;
     s.frame = std::clamp(frame, 0, std::max(0, scene.animation.frames - 1));
-    s.balls = scene.ballsAtFrame(s.frame);
+    s.balls = balls ? *balls : scene.ballsAtFrame(s.frame);
     s.graph = buildMetaballGraph(s.balls);
     s.sets = connectedComponents(s.graph);
     s.setOf = blockIndex(s.sets, s.balls.size());

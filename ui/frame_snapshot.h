@@ -44,7 +44,9 @@ struct FrameSnapshot {
 // Whether this build can extract isosurfaces (the mesh module is linked).
 bool surfaceAvailable();
 
-// Computes a frame's snapshot of the scene; throws InputError on an unknown kernel.
-FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameters& parameters);
+// Computes a frame's snapshot of the scene; throws InputError on an unknown kernel. balls (may be null)
+// replaces the frame's keyframed balls, e.g. by the ones preservation adjusted.
+FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameters& parameters,
+                              const std::vector<Ball>* balls = nullptr);
 
 } // namespace mv::ui

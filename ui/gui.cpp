@@ -2,6 +2,11 @@
 
 #include "error.h"
 #include "ui/main_window.h"
+#include "ui/series_worker.h"
+
+#include <QAction>
+#include <QElapsedTimer>
+#include <QThread>
 
 #include <QApplication>
 #include <QSurfaceFormat>
@@ -49,7 +54,23 @@ int runGui(int argc, char** argv, const GuiOptions& options)
     window.show();
     if (options.measureDragSteps > 0 || !options.screenshotPath.empty()) {
         int code = 0;
+        if (!options.layers.empty()) {
+            const LayerSet layers = parseLayers(options.layers);
+            for (size_t i = 0; i < kLayerCount; ++i)
+                window.setLayer(Layer(i), layers.on[i]);
+        }
         QTimer::singleShot(300, &window, [&] {
+            if (!options.screenshotPath.empty() && options.waitForSeries) {
+                QElapsedTimer waited;
+                waited.start();
+                while (window.seriesWorker()->running() && waited.elapsed() < 60000) {
+                    QApplication::processEvents();
+                    QThread::msleep(20);
+                }
+                QApplication::processEvents();
+            }
+            window.setFrame(options.frame);
+            QApplication::processEvents();
             if (options.measureDragSteps > 0) {
                 const double rate = window.measureDragRate(options.measureDragBall, options.measureDragSteps);
                 std::printf("drag: ball %d, %d steps, %.1f updates/s (edit, recompute, redraw), snapshot %.1f ms\n",

@@ -9,6 +9,9 @@ struct GuiOptions {
     int measureDragSteps = 0;   // > 0: drag a ball that many steps, print the rate, and quit
     int measureDragBall = 0;
     std::string screenshotPath; // non-empty: save a screenshot of the whole window, and quit
+    int frame = 0;              // shown first
+    std::string layers;         // non-empty: the layers shown, as for metavol render --layers
+    bool waitForSeries = true;  // a screenshot waits for the preserved frames (at most a minute)
 };
 
 // Runs the window until it is closed; returns the exit code. Throws Error when there is no display.

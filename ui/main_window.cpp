@@ -12,6 +12,9 @@
 #include "ui/octree_panel.h"
 #include "ui/parameters_panel.h"
 #include "ui/scene_edit_command.h"
+#include "ui/series_worker.h"
+#include "ui/volume_plot.h"
+#include "preserve/edit_step.h"
 
 #include <QAction>
 #include <QApplication>
@@ -25,7 +28,9 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMouseEvent>
+#include <QProgressBar>
 #include <QSettings>
+#include <QToolButton>
 #include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -75,12 +80,44 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 
     dragger_ = std::make_unique<BallDragger>(renderWindow_->GetInteractor(), view_.renderer());
     dragger_->onMove = [this](const Vec3& p) {
-        if (selectedBall_ >= 0) {
-            dragging_ = true;
-            moveBall(selectedBall_, p);
-        }
+        if (selectedBall_ < 0)
+            return;
+        if (!dragging_)
+            beginDrag();
+        moveBall(selectedBall_, p);
     };
-    dragger_->onEnd = [this] { dragging_ = false; ++dragSerial_; };
+    dragger_->onEnd = [this] {
+        if (dragging_)
+            endDrag();
+    };
+
+    worker_ = new SeriesWorker(this);
+    seriesTimer_ = new QTimer(this);
+    seriesTimer_->setSingleShot(true);
+    seriesTimer_->setInterval(250); // an edit burst (typing, a spin box) starts one run, not one per step
+    connect(seriesTimer_, &QTimer::timeout, this, &MainWindow::startSeries);
+    connect(worker_, &SeriesWorker::progress, this, [this](int done, int total) {
+        progress_->setRange(0, total);
+        progress_->setValue(done);
+    });
+    connect(worker_, &SeriesWorker::finished, this, [this](std::shared_ptr<const FrameSeries> series) {
+        series_ = std::move(series);
+        leafEdge_ = series_->leafEdge;
+        edit_.reset();
+        plot_->setSeries(series_);
+        progress_->hide();
+        cancelButton_->hide();
+        refresh();
+    });
+    connect(worker_, &SeriesWorker::failed, this, [this](const QString& message) {
+        progress_->hide();
+        cancelButton_->hide();
+        statusBar()->showMessage("Preservation failed: " + message, 10000);
+    });
+    connect(worker_, &SeriesWorker::cancelled, this, [this] {
+        progress_->hide();
+        cancelButton_->hide();
+    });
 
     undo_ = new QUndoStack(this);
     connect(undo_, &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
@@ -95,6 +132,20 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     statusBar()->addPermanentWidget(volumeLabel_);
     statusBar()->addPermanentWidget(setsLabel_);
     statusBar()->addPermanentWidget(timeLabel_);
+    progress_ = new QProgressBar(this);
+    progress_->setMaximumWidth(180);
+    progress_->setFormat("frames %v / %m");
+    progress_->hide();
+    cancelButton_ = new QToolButton(this);
+    cancelButton_->setText("Cancel");
+    cancelButton_->setToolTip("Stop computing the preserved frames");
+    cancelButton_->hide();
+    connect(cancelButton_, &QToolButton::clicked, this, [this] {
+        worker_->cancel();
+        statusBar()->showMessage("Preservation cancelled: frames show the keyframed balls", 6000);
+    });
+    statusBar()->addPermanentWidget(progress_);
+    statusBar()->addPermanentWidget(cancelButton_);
 
     resize(1500, 950);
     readSettings();
@@ -106,6 +157,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 
 MainWindow::~MainWindow()
 {
+    worker_->cancel();
+    worker_->wait();
     dragger_.reset();
 }
 
@@ -165,6 +218,15 @@ void MainWindow::createActions()
     });
     reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
 
+    viewMenu->addSeparator();
+    preserveAction_ = viewMenu->addAction("&Preserve volume (animation and drags)");
+    preserveAction_->setCheckable(true);
+    preserveAction_->setChecked(preserve_);
+    preserveAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    connect(preserveAction_, &QAction::toggled, this, &MainWindow::setPreserve);
+    layers->addSeparator();
+    layers->addAction(preserveAction_);
+
     QMenu* exportMenu = menuBar()->addMenu("E&xport");
     QAction* shot = exportMenu->addAction("&Screenshot of the view (PNG)...", this, &MainWindow::exportScreenshot);
     shot->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
@@ -203,11 +265,15 @@ void MainWindow::createDocks()
     QDockWidget* setsDock = dock(components_, "Sets (components)", "components", Qt::RightDockWidgetArea);
     QDockWidget* paramsDock = dock(paramsPanel_, "Parameters", "parameters", Qt::LeftDockWidgetArea);
     QDockWidget* octreeDock = dock(octree_, "Octree", "octree", Qt::LeftDockWidgetArea);
+    plot_ = new VolumePlot(this);
+    QDockWidget* plotDock = dock(plot_, "Volume over time", "volume_plot", Qt::BottomDockWidgetArea);
     splitDockWidget(ballsDock, setsDock, Qt::Vertical);
     splitDockWidget(paramsDock, octreeDock, Qt::Vertical);
     resizeDocks({ballsDock, paramsDock}, {430, 330}, Qt::Horizontal);
     resizeDocks({ballsDock, setsDock}, {620, 200}, Qt::Vertical);
-    for (QDockWidget* d : {ballsDock, setsDock, paramsDock, octreeDock})
+    resizeDocks({paramsDock, octreeDock}, {260, 520}, Qt::Vertical);
+    resizeDocks({plotDock}, {230}, Qt::Vertical);
+    for (QDockWidget* d : {ballsDock, setsDock, paramsDock, octreeDock, plotDock})
         viewMenu_->addAction(d->toggleViewAction());
 
     connect(balls_, &BallsPanel::ballEdited, this, &MainWindow::onBallEdited);
@@ -334,6 +400,10 @@ bool MainWindow::openScene(const QString& path)
     view_.setSelectedCell(-1);
     octree_->clearCell();
     undo_->clear();
+    series_.reset();
+    edit_.reset();
+    plot_->clear();
+    startSeries();
     paramsPanel_->setScene(scene_);
     {
         const QSignalBlocker a(frameSlider_), b(frameBox_);
@@ -384,6 +454,12 @@ void MainWindow::moveBall(int ball, const Vec3& centre)
 void MainWindow::applyScene(const Scene& scene)
 {
     scene_ = scene;
+    series_.reset(); // computed for the scene before the edit
+    worker_->cancel();
+    if (!dragging_) {
+        edit_.reset();
+        seriesTimer_->start();
+    }
     paramsPanel_->setScene(scene_);
     refresh();
     updateTitle();
@@ -460,15 +536,40 @@ void MainWindow::selectCell(int cell)
 void MainWindow::refresh()
 {
     const auto start = std::chrono::steady_clock::now();
+    shownResult_ = nullptr;
+    std::vector<Ball> adjusted;
     try {
-        snapshot_ = computeSnapshot(scene_, frame_, parameters_);
+        if (preserve_ && dragging_ && dragBefore_.size() == scene_.balls.size()) {
+            // Sect. 2 on a hand edit: the dragged ball moves, its set is re-solved to keep its volume.
+            std::vector<Ball> after = dragBefore_;
+            const std::vector<Ball> keyed = scene_.ballsAtFrame(frame_);
+            for (size_t i = 0; i < after.size(); ++i)
+                after[i].center = keyed[i].center;
+            PreserveOptions options = preserveOptionsOf(scene_);
+            options.eps = leafEdge_;
+            edit_ = preserveEdit(scene_, dragBefore_, after, options);
+            editFrame_ = frame_;
+        }
+        if (preserve_ && edit_ && editFrame_ == frame_)
+            shownResult_ = &*edit_;
+        else if (preserve_ && series_ && size_t(frame_) < series_->preserved.size())
+            shownResult_ = &series_->preserved[size_t(frame_)];
+        if (shownResult_)
+            for (const BallResult& b : shownResult_->balls)
+                adjusted.push_back(b.ball);
+        snapshot_ = computeSnapshot(scene_, frame_, parameters_, shownResult_ ? &adjusted : nullptr);
     } catch (const std::exception& e) {
         reportError("Cannot compute the frame", QString::fromStdString(e.what()));
         return;
     }
+    std::vector<double> weights;
+    if (shownResult_)
+        for (const BallResult& b : shownResult_->balls)
+            weights.push_back(b.weight);
     view_.setSnapshot(scene_, snapshot_);
-    balls_->setSnapshot(snapshot_);
+    balls_->setSnapshot(snapshot_, weights);
     components_->setSnapshot(snapshot_);
+    plot_->setFrame(frame_);
     octree_->setSnapshot(snapshot_);
     view_.setDepthLimit(octree_->depthLimit());
     if (selectedBall_ >= int(snapshot_.balls.size()))
@@ -502,6 +603,13 @@ void MainWindow::updateStatus()
     if (snapshot_.hasSurface)
         volume += snapshot_.cgalVolume ? QString("  |  mesh (CGAL) %1").arg(human(*snapshot_.cgalVolume))
                                        : QString("  |  mesh not closed");
+    if (shownResult_) {
+        double worst = 0;
+        for (const SetResult& set : shownResult_->sets)
+            worst = std::max(worst, std::abs(set.relativeError()));
+        volume += QString("  |  preserved: target %1, worst set error %2")
+                      .arg(human(shownResult_->totalTarget), human(worst));
+    }
     setsLabel_->setText(QString("%1 set%2").arg(snapshot_.sets.size()).arg(snapshot_.sets.size() == 1 ? "" : "s"));
     timeLabel_->setText(QString("frame time %1 ms").arg(lastFrameSeconds_ * 1e3, 0, 'f', 1));
 }
@@ -680,6 +788,41 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event)
     return QMainWindow::eventFilter(watched, event);
 }
 
+void MainWindow::setPreserve(bool on)
+{
+    if (preserveAction_->isChecked() != on) {
+        preserveAction_->setChecked(on);
+        return;
+    }
+    preserve_ = on;
+    refresh();
+}
+
+void MainWindow::startSeries()
+{
+    if (scene_.balls.empty())
+        return;
+    progress_->setRange(0, std::max(1, scene_.animation.frames));
+    progress_->setValue(0);
+    progress_->show();
+    cancelButton_->show();
+    worker_->start(scene_);
+}
+
+void MainWindow::beginDrag()
+{
+    dragging_ = true;
+    dragBefore_ = snapshot_.balls;
+}
+
+void MainWindow::endDrag()
+{
+    dragging_ = false;
+    ++dragSerial_;
+    dragBefore_.clear();
+    seriesTimer_->start();
+}
+
 double MainWindow::measureDragRate(int ball, int steps)
 {
     if (ball < 0 || size_t(ball) >= snapshot_.balls.size() || steps <= 0)
@@ -690,17 +833,17 @@ double MainWindow::measureDragRate(int ball, int steps)
     QApplication::processEvents();
     QElapsedTimer timer;
     timer.start();
-    dragging_ = true;
+    beginDrag();
     for (int k = 1; k <= steps; ++k) {
         const double a = 2 * M_PI * k / steps;
         moveBall(ball, start + Vec3(r * std::sin(a), 0, r * (1 - std::cos(a))));
         QApplication::processEvents();
     }
-    dragging_ = false;
-    ++dragSerial_;
     const double seconds = timer.nsecsElapsed() * 1e-9;
+    endDrag();
     return seconds > 0 ? steps / seconds : 0;
 }
+
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {

@@ -3,14 +3,18 @@
 #include "ui/frame_snapshot.h"
 #include "ui/scene_view.h"
 #include "ui/view_parameters.h"
+#include "preserve/animation.h"
 
 #include <QMainWindow>
 
 #include <array>
 #include <memory>
+#include <optional>
 
 class QAction;
 class QLabel;
+class QProgressBar;
+class QToolButton;
 class QMenu;
 class QSlider;
 class QSpinBox;
@@ -22,6 +26,9 @@ class vtkGenericOpenGLRenderWindow;
 namespace mv::ui {
 
 class BallDragger;
+class SeriesWorker;
+class VolumePlot;
+struct FrameSeries;
 class BallsPanel;
 class ComponentsPanel;
 class OctreePanel;
@@ -46,6 +53,20 @@ public:
     void setLayer(Layer layer, bool on);
     void selectBall(int ball);
     void selectCell(int cell);
+
+    // Preservation on: frames come from the preserved series and drags are re-solved (Sect. 2).
+    void setPreserve(bool on);
+    bool preserve() const { return preserve_; }
+    // The preserved series of the current scene, or null while it is computed.
+    const FrameSeries* series() const { return series_.get(); }
+    SeriesWorker* seriesWorker() const { return worker_; }
+    VolumePlot* volumePlot() const { return plot_; }
+    // The frame result shown: the series' frame, the last drag's re-solve, or null (keyframed balls).
+    const FrameResult* shownResult() const { return shownResult_; }
+    // A drag as the handle does it: beginDrag, moveBall for each mouse move, endDrag (one undo step; the
+    // series is then computed again for the edited scene).
+    void beginDrag();
+    void endDrag();
 
     // Errors go to a message box unless quiet (tests); the last one is kept either way.
     void setQuietErrors(bool quiet) { quietErrors_ = quiet; }
@@ -131,6 +152,21 @@ private:
     QLabel* setsLabel_ = nullptr;
     QLabel* timeLabel_ = nullptr;
     double lastFrameSeconds_ = 0;
+
+    bool preserve_ = true;
+    SeriesWorker* worker_ = nullptr;
+    std::shared_ptr<const FrameSeries> series_;
+    std::optional<FrameResult> edit_;   // the last drag's preserved step, shown until the series catches up
+    std::vector<Ball> dragBefore_;      // the shown balls when the drag began
+    const FrameResult* shownResult_ = nullptr;
+    QAction* preserveAction_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QToolButton* cancelButton_ = nullptr;
+    QTimer* seriesTimer_ = nullptr;
+    VolumePlot* plot_ = nullptr;
+    double leafEdge_ = 0;
+    int editFrame_ = -1;
+    void startSeries();
 };
 
 } // namespace mv::ui

@@ -5,11 +5,15 @@
 #include "scene/scene_io.h"
 #include "ui/balls_panel.h"
 #include "ui/main_window.h"
+#include "ui/series_worker.h"
+#include "ui/volume_plot.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QTableWidget>
+#include <QElapsedTimer>
 #include <QTemporaryDir>
+#include <QThread>
 #include <QUndoStack>
 
 #include <gtest/gtest.h>
@@ -168,6 +172,66 @@ TEST_F(MainWindowTest, SaveToAnUnwritablePlaceIsReported)
     EXPECT_FALSE(window->saveSceneAs(dir.filePath("no/such/dir/scene.json")));
     EXPECT_FALSE(window->lastError().isEmpty());
     EXPECT_TRUE(window->scenePath().endsWith("fig3-five-balls.json"));
+}
+
+} // namespace
+} // namespace mv::ui
+
+namespace mv::ui {
+namespace {
+
+// Waits for the preserved frames of the current scene (the worker thread), at most 20 s.
+bool waitForSeries(MainWindow& window)
+{
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < 20000) {
+        QApplication::processEvents();
+        if (window.series() && !window.seriesWorker()->running())
+            return true;
+        QThread::msleep(10);
+    }
+    return false;
+}
+
+TEST_F(MainWindowTest, DraggingABallReSolvesItsSetAndChangesTheVolumePlot)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("fig3-animation.json"))) << window->lastError().toStdString();
+    ASSERT_TRUE(waitForSeries(*window));
+    const int frame = std::min(5, window->scene().animation.frames - 1);
+    window->setFrame(frame);
+    ASSERT_NE(window->shownResult(), nullptr);
+    const auto before = window->volumePlot()->lines();
+    ASSERT_GE(before.size(), 3u);
+    EXPECT_EQ(before[0].y.size(), size_t(window->scene().animation.frames));
+
+    const int ball = 0;
+    const Vec3 start = window->snapshot().balls[ball].center;
+    window->beginDrag();
+    for (int k = 1; k <= 4; ++k)
+        window->moveBall(ball, start + Vec3(0.08 * k, 0.0, 0.05 * k));
+    const FrameResult* r = window->shownResult();
+    ASSERT_NE(r, nullptr);
+    EXPECT_TRUE(r->balls[ball].moving);
+    EXPECT_TRUE((r->balls[ball].ball.center - (start + Vec3(0.32, 0, 0.2))).norm() < 1e-9);
+    const double tolerance = window->scene().preserve.tolerance;
+    const SetResult& set = r->sets[r->balls[ball].set];
+    EXPECT_TRUE(set.solved);
+    EXPECT_LE(std::abs(set.relativeError()), tolerance * 1.0001) << "target " << set.target << " reached " << set.volume;
+    window->endDrag();
+    EXPECT_EQ(window->undoStack()->count(), 1);
+
+    QElapsedTimer t; // the series restarts after a short pause and replaces the plot
+    t.start();
+    while (t.elapsed() < 20000 && window->volumePlot()->lines().size() >= 1 &&
+           window->volumePlot()->lines()[1].y == before[1].y) {
+        QApplication::processEvents();
+        QThread::msleep(10);
+    }
+    const auto after = window->volumePlot()->lines();
+    ASSERT_GE(after.size(), 3u);
+    EXPECT_NE(after[1].y, before[1].y) << "the reached volume did not change";
+    EXPECT_NE(after[2].y, before[2].y) << "the unpreserved volume did not change";
 }
 
 } // namespace

@@ -1,0 +1,50 @@
+#pragma once
+#include "preserve/animation.h"
+#include "scene/scene.h"
+
+#include <QObject>
+
+#include <atomic>
+#include <memory>
+#include <vector>
+
+class QThread;
+
+namespace mv::ui {
+
+// The animation's frames, with the scene's preservation and without it (mode none): the timeline shows the
+// first, the volume plot both.
+struct FrameSeries {
+    std::vector<FrameResult> preserved;
+    std::vector<FrameResult> unpreserved;
+    PreserveOptions options;
+    double leafEdge = 0; // the lattice the preserved run chose at frame 0, reused by edits
+};
+
+// Computes a FrameSeries in a worker thread, frame by frame, so that the window never waits; a new start
+// cancels the run in progress. Signals arrive in the owner's thread.
+class SeriesWorker : public QObject {
+    Q_OBJECT
+public:
+    explicit SeriesWorker(QObject* parent = nullptr);
+    ~SeriesWorker() override;
+
+    void start(const Scene& scene);
+    void cancel();
+    bool running() const;
+    // Blocks until the run in progress ends (tests, shutdown).
+    void wait();
+
+signals:
+    void progress(int done, int total);
+    void finished(std::shared_ptr<const mv::ui::FrameSeries> series);
+    void failed(const QString& message);
+    void cancelled();
+
+private:
+    QThread* thread_ = nullptr;
+    std::shared_ptr<std::atomic<bool>> cancel_;
+    int generation_ = 0;
+};
+
+} // namespace mv::ui
