@@ -29,6 +29,7 @@ struct MeshOptions {
     std::string scenePath;  // the frame's scene JSON, when given
     double relError = 1e-4; // the subdivision's target
     bool normals = true;
+    bool narrowBand = false;
     double memoryBudgetMb = double(kDefaultMeshMemoryBudget) / 1e6;
     bool quiet = false;
 };
@@ -66,6 +67,7 @@ nlohmann::json resultJson(const FrameCrossCheck& c, const Isosurface& surface, c
                  {"rejected_triangles", c.rejectedTriangles},
                  {"cell_edge", c.cellEdge},
                  {"cells", {surface.grid.cells[0], surface.grid.cells[1], surface.grid.cells[2]}},
+                 {"evaluations", surface.evaluations},
                  {"file", o.outPath},
                  {"extraction_seconds", c.extractionSeconds},
                  {"check_seconds", c.checkSeconds}};
@@ -131,6 +133,7 @@ int run(MeshOptions& o)
     iso.grid.cellEdge = o.cellEdge;
     iso.grid.memoryBudget = uint64_t(o.memoryBudgetMb * 1e6);
     iso.normals = o.normals;
+    iso.narrowBand = o.narrowBand;
     sampleGrid(field.bounds(), iso.grid); // refuses a grid past the budget before the subdivision runs
 
     const auto start = std::chrono::steady_clock::now();
@@ -195,6 +198,9 @@ Action addMeshCommand(CLI::App& app)
         ->check(positiveNumber())
         ->capture_default_str();
     cmd->add_flag("--normals,!--no-normals", o->normals, "write unit normals -grad F / |grad F| (default on)");
+    cmd->add_flag("--narrow-band", o->narrowBand,
+                  "evaluate F only in blocks of 4^3 cells the tight inclusion (Sect. 3.2) cannot certify: the same "
+                  "mesh from 20 to 40% of the evaluations");
     cmd->add_option("--memory-budget", o->memoryBudgetMb, "refuse a grid that needs more memory than this (MB)")
         ->check(positiveNumber())
         ->capture_default_str();

@@ -32,12 +32,12 @@ int main(int argc, char** argv)
     const std::vector<Case> cases = {{"drops-38.json", {0, 30, 59}}, {"blob-1000.json", {0}}};
 
     std::printf("| scene | resolution | grid | triangles | sampling s | contour s | extraction s | cross-check s | "
-                "CGAL vs VTK | expected extraction error |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+                "CGAL vs VTK | expected extraction error | narrow-band sampling s | evaluated |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Case& c : cases) {
         const Scene scene = test::loadData(c.file);
         for (int resolution : resolutions) {
-            double sample = 0, contour = 0, check = 0, library = 0, expected = 0;
+            double sample = 0, contour = 0, check = 0, library = 0, expected = 0, band = 0, evaluated = 0;
             size_t triangles = 0;
             bool closed = true;
             std::string grid;
@@ -47,6 +47,10 @@ int main(int argc, char** argv)
                 o.grid.resolution = resolution;
                 const Isosurface s = extractIsosurface(field, o);
                 const FrameCrossCheck x = crossCheckSurface(field, s, SubdivisionVolume{});
+                o.narrowBand = true;
+                const Isosurface b = extractIsosurface(field, o);
+                band += b.sampleSeconds;
+                evaluated += double(b.evaluations) / double(s.evaluations);
                 sample += s.sampleSeconds;
                 contour += s.contourSeconds;
                 check += x.checkSeconds;
@@ -59,9 +63,10 @@ int main(int argc, char** argv)
                        std::to_string(s.grid.cells[2]);
             }
             const double n = double(c.frames.size());
-            std::printf("| %s | %d | %s | %zu | %.3f | %.3f | %.3f | %.3f | %s %.1e | %.2e |\n", c.file, resolution,
-                        grid.c_str(), size_t(double(triangles) / n), sample / n, contour / n, (sample + contour) / n,
-                        check / n, closed ? "closed," : "NOT closed,", library, expected);
+            std::printf("| %s | %d | %s | %zu | %.3f | %.3f | %.3f | %.3f | %s %.1e | %.2e | %.3f | %.0f%% |\n", c.file,
+                        resolution, grid.c_str(), size_t(double(triangles) / n), sample / n, contour / n,
+                        (sample + contour) / n, check / n, closed ? "closed," : "NOT closed,", library, expected,
+                        band / n, 100 * evaluated / n);
             std::fflush(stdout);
         }
     }

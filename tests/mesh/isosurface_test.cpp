@@ -115,6 +115,28 @@ TEST(Isosurface, IdenticalForAnyThreadCount)
     EXPECT_EQ(one.normals, many.normals);
 }
 
+// Sampling only the blocks the tight inclusion (Sect. 3.2) cannot certify gives the same triangles, with far
+// fewer field evaluations.
+TEST(Isosurface, Sect32NarrowBandGivesTheSameMeshWithFewerEvaluations)
+{
+    for (const char* name : {"drops-38.json", "fig3-five-balls.json", "blob-1000.json"}) {
+        const Scene scene = test::loadData(name);
+        const Field field(scene.ballsAtFrame(scene.animation.frames / 2), kernelByName(scene.kernel), scene.threshold);
+        IsosurfaceOptions o;
+        o.grid.resolution = 64;
+        const Isosurface full = extractIsosurface(field, o);
+        o.narrowBand = true;
+        const Isosurface band = extractIsosurface(field, o);
+        SCOPED_TRACE(name);
+        ASSERT_EQ(band.mesh.triangles, full.mesh.triangles);
+        ASSERT_EQ(band.mesh.points.size(), full.mesh.points.size());
+        for (size_t k = 0; k < full.mesh.points.size(); ++k)
+            ASSERT_NEAR(band.mesh.points[k], full.mesh.points[k], 1e-6 * full.grid.cellEdge);
+        EXPECT_EQ(full.evaluations, full.grid.samples());
+        EXPECT_LT(band.evaluations, full.evaluations / 2);
+    }
+}
+
 TEST(Isosurface, EmptyLiquidGivesAnEmptyClosedMesh)
 {
     // T0 above the field's maximum: F < 0 everywhere.
