@@ -164,24 +164,28 @@ class TrackingParser {
 public:
     using Dom = nlohmann::detail::json_sax_dom_parser<json>;
 
-    TrackingParser(json& root, const std::string& text, const std::string& source)
-        : dom_(root), text_(text), source_(source)
+    // countOnly: check the limits and report errors without building anything (a first pass over large text).
+    TrackingParser(json& root, const std::string& text, const std::string& source, bool countOnly = false)
+        : dom_(root), text_(text), source_(source), countOnly_(countOnly)
     {
     }
 
-    bool null() { return value() && dom_.null(); }
-    bool boolean(bool v) { return value() && dom_.boolean(v); }
-    bool number_integer(json::number_integer_t v) { return value() && dom_.number_integer(v); }
-    bool number_unsigned(json::number_unsigned_t v) { return value() && dom_.number_unsigned(v); }
-    bool number_float(json::number_float_t v, const json::string_t& s) { return value() && dom_.number_float(v, s); }
-    bool string(json::string_t& v) { return value() && dom_.string(v); }
-    bool binary(json::binary_t& v) { return value() && dom_.binary(v); }
+    bool null() { return value() && (countOnly_ || dom_.null()); }
+    bool boolean(bool v) { return value() && (countOnly_ || dom_.boolean(v)); }
+    bool number_integer(json::number_integer_t v) { return value() && (countOnly_ || dom_.number_integer(v)); }
+    bool number_unsigned(json::number_unsigned_t v) { return value() && (countOnly_ || dom_.number_unsigned(v)); }
+    bool number_float(json::number_float_t v, const json::string_t& s)
+    {
+        return value() && (countOnly_ || dom_.number_float(v, s));
+    }
+    bool string(json::string_t& v) { return value() && (countOnly_ || dom_.string(v)); }
+    bool binary(json::binary_t& v) { return value() && (countOnly_ || dom_.binary(v)); }
 
     bool start_object(size_t n)
     {
         value();
         push(false);
-        return dom_.start_object(n);
+        return countOnly_ || dom_.start_object(n);
     }
 
     bool key(json::string_t& k)
@@ -192,26 +196,26 @@ public:
             fail(path(), "duplicate key");
         }
         f.key = k;
-        return dom_.key(k);
+        return countOnly_ || dom_.key(k);
     }
 
     bool end_object()
     {
         frames_.pop_back();
-        return dom_.end_object();
+        return countOnly_ || dom_.end_object();
     }
 
     bool start_array(size_t n)
     {
         value();
         push(true);
-        return dom_.start_array(n);
+        return countOnly_ || dom_.start_array(n);
     }
 
     bool end_array()
     {
         frames_.pop_back();
-        return dom_.end_array();
+        return countOnly_ || dom_.end_array();
     }
 
     template <class Exception>
@@ -289,12 +293,21 @@ private:
     Dom dom_;
     const std::string& text_;
     const std::string& source_;
+    bool countOnly_ = false;
     std::vector<Frame> frames_;
 };
 
 json parseJson(const std::string& text, const std::string& source)
 {
     json doc;
+    // Large text is read once without building anything, so that a file past a limit (a million balls and
+    // one) is refused before its document takes memory; small text is not worth the second pass.
+    constexpr size_t kCheckFirstBytes = 8u << 20;
+    if (text.size() > kCheckFirstBytes) {
+        json unused;
+        TrackingParser check(unused, text, source, true);
+        json::sax_parse(text, &check, json::input_format_t::json, true, false);
+    }
     TrackingParser parser(doc, text, source);
     json::sax_parse(text, &parser, json::input_format_t::json, true, false);
     return doc;
