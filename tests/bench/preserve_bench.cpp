@@ -11,6 +11,7 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -126,7 +127,7 @@ struct Row {
     std::string method;
     int frames = 0;
     long setFrames = 0, solved = 0, evaluations = 0, solvedEvaluations = 0;
-    double meanMs = 0, maxMs = 0, drift = 0, leafEdge = 0;
+    double meanMs = 0, maxMs = 0, cpuMs = 0, drift = 0, leafEdge = 0;
     int unreached = 0;
 };
 
@@ -140,12 +141,16 @@ Row measure(const std::string& name, const Scene& scene, SolverMethod method)
     row.method = toString(method);
     PreservingAnimation animation(scene, o);
     double first = 0, seconds = 0;
+    double cpuSeconds = 0;
     while (!animation.finished()) {
+        const std::clock_t cpuStart = std::clock(); // all threads' CPU time: what the frame costs on an idle machine
         const FrameResult f = animation.next();
+        const double cpu = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
         if (f.frame == 0) {
             first = f.totalVolume;
             continue;
         }
+        cpuSeconds += cpu;
         ++row.frames;
         seconds += f.seconds;
         row.maxMs = std::max(row.maxMs, 1000 * f.seconds);
@@ -161,6 +166,7 @@ Row measure(const std::string& name, const Scene& scene, SolverMethod method)
         }
     }
     row.meanMs = row.frames ? 1000 * seconds / row.frames : 0;
+    row.cpuMs = row.frames ? 1000 * cpuSeconds / row.frames : 0;
     row.leafEdge = animation.leafEdge();
     return row;
 }
@@ -183,15 +189,15 @@ int main(int argc, char** argv)
     const Scene drops = test::loadData("drops-38.json");
     const Scene blob = movingBlob(blobFrames);
     std::printf("tolerance 1e-4, %d thread(s); global mode (the scenes' preserve block), R and q controlled\n", threads);
-    std::printf("| scene | solver | frames | leaf edge | ms/frame (mean) | ms/frame (max) | solved set-frames | "
+    std::printf("| scene | solver | frames | leaf edge | ms/frame (mean) | ms/frame (max) | CPU ms/frame | solved set-frames | "
                 "evaluations per solved set | evaluations per set-frame | largest drift | missed |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const auto& [name, scene] : {std::pair<std::string, const Scene*>{"drops-38", &drops},
                                       std::pair<std::string, const Scene*>{"blob-1000, 10 moving", &blob}})
         for (SolverMethod m : {SolverMethod::Bisection, SolverMethod::Illinois}) {
             const Row r = measure(name, *scene, m);
-            std::printf("| %s | %s | %d | %.4g | %.1f | %.1f | %ld | %.2f | %.2f | %.2g | %d |\n", r.scene.c_str(),
-                        r.method.c_str(), r.frames, r.leafEdge, r.meanMs, r.maxMs, r.solved,
+            std::printf("| %s | %s | %d | %.4g | %.1f | %.1f | %.1f | %ld | %.2f | %.2f | %.2g | %d |\n", r.scene.c_str(),
+                        r.method.c_str(), r.frames, r.leafEdge, r.meanMs, r.maxMs, r.cpuMs, r.solved,
                         r.solved ? double(r.solvedEvaluations) / double(r.solved) : 0.0,
                         r.setFrames ? double(r.evaluations) / double(r.setFrames) : 0.0, r.drift, r.unreached);
             std::fflush(stdout);
@@ -216,7 +222,7 @@ int main(int argc, char** argv)
     std::printf("|---|---|---|---|---|---|\n");
     for (const auto& [name, scene] : {std::pair<std::string, Scene>{"drops-38", drops},
                                       std::pair<std::string, Scene>{"ten-merge", test::loadData("ten-merge.json")}})
-        for (double e : {2e-3, 5e-4}) {
+        for (double e : {5e-3, 2e-3, 5e-4}) {
             const TrueDrift d = trueDrift(scene, e);
             std::printf("| %s | %.0e | %.4g | %.1f | %.2g | %.2g |\n", name.c_str(), e, d.leafEdge, d.msPerFrame,
                         d.latticeDrift, d.referenceDrift);
