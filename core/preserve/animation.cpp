@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace mv {
@@ -125,6 +126,20 @@ struct PreservingAnimation::State {
     {
         if (options.eps > 0) {
             volume.eps = options.eps;
+            // Refused before any work, like metavol volume --eps: frame 0 measured whole on this lattice must fit
+            // the budget (a set's measurement is a part of it). A too-small eps throws from subdivisionRoot.
+            SubdivisionOptions s;
+            s.eps = options.eps;
+            s.cellBudget = options.cellBudget;
+            const double predicted = predictVisitedCells(Field(frame0, kernel, scene.threshold), s);
+            if (predicted > double(options.cellBudget)) {
+                char text[160];
+                std::snprintf(text, sizeof text,
+                              "a lattice of leaf edge %g would visit about %.3g cells to measure frame 0, past the "
+                              "budget of %llu cells; use a larger eps",
+                              options.eps, predicted, (unsigned long long)options.cellBudget);
+                throw BudgetError(text);
+            }
             return;
         }
         const double wanted = options.latticeRelError > 0 ? options.latticeRelError

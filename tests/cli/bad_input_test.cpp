@@ -272,6 +272,11 @@ std::vector<BadInput> cases()
          "metavol: --mode: loose not in {none,global,local}\n" + kHelpHint},
         {"AnimateToleranceZero", valid, {"animate", "{scene}", "--tolerance", "0", "--csv", "{dir}/sets.csv"}, 2,
          "metavol: --tolerance: must be > 0, got 0\n" + kHelpHint},
+        {"AnimateEpsPastBudget", valid, {"animate", "{scene}", "--eps", "1e-9", "--csv", "{dir}/sets.csv", "--quiet"}, 2,
+         "metavol: a lattice of leaf edge 1e-09 would visit about {N} cells to measure frame 0, past the budget of "
+         "1000000000 cells; use a larger eps\n"},
+        {"AnimateEpsTooFine", valid, {"animate", "{scene}", "--eps", "1e-14", "--csv", "{dir}/sets.csv", "--quiet"}, 2,
+         "metavol: eps 1e-14 is too small for the scene: it would need more than 40 levels\n"},
         {"AnimateCsvMissingDirectory", valid,
          {"animate", "{scene}", "--frames", "2", "--csv", "{dir}/missing/sets.csv", "--quiet"}, 1,
          "metavol: cannot write {dir}/missing/sets.csv: No such file or directory\n"},
