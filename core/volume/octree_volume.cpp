@@ -151,8 +151,13 @@ public:
         r.upper = r.lower + double(sums.cells.undetermined) * unit;
         r.volume = r.lower + sums.fractionSum * unit;
         for (int k = 1; k <= kCoarseLevels; ++k) {
+            // No estimate above the root: depth 0 or 1 (and an empty scene, whose depth is 0) has none.
+            if (depth_ < k) {
+                r.coarser[k - 1] = NAN;
+                continue;
+            }
             const double e = edgeAt(depth_ - k);
-            r.coarser[k - 1] = depth_ >= k ? (sums.coarseInside[k] + sums.coarseFraction[k]) * e * e * e : NAN;
+            r.coarser[k - 1] = (sums.coarseInside[k] + sums.coarseFraction[k]) * e * e * e;
         }
         r.cells = sums.cells;
         r.evaluations = sums.evaluations;
