@@ -16,6 +16,8 @@ struct GuiCommandOptions {
     std::string screenshot;
     int frame = 0;
     std::string layers;
+    bool noPreserve = false;
+    std::string raiseDock;
 };
 
 } // namespace
@@ -33,6 +35,9 @@ Action addGuiCommand(CLI::App& app)
         ->capture_default_str();
     cmd->add_option("--screenshot", o->screenshot,
                     "save a PNG of the whole window once the preserved frames are computed, and quit");
+    cmd->add_option("--raise", o->raiseDock, "panel brought to the front: balls, components, matrices, parameters, "
+                                             "octree, volume_plot");
+    cmd->add_flag("--no-preserve", o->noPreserve, "start with volume preservation off");
     cmd->add_option("--frame", o->frame, "frame shown first")->check(CLI::NonNegativeNumber);
     cmd->add_option("--layers", o->layers, "layers shown (as for metavol render --layers)");
     return [o, cmd] {
@@ -42,6 +47,8 @@ Action addGuiCommand(CLI::App& app)
         g.measureDragBall = o->dragBall;
         g.screenshotPath = o->screenshot;
         g.frame = o->frame;
+        g.preserve = !o->noPreserve;
+        g.raiseDock = o->raiseDock;
         g.layers = o->layers;
         char name[] = "metavol";
         char* argv[] = {name, nullptr};

@@ -95,7 +95,8 @@ void BallsPanel::setSnapshot(const FrameSnapshot& snapshot, const std::vector<do
             setItem->setForeground(Qt::white);
         }
     }
-    if (reshaped)
+    // Adjusted R and q have more digits than the file's; small tables follow them.
+    if (reshaped || rows <= 200)
         table_->resizeColumnsToContents();
     filling_ = false;
 }

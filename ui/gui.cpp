@@ -3,8 +3,11 @@
 #include "error.h"
 #include "ui/main_window.h"
 #include "ui/series_worker.h"
+#include "preserve/animation.h"
 
 #include <QAction>
+#include <QDockWidget>
+#include <QTabWidget>
 #include <QElapsedTimer>
 #include <QThread>
 
@@ -54,13 +57,14 @@ int runGui(int argc, char** argv, const GuiOptions& options)
     window.show();
     if (options.measureDragSteps > 0 || !options.screenshotPath.empty()) {
         int code = 0;
+        window.setPreserve(options.preserve);
         if (!options.layers.empty()) {
             const LayerSet layers = parseLayers(options.layers);
             for (size_t i = 0; i < kLayerCount; ++i)
                 window.setLayer(Layer(i), layers.on[i]);
         }
         QTimer::singleShot(300, &window, [&] {
-            if (!options.screenshotPath.empty() && options.waitForSeries) {
+            if (options.waitForSeries) {
                 QElapsedTimer waited;
                 waited.start();
                 while (window.seriesWorker()->running() && waited.elapsed() < 60000) {
@@ -70,18 +74,47 @@ int runGui(int argc, char** argv, const GuiOptions& options)
                 QApplication::processEvents();
             }
             window.setFrame(options.frame);
+            QDockWidget* shown = nullptr;
+            if (!options.raiseDock.empty()) {
+                // NAME or NAME:TAB, the tab's index for a panel made of tabs (matrices:2 is C in block form).
+                const QStringList parts = QString::fromStdString(options.raiseDock).split(':');
+                shown = window.findChild<QDockWidget*>(parts.front());
+                if (!shown)
+                    std::fprintf(stderr, "metavol gui: no panel named %s\n", parts.front().toStdString().c_str());
+                else if (parts.size() > 1)
+                    if (auto* tabs = shown->findChild<QTabWidget*>())
+                        tabs->setCurrentIndex(parts[1].toInt());
+            }
+            if (shown && !options.screenshotPath.empty()) {
+                // A panel's screenshot: the panel alone, floated to a readable size.
+                shown->setFloating(true);
+                shown->resize(980, 620);
+                shown->show();
+                shown->raise();
+            } else if (shown) {
+                shown->raise();
+            }
+            for (int k = 0; k < 5; ++k) {
+                QApplication::processEvents();
+                QThread::msleep(30);
+            }
+            window.setFrame(options.frame == 0 ? 1 : 0); // a frame change re-renders every view at its size
+            window.setFrame(options.frame);
             QApplication::processEvents();
             if (options.measureDragSteps > 0) {
                 const double rate = window.measureDragRate(options.measureDragBall, options.measureDragSteps);
-                std::printf("drag: ball %d, %d steps, %.1f updates/s (edit, recompute, redraw), snapshot %.1f ms\n",
+                std::printf("drag: ball %d, %d steps, %.1f updates/s (edit, %s, snapshot, redraw); last re-solve "
+                            "%.1f ms, last snapshot %.1f ms\n",
                             options.measureDragBall, options.measureDragSteps, rate,
+                            options.preserve ? "re-solve" : "no preservation", options.preserve ? window.lastResolveSeconds() * 1e3 : 0.0,
                             window.snapshot().seconds * 1e3);
                 if (rate <= 0)
                     code = 2;
             }
             if (!options.screenshotPath.empty()) {
                 window.setQuietErrors(true);
-                if (!window.saveWindowScreenshot(QString::fromStdString(options.screenshotPath))) {
+                const QString path = QString::fromStdString(options.screenshotPath);
+                if (shown ? !window.saveWidgetScreenshot(shown, path) : !window.saveWindowScreenshot(path)) {
                     std::fprintf(stderr, "metavol gui: %s\n", window.lastError().toStdString().c_str());
                     code = 1;
                 }

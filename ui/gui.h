@@ -11,6 +11,8 @@ struct GuiOptions {
     std::string screenshotPath; // non-empty: save a screenshot of the whole window, and quit
     int frame = 0;              // shown first
     std::string layers;         // non-empty: the layers shown, as for metavol render --layers
+    std::string raiseDock;      // non-empty: bring this panel to the front (balls, components, matrices, ...)
+    bool preserve = true;       // false: frames and drags without volume preservation
     bool waitForSeries = true;  // a screenshot waits for the preserved frames (at most a minute)
 };
 

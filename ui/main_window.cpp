@@ -9,6 +9,7 @@
 #include "ui/ball_dragger.h"
 #include "ui/balls_panel.h"
 #include "ui/components_panel.h"
+#include "ui/matrices_panel.h"
 #include "ui/octree_panel.h"
 #include "ui/parameters_panel.h"
 #include "ui/scene_edit_command.h"
@@ -59,6 +60,7 @@ namespace {
 constexpr int kMaxRecent = 8;
 constexpr int kMergeThreshold = 1;
 constexpr int kPlayIntervalMs = 1000 / 24;
+constexpr double kDragLatticeFactor = 4.0;
 
 QString human(double v) { return QString::number(v, 'g', 6); }
 
@@ -129,7 +131,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     volumeLabel_ = new QLabel(this);
     setsLabel_ = new QLabel(this);
     timeLabel_ = new QLabel(this);
+    preserveLabel_ = new QLabel(this);
     statusBar()->addPermanentWidget(volumeLabel_);
+    statusBar()->addPermanentWidget(preserveLabel_);
     statusBar()->addPermanentWidget(setsLabel_);
     statusBar()->addPermanentWidget(timeLabel_);
     progress_ = new QProgressBar(this);
@@ -267,13 +271,17 @@ void MainWindow::createDocks()
     QDockWidget* octreeDock = dock(octree_, "Octree", "octree", Qt::LeftDockWidgetArea);
     plot_ = new VolumePlot(this);
     QDockWidget* plotDock = dock(plot_, "Volume over time", "volume_plot", Qt::BottomDockWidgetArea);
+    matrices_ = new MatricesPanel(this);
+    QDockWidget* matricesDock = dock(matrices_, "Matrices", "matrices", Qt::RightDockWidgetArea);
+    tabifyDockWidget(setsDock, matricesDock);
+    setsDock->raise();
     splitDockWidget(ballsDock, setsDock, Qt::Vertical);
     splitDockWidget(paramsDock, octreeDock, Qt::Vertical);
     resizeDocks({ballsDock, paramsDock}, {430, 330}, Qt::Horizontal);
     resizeDocks({ballsDock, setsDock}, {620, 200}, Qt::Vertical);
     resizeDocks({paramsDock, octreeDock}, {260, 520}, Qt::Vertical);
     resizeDocks({plotDock}, {230}, Qt::Vertical);
-    for (QDockWidget* d : {ballsDock, setsDock, paramsDock, octreeDock, plotDock})
+    for (QDockWidget* d : {ballsDock, setsDock, matricesDock, paramsDock, octreeDock, plotDock})
         viewMenu_->addAction(d->toggleViewAction());
 
     connect(balls_, &BallsPanel::ballEdited, this, &MainWindow::onBallEdited);
@@ -546,8 +554,14 @@ void MainWindow::refresh()
             for (size_t i = 0; i < after.size(); ++i)
                 after[i].center = keyed[i].center;
             PreserveOptions options = preserveOptionsOf(scene_);
-            options.eps = leafEdge_;
+            // While the mouse moves, a lattice four times as coarse (1/64 of the cells) keeps the drag
+            // interactive; the tolerance holds in that lattice's measure. The series computed when the drag
+            // ends uses the full lattice.
+            options.eps = kDragLatticeFactor * leafEdge_;
+            const auto solveStart = std::chrono::steady_clock::now();
             edit_ = preserveEdit(scene_, dragBefore_, after, options);
+            lastResolveSeconds_ =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart).count();
             editFrame_ = frame_;
         }
         if (preserve_ && edit_ && editFrame_ == frame_)
@@ -570,6 +584,8 @@ void MainWindow::refresh()
     balls_->setSnapshot(snapshot_, weights);
     components_->setSnapshot(snapshot_);
     plot_->setFrame(frame_);
+    if (!dragging_) // a table per matrix: rebuilt when the drag ends, not at every mouse move
+        matrices_->setFrame(snapshot_, scene_.preserve.coefficients, shownResult_);
     octree_->setSnapshot(snapshot_);
     view_.setDepthLimit(octree_->depthLimit());
     if (selectedBall_ >= int(snapshot_.balls.size()))
@@ -586,30 +602,38 @@ void MainWindow::refresh()
 
 void MainWindow::redraw()
 {
-    // The widget renders when it paints: one render per event-loop turn however many edits came in.
-    view_.prepareRender();
-    vtkWidget_->update();
+    // One render per event-loop turn, however many edits came in during it.
+    if (renderPending_)
+        return;
+    renderPending_ = true;
+    QTimer::singleShot(0, this, [this] {
+        renderPending_ = false;
+        view_.render();
+    });
 }
 
 void MainWindow::updateStatus()
 {
     const VolumeResult& v = snapshot_.volume;
-    QString volume = QString("V = %1  [%2, %3]").arg(human(v.volume), human(v.lower), human(v.upper));
+    QString volume = QString("V = %1 [%2, %3]").arg(human(v.volume), human(v.lower), human(v.upper));
     if (snapshot_.estimatedError >= 0 && v.volume > 0)
-        volume += QString("  est. rel. error %1").arg(human(snapshot_.estimatedError / v.volume));
+        volume += QString(" est. rel. error %1").arg(human(snapshot_.estimatedError / v.volume));
     else
-        volume += QString("  depth %1").arg(v.depth);
+        volume += QString(" depth %1").arg(v.depth);
     volumeLabel_->setText(volume);
+    QString extra;
     if (snapshot_.hasSurface)
-        volume += snapshot_.cgalVolume ? QString("  |  mesh (CGAL) %1").arg(human(*snapshot_.cgalVolume))
-                                       : QString("  |  mesh not closed");
+        extra = snapshot_.cgalVolume ? QString("mesh (CGAL) %1").arg(human(*snapshot_.cgalVolume))
+                                     : QString("mesh not closed");
     if (shownResult_) {
         double worst = 0;
         for (const SetResult& set : shownResult_->sets)
             worst = std::max(worst, std::abs(set.relativeError()));
-        volume += QString("  |  preserved: target %1, worst set error %2")
-                      .arg(human(shownResult_->totalTarget), human(worst));
+        extra += QString(extra.isEmpty() ? "" : "  ") +
+                 QString("target %1, worst set error %2").arg(human(shownResult_->totalTarget), human(worst));
     }
+    preserveLabel_->setText(extra);
+    preserveLabel_->setVisible(!extra.isEmpty());
     setsLabel_->setText(QString("%1 set%2").arg(snapshot_.sets.size()).arg(snapshot_.sets.size() == 1 ? "" : "s"));
     timeLabel_->setText(QString("frame time %1 ms").arg(lastFrameSeconds_ * 1e3, 0, 'f', 1));
 }
@@ -684,11 +708,13 @@ bool MainWindow::saveViewScreenshot(const QString& path)
     return true;
 }
 
-bool MainWindow::saveWindowScreenshot(const QString& path)
+bool MainWindow::saveWindowScreenshot(const QString& path) { return saveWidgetScreenshot(this, path); }
+
+bool MainWindow::saveWidgetScreenshot(QWidget* widget, const QString& path)
 {
-    redraw();
+    view_.render();
     QApplication::processEvents();
-    const QImage image = grab().toImage();
+    const QImage image = widget->grab().toImage();
     QByteArray bytes;
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);

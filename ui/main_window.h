@@ -31,6 +31,7 @@ class VolumePlot;
 struct FrameSeries;
 class BallsPanel;
 class ComponentsPanel;
+class MatricesPanel;
 class OctreePanel;
 class ParametersPanel;
 
@@ -61,8 +62,11 @@ public:
     const FrameSeries* series() const { return series_.get(); }
     SeriesWorker* seriesWorker() const { return worker_; }
     VolumePlot* volumePlot() const { return plot_; }
+    MatricesPanel* matricesPanel() const { return matrices_; }
     // The frame result shown: the series' frame, the last drag's re-solve, or null (keyframed balls).
     const FrameResult* shownResult() const { return shownResult_; }
+    // Wall time of the last drag step's re-solve (preserveEdit).
+    double lastResolveSeconds() const { return lastResolveSeconds_; }
     // A drag as the handle does it: beginDrag, moveBall for each mouse move, endDrag (one undo step; the
     // series is then computed again for the edited scene).
     void beginDrag();
@@ -90,6 +94,7 @@ public:
     // Writes the view (only the 3D picture) or the whole window as PNG.
     bool saveViewScreenshot(const QString& path);
     bool saveWindowScreenshot(const QString& path);
+    bool saveWidgetScreenshot(QWidget* widget, const QString& path);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -129,6 +134,7 @@ private:
     bool quietErrors_ = false;
     QString lastError_;
     bool dragging_ = false;
+    bool renderPending_ = false;
     int dragSerial_ = 0; // one undo step per drag
     QPoint pressPos_;
 
@@ -150,6 +156,7 @@ private:
     QTimer* playTimer_ = nullptr;
     QLabel* volumeLabel_ = nullptr;
     QLabel* setsLabel_ = nullptr;
+    QLabel* preserveLabel_ = nullptr;
     QLabel* timeLabel_ = nullptr;
     double lastFrameSeconds_ = 0;
 
@@ -164,7 +171,9 @@ private:
     QToolButton* cancelButton_ = nullptr;
     QTimer* seriesTimer_ = nullptr;
     VolumePlot* plot_ = nullptr;
+    MatricesPanel* matrices_ = nullptr;
     double leafEdge_ = 0;
+    double lastResolveSeconds_ = 0;
     int editFrame_ = -1;
     void startSeries();
 };

@@ -47,7 +47,8 @@ VolumePlot::VolumePlot(QWidget* parent)
     d_->view->GetScene()->AddItem(d_->chart);
     d_->chart->SetShowLegend(true);
     d_->chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-    d_->chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::BOTTOM);
+    d_->chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::CENTER);
+    d_->chart->GetLegend()->SetInline(false); // beside the plot, never over the lines
     d_->chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("frame");
     d_->chart->GetAxis(vtkAxis::LEFT)->SetTitle("volume");
     d_->chart->SetTitle("Volume over time");
