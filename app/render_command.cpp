@@ -21,6 +21,7 @@ struct RenderOptions {
     int depth = -1;
     int depthLimit = -1;
     bool wireframe = false;
+    bool criteria = false;
 };
 
 int run(RenderOptions& o)
@@ -42,6 +43,7 @@ int run(RenderOptions& o)
         request.parameters.subdivision.depth = o.depth;
     request.depthLimit = o.depthLimit;
     request.influenceWireframe = o.wireframe;
+    request.criteria = o.criteria;
     request.frame = o.common.frame;
     const Scene scene = loadScene(o.common);
     ui::renderScenePng(scene, request, o.out);
@@ -66,6 +68,9 @@ Action addRenderCommand(CLI::App& app)
     cmd->add_option("--depth-limit", o->depthLimit,
                     "octree layer: show the subdivision as it stood after this level (default: all levels)")
         ->check(CLI::Range(0, 40));
+    cmd->add_flag("--criteria", o->criteria,
+                  "the octree under range (Fig. 2), interval (Sect. 3.1) and tight (Sect. 3.2) side by side, with "
+                  "their cell counts");
     cmd->add_flag("--wireframe", o->wireframe, "influence spheres as wireframe instead of translucent");
     cmd->add_option("--out", o->out, "PNG file to write")->required();
     return [o] { return run(*o); };

@@ -9,6 +9,7 @@
 #include "ui/ball_dragger.h"
 #include "ui/balls_panel.h"
 #include "ui/components_panel.h"
+#include "ui/criteria_view.h"
 #include "ui/matrices_panel.h"
 #include "ui/octree_panel.h"
 #include "ui/parameters_panel.h"
@@ -222,6 +223,9 @@ void MainWindow::createActions()
     });
     reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
 
+    QAction* criteria = viewMenu->addAction("&Criteria side by side (Fig. 2 vs Sect. 3.2)", this,
+                                            [this] { showCriteria(); });
+    criteria->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
     viewMenu->addSeparator();
     preserveAction_ = viewMenu->addAction("&Preserve volume (animation and drags)");
     preserveAction_->setCheckable(true);
@@ -584,8 +588,11 @@ void MainWindow::refresh()
     balls_->setSnapshot(snapshot_, weights);
     components_->setSnapshot(snapshot_);
     plot_->setFrame(frame_);
-    if (!dragging_) // a table per matrix: rebuilt when the drag ends, not at every mouse move
+    if (!dragging_) { // a table per matrix: rebuilt when the drag ends, not at every mouse move
         matrices_->setFrame(snapshot_, scene_.preserve.coefficients, shownResult_);
+        if (criteria_)
+            criteria_->setFrame(scene_, frame_, snapshot_.balls, parameters_, octree_->depthLimit());
+    }
     octree_->setSnapshot(snapshot_);
     view_.setDepthLimit(octree_->depthLimit());
     if (selectedBall_ >= int(snapshot_.balls.size()))
@@ -822,6 +829,24 @@ void MainWindow::setPreserve(bool on)
     }
     preserve_ = on;
     refresh();
+}
+
+CriteriaView* MainWindow::showCriteria()
+{
+    if (!criteria_) {
+        criteria_ = new CriteriaView(this);
+        criteria_->setWindowFlag(Qt::Window);
+        criteria_->setAttribute(Qt::WA_DeleteOnClose);
+        connect(criteria_, &QObject::destroyed, this, [this] { criteria_ = nullptr; });
+    }
+    criteria_->show();
+    criteria_->raise();
+    try {
+        criteria_->setFrame(scene_, frame_, snapshot_.balls, parameters_, octree_->depthLimit());
+    } catch (const std::exception& e) {
+        reportError("Cannot compare the criteria", QString::fromStdString(e.what()));
+    }
+    return criteria_;
 }
 
 void MainWindow::startSeries()

@@ -32,6 +32,7 @@ struct FrameSeries;
 class BallsPanel;
 class ComponentsPanel;
 class MatricesPanel;
+class CriteriaView;
 class OctreePanel;
 class ParametersPanel;
 
@@ -63,6 +64,8 @@ public:
     SeriesWorker* seriesWorker() const { return worker_; }
     VolumePlot* volumePlot() const { return plot_; }
     MatricesPanel* matricesPanel() const { return matrices_; }
+    // Opens (or brings up) the window with the three criteria side by side.
+    CriteriaView* showCriteria();
     // The frame result shown: the series' frame, the last drag's re-solve, or null (keyframed balls).
     const FrameResult* shownResult() const { return shownResult_; }
     // Wall time of the last drag step's re-solve (preserveEdit).
@@ -172,6 +175,7 @@ private:
     QTimer* seriesTimer_ = nullptr;
     VolumePlot* plot_ = nullptr;
     MatricesPanel* matrices_ = nullptr;
+    CriteriaView* criteria_ = nullptr; // a window of its own, while open
     double leafEdge_ = 0;
     double lastResolveSeconds_ = 0;
     int editFrame_ = -1;

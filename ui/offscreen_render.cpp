@@ -2,6 +2,7 @@
 
 #include "error.h"
 #include "io/atomic_file.h"
+#include "ui/criteria_view.h"
 #include "ui/frame_snapshot.h"
 #include "ui/scene_view.h"
 
@@ -16,6 +17,30 @@
 
 namespace mv::ui {
 
+namespace {
+
+// The window's picture as PNG, written atomically.
+void writePng(vtkRenderWindow* window, const std::string& path)
+{
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->WriteToMemoryOn();
+    writer->Write();
+    vtkUnsignedCharArray* bytes = writer->GetResult();
+    if (!bytes || bytes->GetNumberOfTuples() == 0)
+        throw IoError(path + ": PNG encoding failed");
+    writeFileAtomically(path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                                          size_t(bytes->GetNumberOfTuples())));
+}
+
+
+} // namespace
+
 void renderScenePng(const Scene& scene, const RenderRequest& request, const std::string& path)
 {
     // Without a display VTK's X window aborts the process; a message is better.
@@ -23,6 +48,25 @@ void renderScenePng(const Scene& scene, const RenderRequest& request, const std:
     if (!display || !*display)
         throw Error("render: no X display (DISPLAY is not set); run under xvfb-run -a");
 
+    if (request.criteria) {
+        std::array<std::unique_ptr<SceneView>, 3> views;
+        vtkNew<vtkRenderWindow> window;
+        window->SetOffScreenRendering(1);
+        window->SetSize(request.width, request.height);
+        window->SetMultiSamples(0);
+        for (auto& v : views) {
+            v = std::make_unique<SceneView>();
+            v->setFontScale(1.7); // a third of the width: the counts must stay readable
+            window->AddRenderer(v->renderer());
+        }
+        fillCriteriaViews(views, scene, request.frame, scene.ballsAtFrame(request.frame), request.parameters,
+                          request.depthLimit, true);
+        for (auto& v : views)
+            v->prepareRender();
+        window->Render();
+        writePng(window, path);
+        return;
+    }
     ViewParameters parameters = request.parameters;
     parameters.surface = request.layers[Layer::Surface];
     const FrameSnapshot snapshot = computeSnapshot(scene, request.frame, parameters);
@@ -40,20 +84,7 @@ void renderScenePng(const Scene& scene, const RenderRequest& request, const std:
     view.resetCamera();
     view.render();
 
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetInputConnection(grab->GetOutputPort());
-    writer->WriteToMemoryOn();
-    writer->Write();
-    vtkUnsignedCharArray* bytes = writer->GetResult();
-    if (!bytes || bytes->GetNumberOfTuples() == 0)
-        throw IoError(path + ": PNG encoding failed");
-    writeFileAtomically(path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
-                                          size_t(bytes->GetNumberOfTuples())));
+    writePng(window, path);
 }
 
 } // namespace mv::ui

@@ -13,6 +13,7 @@ struct RenderRequest {
     LayerSet layers;   // the window's defaults
     int depthLimit = -1; // octree levels shown; -1: all recorded
     bool influenceWireframe = false;
+    bool criteria = false; // the octree under range, interval and tight side by side (layers ignored)
     ViewParameters parameters;
 };
 

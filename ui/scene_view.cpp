@@ -439,7 +439,8 @@ struct SceneView::Internals {
 
     void placeOverlays()
     {
-        const int* size = renderer->GetRenderWindow() ? renderer->GetRenderWindow()->GetSize() : nullptr;
+        // The renderer's own size: it may be one viewport of several (criteria side by side).
+        const int* size = renderer->GetRenderWindow() ? renderer->GetSize() : nullptr;
         const int height = size && size[1] > 0 ? size[1] : 800;
         const int width = size && size[0] > 0 ? size[0] : 1000;
         // Overlays keep their share of a small picture (a thumbnail, a test baseline) and grow on a projector.
@@ -453,7 +454,8 @@ struct SceneView::Internals {
         legend->SetPosition(0.01, 0.02);
         legend->SetPosition2(std::min(0.5, 230.0 * scale / width), h);
         caption->GetTextProperty()->SetFontSize(int(std::lround(18 * scale)));
-        caption->SetDisplayPosition(int(12 * scale), height - int(std::lround(32 * scale)));
+        caption->GetPositionCoordinate()->SetCoordinateSystemToViewport();
+        caption->GetPositionCoordinate()->SetValue(12 * scale, height - 32 * scale);
     }
 
     void applyVisibility()
@@ -547,7 +549,14 @@ void SceneView::resetCamera()
     const double size = b.empty() ? 4.0 : std::max(1e-9, b.size().norm());
     // A three-quarter view from the front and above, z up: the paper's drops fall along -z.
     const Vec3 dir = Vec3(0.55, -1.6, 0.9).normalized();
-    const Vec3 eye = centre + dir * size * 1.55;
+    // A narrow viewport (one of three side by side) needs more distance for the same width.
+    double aspect = 1.5;
+    if (d_->renderer->GetRenderWindow()) {
+        const int* px = d_->renderer->GetSize();
+        if (px[0] > 0 && px[1] > 0)
+            aspect = double(px[0]) / px[1];
+    }
+    const Vec3 eye = centre + dir * size * 1.55 * std::max(1.0, 1.3 / aspect);
     camera->SetFocalPoint(centre.x(), centre.y(), centre.z());
     camera->SetPosition(eye.x(), eye.y(), eye.z());
     camera->SetViewUp(0, 0, 1);

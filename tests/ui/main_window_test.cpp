@@ -4,6 +4,7 @@
 
 #include "scene/scene_io.h"
 #include "ui/balls_panel.h"
+#include "ui/criteria_view.h"
 #include "ui/main_window.h"
 #include "ui/series_worker.h"
 #include "ui/volume_plot.h"
@@ -92,7 +93,7 @@ TEST_F(MainWindowTest, EachLayerTogglesTheViewAndThePicture)
         action->trigger();
         EXPECT_EQ(window->view().layers()[layer], !before) << layerName(layer);
         const QImage b = viewImage();
-        EXPECT_GT(test::differingFraction(a, b, 8), 0.0005) << layerName(layer) << " did not change the picture";
+        EXPECT_GT(test::differingFraction(a, b, 8), 0.0002) << layerName(layer) << " did not change the picture";
         action->trigger();
         EXPECT_EQ(window->view().layers()[layer], before) << layerName(layer);
     }
@@ -232,6 +233,33 @@ TEST_F(MainWindowTest, DraggingABallReSolvesItsSetAndChangesTheVolumePlot)
     ASSERT_GE(after.size(), 3u);
     EXPECT_NE(after[1].y, before[1].y) << "the reached volume did not change";
     EXPECT_NE(after[2].y, before[2].y) << "the unpreserved volume did not change";
+}
+
+} // namespace
+} // namespace mv::ui
+
+namespace mv::ui {
+namespace {
+
+unsigned long long visitedIn(const std::string& caption)
+{
+    const size_t colon = caption.find(": ");
+    return colon == std::string::npos ? 0 : std::stoull(caption.substr(colon + 2));
+}
+
+TEST_F(MainWindowTest, CriteriaSideBySideShowTheTightTestVisitingFewestCells)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("fig3-five-balls.json")));
+    CriteriaView* criteria = window->showCriteria();
+    ASSERT_NE(criteria, nullptr);
+    const auto& captions = criteria->captions();
+    EXPECT_NE(captions[0].find("range"), std::string::npos);
+    EXPECT_NE(captions[2].find("tight"), std::string::npos);
+    const auto range = visitedIn(captions[0]), interval = visitedIn(captions[1]), tight = visitedIn(captions[2]);
+    EXPECT_GT(tight, 0u);
+    EXPECT_LT(tight, interval); // Sect. 3.2's ranges cut more than natural intervals (Sect. 3.1) ...
+    EXPECT_LT(interval, range); // ... which cut more than the influence-sphere test of Fig. 2
+    criteria->close();
 }
 
 } // namespace

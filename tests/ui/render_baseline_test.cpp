@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 namespace mv::ui {
 namespace {
 
@@ -20,6 +22,9 @@ struct BaselineCase {
     int depthLimit;
     const char* baseline;
 };
+
+// ctest shows the scene, not the struct's bytes.
+void PrintTo(const BaselineCase& c, std::ostream* os) { *os << c.scene << " [" << c.layers << "]"; }
 
 // Pixels that may differ by more than kChannelTolerance in some channel.
 constexpr int kChannelTolerance = 48;

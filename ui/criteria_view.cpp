@@ -1,0 +1,88 @@
+#include "ui/criteria_view.h"
+
+#include "ui/frame_snapshot.h"
+#include "ui/scene_view.h"
+
+#include <QVBoxLayout>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
+
+#include <cstdio>
+
+namespace mv::ui {
+
+namespace {
+constexpr std::array<Criterion, 3> kCriteria{Criterion::Range, Criterion::Interval, Criterion::Tight};
+constexpr std::array<const char*, 3> kTitles{"range (Fig. 2)", "interval (Sect. 3.1)", "tight (Sect. 3.2)"};
+} // namespace
+
+std::array<std::string, 3> fillCriteriaViews(std::array<std::unique_ptr<SceneView>, 3>& views, const Scene& scene,
+                                             int frame, const std::vector<Ball>& balls,
+                                             const ViewParameters& parameters, int depthLimit, bool resetCameras)
+{
+    std::array<std::string, 3> captions;
+    LayerSet layers;
+    layers.on.fill(false);
+    layers[Layer::Octree] = true;
+    layers[Layer::Centres] = true;
+    layers[Layer::Cube] = true;
+    for (size_t k = 0; k < 3; ++k) {
+        ViewParameters p = parameters;
+        p.subdivision.criterion = kCriteria[k];
+        p.relError = 0;
+        p.surface = false;
+        const FrameSnapshot s = computeSnapshot(scene, frame, p, &balls);
+        const CellCounts& c = s.octree.result.cells;
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "%s: %llu cells visited, %llu inside, %llu undetermined", kTitles[k],
+                      static_cast<unsigned long long>(c.visited), static_cast<unsigned long long>(c.inside),
+                      static_cast<unsigned long long>(c.undetermined));
+        captions[k] = buf;
+        views[k]->setLayers(layers);
+        views[k]->setDepthLimit(depthLimit < 0 ? 1 << 20 : depthLimit);
+        views[k]->setCaption(captions[k]);
+        views[k]->setSnapshot(scene, s);
+        views[k]->renderer()->SetViewport(k / 3.0, 0, (k + 1) / 3.0, 1);
+        if (resetCameras)
+            views[k]->resetCamera();
+    }
+    // One camera for all three, so that they turn together.
+    for (size_t k = 1; k < 3; ++k)
+        views[k]->renderer()->SetActiveCamera(views[0]->renderer()->GetActiveCamera());
+    return captions;
+}
+
+CriteriaView::CriteriaView(QWidget* parent) : QWidget(parent), widget_(new QVTKOpenGLNativeWidget(this))
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(widget_);
+    vtkNew<vtkGenericOpenGLRenderWindow> window;
+    window->SetMultiSamples(0);
+    widget_->setRenderWindow(window);
+    for (auto& v : views_) {
+        v = std::make_unique<SceneView>();
+        window->AddRenderer(v->renderer());
+        v->setFontScale(1.7); // a third of the width: the counts must stay readable
+    }
+    setWindowTitle("Criteria side by side - MetaVol");
+    resize(1500, 560);
+}
+
+CriteriaView::~CriteriaView() = default;
+
+void CriteriaView::setFrame(const Scene& scene, int frame, const std::vector<Ball>& balls,
+                            const ViewParameters& parameters, int depthLimit)
+{
+    const bool first = captions_[0].empty();
+    captions_ = fillCriteriaViews(views_, scene, frame, balls, parameters, depthLimit, first);
+    for (auto& v : views_)
+        v->prepareRender();
+    widget_->renderWindow()->Render();
+}
+
+} // namespace mv::ui
