@@ -18,6 +18,7 @@ struct GuiCommandOptions {
     std::string layers;
     bool noPreserve = false;
     std::string raiseDock;
+    int lecture = 0;
 };
 
 } // namespace
@@ -37,6 +38,8 @@ Action addGuiCommand(CLI::App& app)
                     "save a PNG of the whole window once the preserved frames are computed, and quit");
     cmd->add_option("--raise", o->raiseDock, "panel brought to the front: balls, components, matrices, parameters, "
                                              "octree, volume_plot");
+    cmd->add_option("--lecture", o->lecture, "open in lecture mode at step N (1..6; F6 steps on, Esc leaves)")
+        ->check(CLI::Range(1, 6));
     cmd->add_flag("--no-preserve", o->noPreserve, "start with volume preservation off");
     cmd->add_option("--frame", o->frame, "frame shown first")->check(CLI::NonNegativeNumber);
     cmd->add_option("--layers", o->layers, "layers shown (as for metavol render --layers)");
@@ -49,6 +52,7 @@ Action addGuiCommand(CLI::App& app)
         g.frame = o->frame;
         g.preserve = !o->noPreserve;
         g.raiseDock = o->raiseDock;
+        g.lectureStep = o->lecture;
         g.layers = o->layers;
         char name[] = "metavol";
         char* argv[] = {name, nullptr};

@@ -74,6 +74,8 @@ int runGui(int argc, char** argv, const GuiOptions& options)
                 QApplication::processEvents();
             }
             window.setFrame(options.frame);
+            if (options.lectureStep > 0)
+                window.setLectureStep(options.lectureStep);
             QDockWidget* shown = nullptr;
             if (!options.raiseDock.empty()) {
                 // NAME or NAME:TAB, the tab's index for a panel made of tabs (matrices:2 is C in block form).

@@ -12,6 +12,7 @@ struct GuiOptions {
     int frame = 0;              // shown first
     std::string layers;         // non-empty: the layers shown, as for metavol render --layers
     std::string raiseDock;      // non-empty: bring this panel to the front (balls, components, matrices, ...)
+    int lectureStep = 0;        // > 0: open in lecture mode at this step (1..6)
     bool preserve = true;       // false: frames and drags without volume preservation
     bool waitForSeries = true;  // a screenshot waits for the preserved frames (at most a minute)
 };

@@ -235,6 +235,18 @@ void MainWindow::createActions()
     layers->addSeparator();
     layers->addAction(preserveAction_);
 
+    QMenu* lecture = menuBar()->addMenu("&Lecture");
+    QAction* next = lecture->addAction("&Next step", this, [this] {
+        statusBar()->showMessage(setLectureStep(lectureStep_ % kLectureSteps + 1));
+    });
+    next->setShortcut(QKeySequence(Qt::Key_F6));
+    QAction* previous = lecture->addAction("&Previous step", this, [this] {
+        statusBar()->showMessage(setLectureStep(std::max(1, lectureStep_ - 1)));
+    });
+    previous->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F6));
+    QAction* leave = lecture->addAction("&Leave lecture mode", this, [this] { setLectureStep(0); });
+    leave->setShortcut(QKeySequence(Qt::Key_Escape));
+
     QMenu* exportMenu = menuBar()->addMenu("E&xport");
     QAction* shot = exportMenu->addAction("&Screenshot of the view (PNG)...", this, &MainWindow::exportScreenshot);
     shot->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
@@ -585,6 +597,7 @@ void MainWindow::refresh()
         for (const BallResult& b : shownResult_->balls)
             weights.push_back(b.weight);
     view_.setSnapshot(scene_, snapshot_);
+    applyLecture();
     balls_->setSnapshot(snapshot_, weights);
     components_->setSnapshot(snapshot_);
     plot_->setFrame(frame_);

@@ -75,6 +75,11 @@ public:
     void beginDrag();
     void endDrag();
 
+    // Lecture mode (Sect. 2, one frame): step 0 off, 1..kLectureSteps the paper's steps; returns the caption.
+    static constexpr int kLectureSteps = 6;
+    QString setLectureStep(int step);
+    int lectureStep() const { return lectureStep_; }
+
     // Errors go to a message box unless quiet (tests); the last one is kept either way.
     void setQuietErrors(bool quiet) { quietErrors_ = quiet; }
     const QString& lastError() const { return lastError_; }
@@ -177,6 +182,9 @@ private:
     MatricesPanel* matrices_ = nullptr;
     CriteriaView* criteria_ = nullptr; // a window of its own, while open
     double leafEdge_ = 0;
+    int lectureStep_ = 0;
+    LayerSet layersBeforeLecture_;
+    void applyLecture();
     double lastResolveSeconds_ = 0;
     int editFrame_ = -1;
     void startSeries();

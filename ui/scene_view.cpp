@@ -455,7 +455,9 @@ struct SceneView::Internals {
         legend->SetPosition2(std::min(0.5, 230.0 * scale / width), h);
         caption->GetTextProperty()->SetFontSize(int(std::lround(18 * scale)));
         caption->GetPositionCoordinate()->SetCoordinateSystemToViewport();
-        caption->GetPositionCoordinate()->SetValue(12 * scale, height - 32 * scale);
+        const std::string text = caption->GetInput() ? caption->GetInput() : "";
+        const int lines = 1 + int(std::count(text.begin(), text.end(), '\n'));
+        caption->GetPositionCoordinate()->SetValue(12 * scale, height - (10 + 22 * lines) * scale);
     }
 
     void applyVisibility()

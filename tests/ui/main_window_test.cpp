@@ -264,3 +264,27 @@ TEST_F(MainWindowTest, CriteriaSideBySideShowTheTightTestVisitingFewestCells)
 
 } // namespace
 } // namespace mv::ui
+
+namespace mv::ui {
+namespace {
+
+TEST_F(MainWindowTest, LectureModeWalksTheSixStepsAndLeavesTheViewAsItWas)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("fig3-animation.json")));
+    ASSERT_TRUE(waitForSeries(*window));
+    window->setFrame(6);
+    const LayerSet before = window->view().layers();
+    const char* names[] = {"Step 1", "Step 2", "Step 3", "Step 4", "Step 5", "Step 6"};
+    for (int step = 1; step <= MainWindow::kLectureSteps; ++step) {
+        const QString caption = window->setLectureStep(step);
+        EXPECT_TRUE(caption.startsWith(names[step - 1])) << caption.toStdString();
+    }
+    // The last step extracts the surface (when the mesh module is built).
+    EXPECT_EQ(window->view().layers()[Layer::Surface], window->layerAction(Layer::Surface)->isEnabled());
+    EXPECT_EQ(window->snapshot().hasSurface, window->layerAction(Layer::Surface)->isEnabled());
+    window->setLectureStep(0);
+    EXPECT_EQ(window->view().layers().on, before.on);
+}
+
+} // namespace
+} // namespace mv::ui
