@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -57,13 +58,20 @@ std::string repeated(const std::string& piece, int n)
     return s;
 }
 
-// The subcommands this build has, as main() lists them for an unknown one.
+// The subcommands this build has, in the order of `metavol --help`, as main() lists them for an unknown one.
 std::string subcommands()
 {
-    std::string list;
-    for (const char* name : {"volume", "graph", "animate", "mesh", "gui", "render"})
-        if (hasSubcommand(name))
-            list += (list.empty() ? "" : ", ") + std::string(name);
+    std::istringstream help(runMetavol({"--help"}).out);
+    std::string line, list;
+    bool inList = false;
+    while (std::getline(help, line)) {
+        if (line.rfind("Subcommands:", 0) == 0) {
+            inList = true;
+        } else if (inList && line.size() > 2 && line[0] == ' ' && line[2] != ' ') {
+            const std::string name = line.substr(2, line.find(' ', 2) - 2);
+            list += (list.empty() ? "" : ", ") + name;
+        }
+    }
     return list;
 }
 
