@@ -3,6 +3,8 @@
 #include "error.h"
 #include "field/field.h"
 
+#include <cmath>
+
 namespace mv {
 
 SetVolume setVolume(const std::vector<Ball>& balls, const Kernel& kernel, double threshold,
@@ -20,7 +22,8 @@ SetVolume setVolume(const std::vector<Ball>& balls, const Kernel& kernel, double
     s.leaf = options.leaf;
     s.cellBudget = options.cellBudget;
     const VolumeResult r = subdivisionVolume(field, s);
-    out.volume = r.volume;
+    out.volume = std::isnan(r.coarser[0]) ? r.volume : r.volume + (r.volume - r.coarser[0]) / 3;
+    out.plainVolume = r.volume;
     out.cells = r.cells.visited;
     out.seconds = r.seconds;
     return out;

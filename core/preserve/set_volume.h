@@ -17,13 +17,17 @@ struct SetVolumeOptions {
 };
 
 struct SetVolume {
-    double volume = 0;
+    double volume = 0;        // the extrapolated measure
+    double plainVolume = 0;   // the lattice's own estimate
     uint64_t cells = 0;       // visited
     double seconds = 0;
 };
 
 // Volume of the field of these balls alone (a set's influence spheres meet no other set's, so the other
 // balls add nothing there), on the eps lattice: the same balls give the same cells, wherever the root lies.
+// The measure is the lattice estimate Richardson-extrapolated with the 2 eps estimate of the same pass,
+// V + (V - V_2eps) / 3: the linear leaf rule's h^2 bias changes with a set's shape, and what the solver keeps
+// constant should be the volume, not the bias (on ten-merge the true drift falls from 1.6e-3 to 4e-5).
 SetVolume setVolume(const std::vector<Ball>& balls, const Kernel& kernel, double threshold,
                     const SetVolumeOptions& options);
 
