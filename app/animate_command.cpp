@@ -5,6 +5,7 @@
 #include "error.h"
 #include "io/atomic_file.h"
 #include "preserve/animation.h"
+#include "preserve/frame_csv.h"
 #ifdef METAVOL_WITH_MESH
 #include "mesh/frame_series_exporter.h"
 #endif
@@ -52,14 +53,6 @@ const std::map<std::string, SolverMethod> kSolvers = {{"bisection", SolverMethod
 const std::map<std::string, TargetRule> kTargets = {{"carried", TargetRule::Carried},
                                                     {"measured", TargetRule::Measured}};
 
-// Shortest text that reads back to the same double.
-std::string exact(double v)
-{
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
-
 std::vector<double> parseCoefficients(const std::string& text)
 {
     std::vector<double> c;
@@ -79,37 +72,6 @@ std::vector<double> parseCoefficients(const std::string& text)
     if (c.empty() || !(c[0] > 0))
         throw InputError("--coefficients: c_0 must be > 0, got \"" + text + "\"");
     return c;
-}
-
-std::string joined(const std::vector<uint32_t>& ids)
-{
-    std::string s;
-    for (size_t k = 0; k < ids.size(); ++k) {
-        if (k)
-            s += ';';
-        s += std::to_string(ids[k]);
-    }
-    return s;
-}
-
-void appendSetRows(std::string& csv, const FrameResult& f)
-{
-    for (size_t s = 0; s < f.sets.size(); ++s) {
-        const SetResult& r = f.sets[s];
-        csv += std::to_string(f.frame) + ',' + std::to_string(s) + ',' + joined(r.balls) + ',' + exact(r.target) + ',' +
-               exact(r.volume) + ',' + exact(r.relativeError()) + ',' + exact(r.mu) + ',' +
-               std::to_string(r.evaluations) + ',' + exact(r.seconds) + '\n';
-    }
-}
-
-void appendBallRows(std::string& csv, const FrameResult& f)
-{
-    for (size_t i = 0; i < f.balls.size(); ++i) {
-        const BallResult& b = f.balls[i];
-        csv += std::to_string(f.frame) + ',' + std::to_string(i) + ',' + exact(b.ball.center.x()) + ',' +
-               exact(b.ball.center.y()) + ',' + exact(b.ball.center.z()) + ',' + exact(b.ball.radius) + ',' +
-               exact(b.ball.density) + ',' + exact(b.weight) + ',' + std::to_string(b.set) + '\n';
-    }
 }
 
 PreserveOptions optionsFrom(const AnimateOptions& o, const Scene& scene)
@@ -152,8 +114,8 @@ int run(const AnimateOptions& o)
         throw InputError("--export: this metavol was built without the mesh module (VTK and CGAL)");
 #endif
 
-    std::string setsCsv = "frame,set,balls,target,volume,rel_error,mu,evaluations,seconds\n";
-    std::string ballsCsv = "frame,ball,x,y,z,radius,density,weight,set\n";
+    std::string setsCsv = setsCsvHeader();
+    std::string ballsCsv = ballsCsvHeader();
     double firstTotal = 0, lastTotal = 0, maxDrift = 0, solveSeconds = 0, worstSetError = 0;
     long evaluations = 0, setCount = 0, solvedSets = 0, solvedEvaluations = 0, unreached = 0;
     double lastProgress = 0;
@@ -180,7 +142,7 @@ int run(const AnimateOptions& o)
             if (!r.reached && options.mode != PreserveMode::None) {
                 ++unreached;
                 std::cerr << "metavol animate: warning: frame " << f.frame << ", set " << s << " (balls "
-                          << joined(r.balls) << "): the target " << human(r.target)
+                          << joinedIndices(r.balls) << "): the target " << human(r.target)
                           << " cannot be reached with --control " << o.control << "; best mu " << human(r.mu)
                           << " gives " << human(r.volume) << ", a gap of " << human(r.target - r.volume) << " ("
                           << human(-r.relativeError()) << " relative)\n";

@@ -17,6 +17,12 @@
 #include "ui/series_worker.h"
 #include "ui/volume_plot.h"
 #include "preserve/edit_step.h"
+#include "preserve/frame_csv.h"
+#ifdef METAVOL_WITH_MESH
+#include "mesh/frame_series_exporter.h"
+#include "mesh/isosurface.h"
+#include "mesh/mesh_io.h"
+#endif
 
 #include <QAction>
 #include <QApplication>
@@ -31,6 +37,10 @@
 #include <QMessageBox>
 #include <QMouseEvent>
 #include <QProgressBar>
+#include <QProgressDialog>
+
+#include <limits>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QToolButton>
 #include <QSlider>
@@ -256,6 +266,15 @@ void MainWindow::createActions()
         if (!path.isEmpty())
             saveWindowScreenshot(path);
     });
+
+    exportMenu->addSeparator();
+    QAction* meshAction = exportMenu->addAction("&Mesh of this frame (.vtp, .ply, .obj, .stl)...", this, &MainWindow::exportMesh);
+    meshAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M));
+    meshAction->setEnabled(surfaceAvailable());
+    QAction* seriesAction =
+        exportMenu->addAction("&Time series for ParaView (a folder)...", this, &MainWindow::exportSeries);
+    seriesAction->setEnabled(surfaceAvailable());
+    exportMenu->addAction("&Volumes and parameters (CSV)...", this, &MainWindow::exportCsv);
 
     QMenu* help = menuBar()->addMenu("&Help");
     help->addAction("&About MetaVol", this, [this] {
@@ -757,6 +776,116 @@ void MainWindow::exportScreenshot()
         QFileDialog::getSaveFileName(this, "View screenshot", "metavol-view.png", "PNG images (*.png)");
     if (!path.isEmpty())
         saveViewScreenshot(path);
+}
+
+void MainWindow::exportMesh()
+{
+    const QString path = QFileDialog::getSaveFileName(this, "Export the frame's mesh", "metavol-frame.vtp",
+                                                      "Meshes (*.vtp *.ply *.obj *.stl)");
+    if (!path.isEmpty())
+        exportMeshTo(path);
+}
+
+void MainWindow::exportSeries()
+{
+    const QString dir = QFileDialog::getExistingDirectory(this, "Export the time series into a folder");
+    if (!dir.isEmpty())
+        exportSeriesTo(dir);
+}
+
+void MainWindow::exportCsv()
+{
+    const QString path = QFileDialog::getSaveFileName(this, "Export the volumes per frame and set", "metavol-sets.csv",
+                                                      "CSV (*.csv)");
+    if (path.isEmpty())
+        return;
+    QString balls = path;
+    balls.replace(QRegularExpression("\\.csv$"), "");
+    exportCsvTo(path, balls + "-balls.csv");
+}
+
+bool MainWindow::exportMeshTo(const QString& path)
+{
+#ifdef METAVOL_WITH_MESH
+    try {
+        const Field field(snapshot_.balls, kernelByName(scene_.kernel), scene_.threshold);
+        IsosurfaceOptions options;
+        options.grid.resolution = 128;
+        options.normals = true;
+        writeMesh(extractIsosurface(field, options).mesh, path.toStdString());
+        statusBar()->showMessage("mesh of frame " + QString::number(frame_) + " written to " + path, 8000);
+        return true;
+    } catch (const std::exception& e) {
+        reportError("Cannot export the mesh", QString::fromStdString(e.what()));
+        return false;
+    }
+#else
+    reportError("Cannot export the mesh", "this build has no mesh module (VTK and CGAL)");
+    return false;
+#endif
+}
+
+bool MainWindow::exportSeriesTo(const QString& directory)
+{
+#ifdef METAVOL_WITH_MESH
+    if (!series_ || series_->preserved.empty()) {
+        reportError("Cannot export the time series", "the animation is still being computed; try again when it is done");
+        return false;
+    }
+    const auto& frames = series_->preserved;
+    QProgressDialog progress("Writing the time series...", "Cancel", 0, int(frames.size()), this);
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(300);
+    try {
+        FrameSeriesExporter exporter(directory.toStdString(), scene_);
+        for (size_t k = 0; k < frames.size(); ++k) {
+            progress.setValue(int(k));
+            QApplication::processEvents();
+            if (progress.wasCanceled()) {
+                statusBar()->showMessage("time series cancelled after " + QString::number(k) + " frame(s)", 8000);
+                return false;
+            }
+            std::vector<Ball> balls;
+            for (const BallResult& b : frames[k].balls)
+                balls.push_back(b.ball);
+            const double unknown = std::numeric_limits<double>::quiet_NaN();
+            exporter.addFrame(frames[k].frame, balls, SubdivisionVolume{frames[k].totalVolume, unknown, unknown, 0.0});
+        }
+        progress.setValue(int(frames.size()));
+        statusBar()->showMessage(QString::number(frames.size()) + " frames written; open " +
+                                     QString::fromStdString(exporter.seriesPath()) + " in ParaView",
+                                 10000);
+        return true;
+    } catch (const std::exception& e) {
+        reportError("Cannot export the time series", QString::fromStdString(e.what()));
+        return false;
+    }
+#else
+    reportError("Cannot export the time series", "this build has no mesh module (VTK and CGAL)");
+    return false;
+#endif
+}
+
+bool MainWindow::exportCsvTo(const QString& setsPath, const QString& ballsPath)
+{
+    if (!series_ || series_->preserved.empty()) {
+        reportError("Cannot export the CSV", "the animation is still being computed; try again when it is done");
+        return false;
+    }
+    std::string sets = setsCsvHeader(), balls = ballsCsvHeader();
+    for (const FrameResult& f : series_->preserved) {
+        appendSetRows(sets, f);
+        appendBallRows(balls, f);
+    }
+    try {
+        writeFileAtomically(setsPath.toStdString(), sets);
+        writeFileAtomically(ballsPath.toStdString(), balls);
+        statusBar()->showMessage("volumes written to " + setsPath + ", parameters to " + ballsPath, 8000);
+        return true;
+    } catch (const std::exception& e) {
+        reportError("Cannot export the CSV", QString::fromStdString(e.what()));
+        return false;
+    }
 }
 
 void MainWindow::reportError(const QString& title, const QString& text)

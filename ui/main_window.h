@@ -86,6 +86,10 @@ public:
 
     const Scene& scene() const { return scene_; }
     const FrameSnapshot& snapshot() const { return snapshot_; }
+    // The Export menu's work without its dialogs; each reports an error in a message box and returns false.
+    bool exportMeshTo(const QString& path);          // the shown frame's isosurface (.vtp, .ply, .obj, .stl)
+    bool exportSeriesTo(const QString& directory);   // every preserved frame: .vtp each, metavol.pvd, volumes.csv
+    bool exportCsvTo(const QString& setsPath, const QString& ballsPath); // animate's --csv and --params tables
     const QString& scenePath() const { return path_; }
     int frame() const { return frame_; }
     SceneView& view() { return view_; }
@@ -127,6 +131,9 @@ private:
     bool save();
     bool saveAs();
     void exportScreenshot();
+    void exportMesh();
+    void exportSeries();
+    void exportCsv();
     void reportError(const QString& title, const QString& text);
     void onBallEdited(int ball, int column, double value);
     void handleClick(int x, int y, bool cellPick);

@@ -13,12 +13,14 @@
 #include <QApplication>
 #include <QTableWidget>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <QThread>
 #include <QUndoStack>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -284,6 +286,44 @@ TEST_F(MainWindowTest, LectureModeWalksTheSixStepsAndLeavesTheViewAsItWas)
     EXPECT_EQ(window->snapshot().hasSurface, window->layerAction(Layer::Surface)->isEnabled());
     window->setLectureStep(0);
     EXPECT_EQ(window->view().layers().on, before.on);
+}
+
+} // namespace
+} // namespace mv::ui
+
+namespace mv::ui {
+namespace {
+
+// The Export menu: the frame's mesh, the ParaView time series and the animate tables, from the window's series.
+TEST_F(MainWindowTest, ExportsTheMeshTheTimeSeriesAndTheTables)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("fig3-animation.json"))) << window->lastError().toStdString();
+    ASSERT_TRUE(waitForSeries(*window));
+    window->setFrame(2);
+    ASSERT_TRUE(window->exportMeshTo(dir.filePath("frame.ply"))) << window->lastError().toStdString();
+    EXPECT_GT(QFileInfo(dir.filePath("frame.ply")).size(), 1000);
+
+    ASSERT_TRUE(window->exportCsvTo(dir.filePath("sets.csv"), dir.filePath("balls.csv")))
+        << window->lastError().toStdString();
+    const std::string sets = fileText(dir.filePath("sets.csv"));
+    EXPECT_EQ(sets.rfind("frame,set,balls,target,volume,rel_error,mu,evaluations,seconds\n", 0), 0u);
+    const std::string balls = fileText(dir.filePath("balls.csv"));
+    EXPECT_EQ(std::count(balls.begin(), balls.end(), '\n'),
+              1 + long(window->scene().animation.frames) * long(window->scene().balls.size()));
+
+    const QString series = dir.filePath("series");
+    ASSERT_TRUE(window->exportSeriesTo(series)) << window->lastError().toStdString();
+    EXPECT_TRUE(QFileInfo(series + "/metavol.pvd").exists());
+    EXPECT_TRUE(QFileInfo(series + "/frame_0000.vtp").exists());
+    const std::string pvd = fileText(series + "/metavol.pvd");
+    size_t datasets = 0;
+    for (size_t at = pvd.find("<DataSet "); at != std::string::npos; at = pvd.find("<DataSet ", at + 1))
+        ++datasets;
+    EXPECT_EQ(datasets, size_t(window->scene().animation.frames));
+
+    // An unwritable place is reported and writes nothing.
+    EXPECT_FALSE(window->exportCsvTo("/nonexistent-dir/sets.csv", "/nonexistent-dir/balls.csv"));
+    EXPECT_FALSE(window->lastError().isEmpty());
 }
 
 } // namespace
