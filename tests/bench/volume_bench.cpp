@@ -110,11 +110,13 @@ void benchScene(const std::string& file, double target)
         }
     }
 
-    // Uniform sampling: the coarsest resolution (doubling) whose error is at most the subdivision's.
-    std::printf("\nuniform sampling (cell centres with F > 0) at the error the subdivision reached (%.2e):\n", achieved);
+    // The baselines must meet the same requirement: a true error at most the target (the subdivision's own
+    // is usually far smaller, since its estimate is conservative).
+    const double equal = std::max(achieved, target);
+    std::printf("\nuniform sampling (cell centres with F > 0) until its true error is at most %.2e:\n", equal);
     UniformSamplingResult u;
     bool reached = false;
-    for (int n = 32; n <= 1024; n *= 2) {
+    for (int n : {32, 64, 128, 192, 256, 384, 512, 768, 1024}) {
         UniformSamplingOptions uo;
         uo.resolution = n;
         uo.sampleBudget = 600'000'000;
@@ -126,7 +128,7 @@ void benchScene(const std::string& file, double target)
         const double e = relative(u.volume, ref.volume);
         std::printf("  resolution %4d: error %.2e, %llu evaluations, %.3f s\n", n, e, (unsigned long long)u.evaluations,
                     u.seconds);
-        if (e <= achieved) {
+        if (e <= equal) {
             reached = true;
             break;
         }
@@ -135,7 +137,7 @@ void benchScene(const std::string& file, double target)
                 reached ? "=" : ">=", double(u.evaluations) / double(controlled.result.evaluations));
 
 #ifdef METAVOL_WITH_MESH
-    std::printf("VTK pipeline (vtkSampleFunction + vtkFlyingEdges3D + vtkMassProperties) at the same error:\n");
+    std::printf("VTK pipeline (vtkSampleFunction + vtkFlyingEdges3D + vtkMassProperties) until its true error is at most %.2e:\n", equal);
     VtkPipelineVolume p;
     reached = false;
     for (int n : {64, 128, 192, 256, 384, 512}) {
@@ -147,7 +149,7 @@ void benchScene(const std::string& file, double target)
         }
         const double e = relative(p.volume, ref.volume);
         std::printf("  resolution %4d: error %.2e, %.3f s\n", n, e, p.seconds);
-        if (e <= achieved) {
+        if (e <= equal) {
             reached = true;
             break;
         }
