@@ -336,9 +336,17 @@ void MainWindow::createDocks()
         after.threshold = t;
         editScene(after, "T0 " + human(t), kMergeThreshold);
     });
+    connect(paramsPanel_, &ParametersPanel::preserveEdited, this, [this](const PreserveSettings& p) {
+        Scene after = scene_;
+        after.preserve = p;
+        editScene(after, QString("Preservation: ") + toString(p.mode));
+    });
     connect(paramsPanel_, &ParametersPanel::viewParametersChanged, this, [this](const ViewParameters& p) {
+        const bool series = p.weights != parameters_.weights || p.control != parameters_.control;
         parameters_ = p;
         refresh();
+        if (series) // the weights and the control change every preserved frame
+            startSeries();
     });
 }
 
@@ -588,7 +596,7 @@ void MainWindow::refresh()
             const std::vector<Ball> keyed = scene_.ballsAtFrame(frame_);
             for (size_t i = 0; i < after.size(); ++i)
                 after[i].center = keyed[i].center;
-            PreserveOptions options = preserveOptionsOf(scene_);
+            PreserveOptions options = preserveOptionsFor(scene_, parameters_);
             // While the mouse moves, a lattice four times as coarse (1/64 of the cells) keeps the drag
             // interactive; the tolerance holds in that lattice's measure. The series computed when the drag
             // ends uses the full lattice.
@@ -999,7 +1007,7 @@ void MainWindow::startSeries()
     progress_->setValue(0);
     progress_->show();
     cancelButton_->show();
-    worker_->start(scene_);
+    worker_->start(scene_, preserveOptionsFor(scene_, parameters_));
 }
 
 void MainWindow::beginDrag()

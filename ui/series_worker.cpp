@@ -14,7 +14,7 @@ SeriesWorker::~SeriesWorker()
     wait();
 }
 
-void SeriesWorker::start(const Scene& scene)
+void SeriesWorker::start(const Scene& scene, const PreserveOptions& options)
 {
     cancel();
     wait();
@@ -22,7 +22,7 @@ void SeriesWorker::start(const Scene& scene)
     cancel_ = cancelFlag;
     const int generation = ++generation_;
     QPointer<SeriesWorker> self(this);
-    thread_ = QThread::create([scene, cancelFlag, generation, self] {
+    thread_ = QThread::create([scene, options, cancelFlag, generation, self] {
         // Results go back through the owner's event loop; a stale run's are dropped there.
         auto post = [&](auto fn) {
             if (self)
@@ -36,7 +36,7 @@ void SeriesWorker::start(const Scene& scene)
         };
         try {
             auto series = std::make_shared<FrameSeries>();
-            series->options = preserveOptionsOf(scene);
+            series->options = options;
             PreserveOptions none = series->options;
             none.mode = PreserveMode::None;
             PreservingAnimation preserved(scene, series->options);

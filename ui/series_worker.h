@@ -29,7 +29,8 @@ public:
     explicit SeriesWorker(QObject* parent = nullptr);
     ~SeriesWorker() override;
 
-    void start(const Scene& scene);
+    // Runs the scene with these options, and with mode none for comparison.
+    void start(const Scene& scene, const PreserveOptions& options);
     void cancel();
     bool running() const;
     // Blocks until the run in progress ends (tests, shutdown).

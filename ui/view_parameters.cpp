@@ -59,4 +59,12 @@ LayerSet parseLayers(const std::string& list)
     return set;
 }
 
+PreserveOptions preserveOptionsFor(const Scene& scene, const ViewParameters& parameters)
+{
+    PreserveOptions options = preserveOptionsOf(scene);
+    options.localWeights = parameters.weights;
+    options.solver.control = parameters.control;
+    return options;
+}
+
 } // namespace mv::ui

@@ -1,4 +1,7 @@
 #pragma once
+#include "graph/weights.h"
+#include "preserve/animation.h"
+#include "preserve/mu_solver.h"
 #include "volume/octree_volume.h"
 
 #include <array>
@@ -20,7 +23,12 @@ struct ViewParameters {
     size_t maxRecordedCells = 2'000'000;
     bool surface = false;           // extract the isosurface (the window asks while its layer is on)
     int meshResolution = 64;        // isosurface grid cells along the longest axis
+    WeightScheme weights = WeightScheme::Walks; // local mode's duties (Sect. 4.2): walk counts or hop classes
+    Control control = Control::RQ;  // what mu scales: R and q (the paper), q alone (Murta and Miller) or R alone
 };
+
+// The scene's preserve block with the window's choices of weights and control on top.
+PreserveOptions preserveOptionsFor(const Scene& scene, const ViewParameters& parameters);
 
 // The 3D view's layers, in toolbar and --layers order.
 enum class Layer { Centres, Influence, Edges, Octree, OutsideCells, Cube, Legend, Surface, Count };

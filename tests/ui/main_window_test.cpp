@@ -6,11 +6,14 @@
 #include "ui/balls_panel.h"
 #include "ui/criteria_view.h"
 #include "ui/main_window.h"
+#include "ui/parameters_panel.h"
 #include "ui/series_worker.h"
 #include "ui/volume_plot.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
+#include <QLineEdit>
 #include <QTableWidget>
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -324,6 +327,42 @@ TEST_F(MainWindowTest, ExportsTheMeshTheTimeSeriesAndTheTables)
     // An unwritable place is reported and writes nothing.
     EXPECT_FALSE(window->exportCsvTo("/nonexistent-dir/sets.csv", "/nonexistent-dir/balls.csv"));
     EXPECT_FALSE(window->lastError().isEmpty());
+}
+
+} // namespace
+} // namespace mv::ui
+
+namespace mv::ui {
+namespace {
+
+// The parameters panel's preservation choices apply live: mode, coefficients and tolerance are undoable scene
+// edits, weights and control re-run the series with the new options.
+TEST_F(MainWindowTest, PreservationParametersApplyLive)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("fig3-animation.json"))) << window->lastError().toStdString();
+    ASSERT_TRUE(waitForSeries(*window));
+    ParametersPanel* panel = window->parametersPanel();
+
+    panel->modeBox()->setCurrentIndex(panel->modeBox()->findData(int(PreserveMode::Local)));
+    panel->coefficientsEdit()->setText("4, 4, 2, 0.2");
+    emit panel->coefficientsEdit()->editingFinished();
+    EXPECT_EQ(window->scene().preserve.mode, PreserveMode::Local);
+    EXPECT_EQ(window->scene().preserve.coefficients, (std::vector<double>{4, 4, 2, 0.2}));
+    ASSERT_TRUE(waitForSeries(*window));
+    EXPECT_EQ(window->series()->options.mode, PreserveMode::Local);
+
+    panel->controlBox()->setCurrentIndex(panel->controlBox()->findData(int(Control::Q)));
+    ASSERT_TRUE(waitForSeries(*window));
+    EXPECT_EQ(window->series()->options.solver.control, Control::Q);
+
+    // A bad list is not used: the scene keeps its coefficients.
+    panel->coefficientsEdit()->setText("0, 1");
+    emit panel->coefficientsEdit()->editingFinished();
+    EXPECT_EQ(window->scene().preserve.coefficients, (std::vector<double>{4, 4, 2, 0.2}));
+
+    window->undoStack()->undo();
+    window->undoStack()->undo();
+    EXPECT_EQ(window->scene().preserve.mode, PreserveMode::Global);
 }
 
 } // namespace
