@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <iostream>
 
@@ -151,9 +152,20 @@ int run(MeshOptions& o)
 
     const Isosurface surface = extractIsosurface(field, iso);
     const FrameCrossCheck c = crossCheckSurface(field, surface, sub);
+    // Two outputs: when the second cannot be written, the first is taken back (if it is new), so that a failed
+    // run leaves nothing behind.
+    std::error_code ec;
+    const bool meshExisted = std::filesystem::exists(o.outPath, ec);
     writeMesh(surface.mesh, o.outPath, format);
-    if (!o.scenePath.empty())
-        writeScene(frameScene(scene, o.common.frame, field.balls()), o.scenePath);
+    if (!o.scenePath.empty()) {
+        try {
+            writeScene(frameScene(scene, o.common.frame, field.balls()), o.scenePath);
+        } catch (...) {
+            if (!meshExisted)
+                std::filesystem::remove(o.outPath, ec);
+            throw;
+        }
+    }
 
     if (!o.quiet) {
         if (!c.closed)

@@ -314,6 +314,10 @@ std::vector<BadInput> cases()
          "metavol: cannot write {dir}/missing/m.vtp: No such file or directory\n", "", "mesh"},
         {"MeshDiskFull", valid, {"mesh", "{scene}", "--resolution", "16", "--out", "{dir}/full.vtp", "--quiet"}, 1,
          "metavol: cannot write {dir}/full.vtp: No space left on device\n", "", "mesh", linkToDevFull("full.vtp")},
+        // The mesh is written, then the scene cannot be: the mesh is taken back.
+        {"MeshSceneOutDiskFull", valid,
+         {"mesh", "{scene}", "--resolution", "16", "--out", "{dir}/m.stl", "--scene-out", "{dir}/full.json", "--quiet"}, 1,
+         "metavol: cannot write {dir}/full.json: No space left on device\n", "", "mesh", linkToDevFull("full.json")},
     };
 }
 
