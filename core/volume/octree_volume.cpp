@@ -369,17 +369,15 @@ private:
                 sums.insideUnits += 1;
             } else if (state == CellState::Undetermined) {
                 ++sums.cells.undetermined;
-                const CellKey ck = child(key, c);
-                const Box box = boxOf(ck);
-                const size_t childBegin = scratch.ids.size();
-                keepMeeting(box, scratch.ids, begin, end, scratch.ids);
-                const size_t count = scratch.ids.size() - childBegin;
-                sums.fractionSum += leafFraction(field_, box, scratch.ids.data() + childBegin, count, options_.leaf);
+                // The parent's balls serve the leaf estimate: those that miss the child are farther than R from
+                // its centre and add exactly 0 to F and to its gradient, so culling them first would change no bit.
+                const Box box = boxOf(child(key, c));
+                const size_t count = end - begin;
+                sums.fractionSum += leafFraction(field_, box, scratch.ids.data() + begin, count, options_.leaf);
                 if (options_.leaf != LeafRule::Half) {
                     ++sums.evaluations;
                     sums.ballTerms += count;
                 }
-                scratch.ids.resize(childBegin);
             }
         }
     }
