@@ -348,12 +348,22 @@ TEST_F(MainWindowTest, PreservationParametersApplyLive)
     emit panel->coefficientsEdit()->editingFinished();
     EXPECT_EQ(window->scene().preserve.mode, PreserveMode::Local);
     EXPECT_EQ(window->scene().preserve.coefficients, (std::vector<double>{4, 4, 2, 0.2}));
-    ASSERT_TRUE(waitForSeries(*window));
-    EXPECT_EQ(window->series()->options.mode, PreserveMode::Local);
+    // The worker's thread may end before its result reaches the window: wait for the result itself.
+    auto seriesHas = [&](auto predicate) {
+        QElapsedTimer t;
+        t.start();
+        while (t.elapsed() < 20000) {
+            QApplication::processEvents();
+            if (window->series() && predicate(*window->series()))
+                return true;
+            QThread::msleep(10);
+        }
+        return false;
+    };
+    EXPECT_TRUE(seriesHas([](const FrameSeries& s) { return s.options.mode == PreserveMode::Local; }));
 
     panel->controlBox()->setCurrentIndex(panel->controlBox()->findData(int(Control::Q)));
-    ASSERT_TRUE(waitForSeries(*window));
-    EXPECT_EQ(window->series()->options.solver.control, Control::Q);
+    EXPECT_TRUE(seriesHas([](const FrameSeries& s) { return s.options.solver.control == Control::Q; }));
 
     // A bad list is not used: the scene keeps its coefficients.
     panel->coefficientsEdit()->setText("0, 1");
