@@ -13,6 +13,7 @@
 #include "ui/matrices_panel.h"
 #include "ui/octree_panel.h"
 #include "ui/parameters_panel.h"
+#include "ui/render_window_png.h"
 #include "ui/scene_edit_command.h"
 #include "ui/series_worker.h"
 #include "ui/volume_plot.h"
@@ -55,11 +56,8 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
-#include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <chrono>
 #include <cmath>
@@ -733,20 +731,7 @@ bool MainWindow::saveViewScreenshot(const QString& path)
 {
     try {
         view_.render();
-        vtkNew<vtkWindowToImageFilter> grab;
-        grab->SetInput(renderWindow_);
-        grab->SetInputBufferTypeToRGB();
-        grab->ReadFrontBufferOff();
-        grab->Update();
-        vtkNew<vtkPNGWriter> writer;
-        writer->SetInputConnection(grab->GetOutputPort());
-        writer->WriteToMemoryOn();
-        writer->Write();
-        vtkUnsignedCharArray* bytes = writer->GetResult();
-        if (!bytes || bytes->GetNumberOfTuples() == 0)
-            throw IoError(path.toStdString() + ": PNG encoding failed");
-        writeFileAtomically(path.toStdString(), std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
-                                                            size_t(bytes->GetNumberOfTuples())));
+        writeRenderWindowPng(renderWindow_, path.toStdString());
     } catch (const std::exception& e) {
         reportError("Cannot save the screenshot", QString::fromStdString(e.what()));
         return false;

@@ -4,42 +4,16 @@
 #include "io/atomic_file.h"
 #include "ui/criteria_view.h"
 #include "ui/frame_snapshot.h"
+#include "ui/render_window_png.h"
 #include "ui/scene_view.h"
 
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <cstdlib>
 
 namespace mv::ui {
-
-namespace {
-
-// The window's picture as PNG, written atomically.
-void writePng(vtkRenderWindow* window, const std::string& path)
-{
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetInputConnection(grab->GetOutputPort());
-    writer->WriteToMemoryOn();
-    writer->Write();
-    vtkUnsignedCharArray* bytes = writer->GetResult();
-    if (!bytes || bytes->GetNumberOfTuples() == 0)
-        throw IoError(path + ": PNG encoding failed");
-    writeFileAtomically(path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
-                                          size_t(bytes->GetNumberOfTuples())));
-}
-
-
-} // namespace
 
 void renderScenePng(const Scene& scene, const RenderRequest& request, const std::string& path)
 {
@@ -64,7 +38,7 @@ void renderScenePng(const Scene& scene, const RenderRequest& request, const std:
         for (auto& v : views)
             v->prepareRender();
         window->Render();
-        writePng(window, path);
+        writeRenderWindowPng(window, path);
         return;
     }
     ViewParameters parameters = request.parameters;
@@ -84,7 +58,7 @@ void renderScenePng(const Scene& scene, const RenderRequest& request, const std:
     view.resetCamera();
     view.render();
 
-    writePng(window, path);
+    writeRenderWindowPng(window, path);
 }
 
 } // namespace mv::ui
