@@ -1,7 +1,9 @@
 #include "ui_test_support.h"
 
 #include <QApplication>
+#include <QSettings>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QSurfaceFormat>
 
 #include <QVTKOpenGLNativeWidget.h>
@@ -17,8 +19,13 @@ void ensureApplication()
     static QApplication* app = nullptr;
     if (app)
         return;
-    // Recent files and window state go to a throw-away place, not the user's settings.
+    // Recent files and window state go to a throw-away place, not the user's settings, and each test process
+    // has its own: ctest runs tests in parallel processes, and one test's saved dock layout must not shape
+    // another's view.
     QStandardPaths::setTestModeEnabled(true);
+    static QTemporaryDir settingsDir;
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
     QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
     QApplication::setOrganizationName("MetaVolTests");
     QApplication::setApplicationName("metavol_ui_tests");
