@@ -23,6 +23,20 @@ Field fieldOf(const Scene& scene)
     return Field(scene.balls, kernelByName(scene.kernel), scene.threshold);
 }
 
+double convergenceOrder(const std::vector<double>& edges, const std::vector<double>& errors)
+{
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    const double n = double(edges.size());
+    for (size_t k = 0; k < edges.size(); ++k) {
+        const double x = std::log(edges[k]), y = std::log(errors[k]);
+        sx += x;
+        sy += y;
+        sxx += x * x;
+        sxy += x * y;
+    }
+    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
 double singleBallVolume(const Kernel& kernel, double radius, double density, double threshold)
 {
     if (threshold >= density)

@@ -3,6 +3,7 @@
 #include "scene/scene.h"
 
 #include <string>
+#include <vector>
 
 namespace mv::test {
 
@@ -13,6 +14,9 @@ Scene loadData(const std::string& name);
 
 // The field of a scene's frame 0 as written.
 Field fieldOf(const Scene& scene);
+
+// Least-squares slope of log(y) against log(x): the order of convergence of errors y at cell edges x.
+double convergenceOrder(const std::vector<double>& edges, const std::vector<double>& errors);
 
 // Exact volume of one ball alone: a sphere of radius s0 R with q f(s0) = T0 (NOTES.md).
 double singleBallVolume(const Kernel& kernel, double radius, double density, double threshold);

@@ -16,19 +16,6 @@
 namespace mv {
 namespace {
 
-double slope(const std::vector<double>& x, const std::vector<double>& y)
-{
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    const double n = double(x.size());
-    for (size_t k = 0; k < x.size(); ++k) {
-        sx += std::log(x[k]);
-        sy += std::log(y[k]);
-        sxx += std::log(x[k]) * std::log(x[k]);
-        sxy += std::log(x[k]) * std::log(y[k]);
-    }
-    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
-
 class SphereErrorModel : public ::testing::TestWithParam<const char*> {};
 
 // The expected error covers the true error at every resolution and is tight (within 30%); the leading term
@@ -56,7 +43,7 @@ TEST_P(SphereErrorModel, Sect2ExpectedErrorCoversAndExplainsTheTrueError)
         edges.push_back(s.grid.cellEdge);
         correctedErrors.push_back(std::abs(e.correctedVolume - exact));
     }
-    EXPECT_GT(slope(edges, correctedErrors), 3.0);
+    EXPECT_GT(test::convergenceOrder(edges, correctedErrors), 3.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, SphereErrorModel,

@@ -28,21 +28,6 @@ Isosurface extract(const Field& field, int resolution, bool normals = false)
     return extractIsosurface(field, o);
 }
 
-// Least-squares slope of log(error) against log(cell edge): the order of convergence.
-double convergenceOrder(const std::vector<double>& edges, const std::vector<double>& errors)
-{
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    const double n = double(edges.size());
-    for (size_t k = 0; k < edges.size(); ++k) {
-        const double x = std::log(edges[k]), y = std::log(errors[k]);
-        sx += x;
-        sy += y;
-        sxx += x * x;
-        sxy += x * y;
-    }
-    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
-
 class SingleBallSphere : public ::testing::TestWithParam<const char*> {};
 
 // The CGAL volume of the mesh of one ball converges to the exact sphere's volume at second order in the cell
@@ -62,7 +47,7 @@ TEST_P(SingleBallSphere, Sect2CgalVolumeConvergesAtSecondOrder)
         edges.push_back(s.grid.cellEdge);
         errors.push_back(std::abs(*check.volume - exact) / exact);
     }
-    const double order = convergenceOrder(edges, errors);
+    const double order = test::convergenceOrder(edges, errors);
     EXPECT_GT(order, 1.7) << "errors " << errors[0] << " " << errors[1] << " " << errors[2] << " " << errors[3];
     EXPECT_LT(order, 2.4);
     EXPECT_LT(errors.back(), 2e-3);
