@@ -21,14 +21,15 @@ struct VolumeOptions {
     int depth = -1;
     double relError = 0;
     std::string criterion = "tight";
-    std::string leaf = "linear";
+    std::string leaf = "quadratic";
     uint64_t cellBudget = kDefaultCellBudget;
     bool quiet = false;
 };
 
 const std::map<std::string, Criterion> kCriteria = {
     {"tight", Criterion::Tight}, {"range", Criterion::Range}, {"interval", Criterion::Interval}};
-const std::map<std::string, LeafRule> kLeafRules = {{"half", LeafRule::Half}, {"linear", LeafRule::Linear}};
+const std::map<std::string, LeafRule> kLeafRules = {
+    {"half", LeafRule::Half}, {"linear", LeafRule::Linear}, {"quadratic", LeafRule::Quadratic}};
 
 constexpr double kDefaultRelError = 1e-4;
 
@@ -160,10 +161,12 @@ Action addVolumeCommand(CLI::App& app)
     cmd->add_option("--rel-error", o->relError,
                     "refine depth by depth until the estimated relative error is at most R (the default, with "
                     "R = 1e-4). The error is estimated from successive depths d, d-1, d-2 (one pass gives all "
-                    "three): with changes D1 = V_d - V_(d-1), D0 = V_(d-1) - V_(d-2), when D0/D1 is in [2.5, 6] "
-                    "(the linear rule's h^2 regime) the volume is Richardson-extrapolated to V_d + D1/3 with "
-                    "error max(|4 D1 - D0|/21, |D1|/30), else it is V_d with error max(|D1|/3, |D0|/12); "
-                    "capped by the guaranteed max(V - lower, upper - V)")
+                    "three). The leaf rule's error shrinks by f = 2^p per level (p = 3 quadratic, 2 linear, 1 "
+                    "half). With changes D1 = V_d - V_(d-1), D0 = V_(d-1) - V_(d-2): when D0/D1 is in "
+                    "[f/1.6, 1.5 f] (the rule's h^p regime; not for half) the volume is Richardson-extrapolated "
+                    "to V_d + D1/(f-1) with error max(|f D1 - D0|/((2f-1)(f-1)), |D1|/(10(f-1))), else it is "
+                    "V_d with error max(|D1|/(f-1), |D0|/(f(f-1))); capped by the guaranteed "
+                    "max(V - lower, upper - V)")
         ->check(positiveNumber());
     cmd->add_option("--criterion", o->criterion,
                     "cell test: tight (Sect. 3.2, exact per-ball ranges), range (Fig. 2, influence spheres only), "
@@ -171,9 +174,10 @@ Action addVolumeCommand(CLI::App& app)
         ->check(CLI::IsMember({"tight", "range", "interval"}))
         ->capture_default_str();
     cmd->add_option("--leaf", o->leaf,
-                    "undetermined finest cells: linear (exact volume under the plane of F's linear model at the "
-                    "cell centre; converges faster) or half (the paper's half rule)")
-        ->check(CLI::IsMember({"half", "linear"}))
+                    "undetermined finest cells: quadratic (the linear rule plus the first-order volume change "
+                    "from F's quadratic Taylor term: error ~h^3), linear (exact volume under the plane of F's "
+                    "linear model at the cell centre: ~h^2) or half (the paper's half rule: ~h)")
+        ->check(CLI::IsMember({"half", "linear", "quadratic"}))
         ->capture_default_str();
     cmd->add_option("--cell-budget", o->cellBudget, "refuse or stop a job that would visit more cells than this")
         ->check(positiveNumber())

@@ -37,6 +37,7 @@ ParametersPanel::ParametersPanel(QWidget* parent)
     criterion_->addItem("tight (Sect. 3.2)", int(Criterion::Tight));
     criterion_->addItem("range (Fig. 2)", int(Criterion::Range));
     criterion_->addItem("interval (Sect. 3.1)", int(Criterion::Interval));
+    leaf_->addItem("quadratic", int(LeafRule::Quadratic));
     leaf_->addItem("linear", int(LeafRule::Linear));
     leaf_->addItem("half (the paper's)", int(LeafRule::Half));
     form->addRow(new QLabel("<b>Scene</b>", this));

@@ -44,6 +44,17 @@ FieldSample Field::sampleOver(const Vec3& p, const uint32_t* ids, size_t count) 
     return s;
 }
 
+SecondOrderSample Field::secondOrderOver(const Vec3& p, const uint32_t* ids, size_t count) const
+{
+    const double at[3] = {p.x(), p.y(), p.z()};
+    double g[3], h[6];
+    SecondOrderSample s;
+    s.value = kernel_->sampleSecondOrderSum(at, arrays_.view(), ids, count, g, h) - threshold_;
+    s.gradient = Vec3(g[0], g[1], g[2]);
+    s.hessian << h[0], h[3], h[4], h[3], h[1], h[5], h[4], h[5], h[2];
+    return s;
+}
+
 double Field::value(const Vec3& p) const
 {
     const auto& ids = index_.candidatesAt(p);

@@ -26,6 +26,13 @@ struct FieldSample {
     Vec3 gradient = Vec3::Zero(); // grad F(p)
 };
 
+// F, its gradient and its Hessian at one point: the second-order Taylor model of F there.
+struct SecondOrderSample {
+    double value = 0;
+    Vec3 gradient = Vec3::Zero();
+    Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
+};
+
 // F(p) = sum_i q_i f(|p - c_i| / R_i) - T0 (paper Eq. 1); the liquid is {F > 0}.
 // Immutable once built, so it may be shared by threads.
 class Field {
@@ -37,6 +44,7 @@ public:
     // F at p from the given balls only (the octree's culled list); no index involved.
     double valueOver(const Vec3& p, const uint32_t* ids, size_t count) const;
     FieldSample sampleOver(const Vec3& p, const uint32_t* ids, size_t count) const;
+    SecondOrderSample secondOrderOver(const Vec3& p, const uint32_t* ids, size_t count) const;
 
     const std::vector<Ball>& balls() const { return balls_; }
     const BallArrays& arrays() const { return arrays_; }

@@ -47,9 +47,15 @@ public:
     // sum q f and its gradient at p over the balls ids[0..n).
     virtual double sampleSum(const double p[3], const BallView& balls, const uint32_t* ids, size_t n,
                              double gradient[3]) const = 0;
+    // sampleSum with the Hessian too, as xx, yy, zz, xy, xz, yz: the quadratic leaf rule's model of F.
+    virtual double sampleSecondOrderSum(const double p[3], const BallView& balls, const uint32_t* ids, size_t n,
+                                        double gradient[3], double hessian[6]) const = 0;
     // f'(s) / s at u = s^2 (finite at 0 for a C1 kernel with f'(0) = 0); 0 for u >= 1.
     // The gradient of q f(|p - c| / R) is q * gradientFactorSq(u) * (p - c) / R^2.
     virtual double gradientFactorSq(double u) const = 0;
+    // d/du of gradientFactorSq. With d = p - c, the Hessian of q f(|d| / R) is
+    // q / R^2 * (gradientFactorSq(u) I + 2 / R^2 * gradientFactorSlopeSq(u) d d^T).
+    virtual double gradientFactorSlopeSq(double u) const = 0;
     // The natural interval extension of the formula (Sect. 3.1) over u in [uLo, uHi]: valid, often loose.
     virtual Range naturalRangeSq(double uLo, double uHi) const = 0;
 
@@ -64,12 +70,26 @@ public:
 
 // Gives a kernel its virtual and batched members from two inline static functions, f(u) = f(s) and
 // g(u) = f'(s) / s at u = s^2 (both 0 for u >= 1), so the compiler can inline and vectorize the loops.
+// A third, dg(u) = d g / du, is optional: without it the slope is a central difference of g.
 // A new kernel derives from KernelWith<NewKernel>.
 template <typename Derived>
 class KernelWith : public Kernel {
 public:
+    static double slope(double u)
+    {
+        if constexpr (requires { Derived::dg(u); }) {
+            return Derived::dg(u);
+        } else {
+            constexpr double kStep = 1e-5;
+            if (u >= 1)
+                return 0;
+            const double lo = u > kStep ? u - kStep : 0.0;
+            return (Derived::g(u + kStep) - Derived::g(lo)) / (u + kStep - lo);
+        }
+    }
     double valueSq(double u) const final { return Derived::f(u); }
     double gradientFactorSq(double u) const final { return Derived::g(u); }
+    double gradientFactorSlopeSq(double u) const final { return slope(u); }
     double weightedSumSq(const double* u, const double* q, size_t n) const final
     {
         double sum = 0;
@@ -163,6 +183,32 @@ public:
         gradient[0] = gx;
         gradient[1] = gy;
         gradient[2] = gz;
+        return sum;
+    }
+    double sampleSecondOrderSum(const double p[3], const BallView& b, const uint32_t* ids, size_t n,
+                                double gradient[3], double hessian[6]) const final
+    {
+        double sum = 0, g[3] = {}, h[6] = {};
+        for (size_t k = 0; k < n; ++k) {
+            const uint32_t i = ids[k];
+            const double d[3] = {p[0] - b.x[i], p[1] - b.y[i], p[2] - b.z[i]};
+            const double inv = b.invRadiusSq[i], q = b.density[i];
+            const double u = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * inv;
+            sum += q * Derived::f(u);
+            const double w = q * Derived::g(u) * inv;
+            const double v = 2 * q * slope(u) * inv * inv;
+            for (int a = 0; a < 3; ++a) {
+                g[a] += w * d[a];
+                h[a] += w + v * d[a] * d[a];
+            }
+            h[3] += v * d[0] * d[1];
+            h[4] += v * d[0] * d[2];
+            h[5] += v * d[1] * d[2];
+        }
+        for (int a = 0; a < 3; ++a)
+            gradient[a] = g[a];
+        for (int a = 0; a < 6; ++a)
+            hessian[a] = h[a];
         return sum;
     }
 };

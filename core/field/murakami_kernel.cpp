@@ -20,6 +20,7 @@ public:
     }
     const char* name() const override { return "murakami"; }
     static double g(double u) { return u < 1 ? -4 * (1 - u) : 0.0; }
+    static double dg(double u) { return u < 1 ? 4.0 : 0.0; }
     Range naturalRangeSq(double uLo, double uHi) const override
     {
         // The polynomial 1 - 2U + U * U by the rules of Eqs. (6)-(8), as plain interval arithmetic would.

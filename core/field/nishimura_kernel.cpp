@@ -33,6 +33,13 @@ public:
         const double s = std::sqrt(u);
         return -3 * (1 - s) / s;
     }
+    static double dg(double u)
+    {
+        // g = 3 - 3 u^(-1/2) on the outer piece; constant on the inner one.
+        if (u >= 1 || u <= 1.0 / 9.0)
+            return 0;
+        return 1.5 / (u * std::sqrt(u));
+    }
     Range naturalRangeSq(double uLo, double uHi) const override
     {
         // Each piece by interval arithmetic on the part of [uLo, uHi] where it applies, then the hull.

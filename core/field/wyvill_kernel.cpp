@@ -23,6 +23,7 @@ public:
         const double p = (-24.0 / 9.0 * u + 68.0 / 9.0) * u - 44.0 / 9.0;
         return u < 1 ? p : 0.0;
     }
+    static double dg(double u) { return u < 1 ? -48.0 / 9.0 * u + 68.0 / 9.0 : 0.0; }
     Range naturalRangeSq(double uLo, double uHi) const override
     {
         const Interval u(uLo, uHi);

@@ -17,6 +17,20 @@ struct DepthAnalysis {
     double order = 2;   // convergence order assumed for predicting the next depth
 };
 
+// The order p of a leaf rule's error c h^p once cells resolve the surface.
+int convergenceOrder(LeafRule leaf)
+{
+    switch (leaf) {
+    case LeafRule::Half:
+        return 1;
+    case LeafRule::Linear:
+        return 2;
+    case LeafRule::Quadratic:
+        return 3;
+    }
+    return 1;
+}
+
 DepthAnalysis analyse(const VolumeResult& r, LeafRule leaf)
 {
     DepthAnalysis a;
@@ -26,18 +40,22 @@ DepthAnalysis analyse(const VolumeResult& r, LeafRule leaf)
         a.error = std::max(r.volume - r.lower, r.upper - r.volume);
         return a;
     }
+    const int p = convergenceOrder(leaf);
+    const double f = std::ldexp(1.0, p); // how much the error shrinks per level
     const double d1 = v0 - v1, d0 = v1 - v2;
     const double ratio = d1 != 0 ? d0 / d1 : INFINITY;
-    // The linear rule's error is c h^2 + o(h^2) once cells resolve the surface: successive changes then
-    // shrink by 4, and removing the h^2 term (Richardson) leaves an error of higher order. Changes that do
-    // not shrink like that are not yet asymptotic, and the plain estimate is kept.
-    if (leaf == LeafRule::Linear && ratio >= 2.5 && ratio <= 6.0) {
+    a.order = p;
+    // In the asymptotic regime successive changes shrink by f = 2^p, and removing the h^p term (Richardson)
+    // leaves an error of order p + 1: with V_d = V + a h^p + b h^(p+1), the extrapolated V_d + D1 / (f - 1)
+    // is off by (f D1 - D0) / ((2 f - 1)(f - 1)). Changes that do not shrink like that are not yet
+    // asymptotic, and the plain estimate is kept. The half rule's steps are too irregular to extrapolate.
+    if (leaf != LeafRule::Half && ratio >= f / 1.6 && ratio <= f * 1.5) {
         a.extrapolated = true;
-        a.value = v0 + d1 / 3;
-        a.error = std::max(std::fabs(4 * d1 - d0) / 21, std::fabs(d1) / 30);
-        a.order = 3;
+        a.value = v0 + d1 / (f - 1);
+        a.error = std::max(std::fabs(f * d1 - d0) / ((2 * f - 1) * (f - 1)), std::fabs(d1) / (10 * (f - 1)));
+        a.order = p + 1;
     } else {
-        a.error = std::max(std::fabs(d1) / 3, std::fabs(d0) / 12);
+        a.error = std::max(std::fabs(d1) / (f - 1), std::fabs(d0) / (f * (f - 1)));
     }
     a.value = std::clamp(a.value, r.lower, r.upper);
     a.error = std::min(a.error, std::max(a.value - r.lower, r.upper - a.value));

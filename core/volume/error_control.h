@@ -8,7 +8,7 @@ namespace mv {
 
 struct ErrorControlOptions {
     double relError = 1e-4; // target estimated relative error of the volume
-    int startDepth = 8;     // first depth tried: resolves most scenes in one run
+    int startDepth = 7;     // first depth tried: resolves most scenes at 1e-4 in one run
     int maxDepth = 24;      // never refine past this
 };
 
@@ -22,11 +22,12 @@ struct ControlledVolume {
 };
 
 // Refines until the estimated relative error is at most relError. Each run at depth d also yields the
-// estimates at d - 1 and d - 2 (VolumeResult::coarser). With changes D1 = V_d - V_(d-1) and
-// D0 = V_(d-1) - V_(d-2): when D0 / D1 lies in [2.5, 6] the linear leaf rule is in its h^2 regime, the
-// volume is Richardson-extrapolated to V_d + D1 / 3 and its error estimated as
-// max(|4 D1 - D0| / 21, |D1| / 30); otherwise the volume is V_d with error max(|D1| / 3, |D0| / 12).
-// Either is capped by the guaranteed max(V - lower, upper - V). When the error is too large the next run
+// estimates at d - 1 and d - 2 (VolumeResult::coarser). The leaf rule's error falls like h^p (half p = 1,
+// linear 2, quadratic 3), by f = 2^p per level. With changes D1 = V_d - V_(d-1) and D0 = V_(d-1) - V_(d-2):
+// when D0 / D1 lies in [f / 1.6, 1.5 f] (linear or quadratic) the rule is in its h^p regime, the volume is
+// Richardson-extrapolated to V_d + D1 / (f - 1) and its error estimated as
+// max(|f D1 - D0| / ((2f - 1)(f - 1)), |D1| / (10 (f - 1))); otherwise the volume is V_d with error
+// max(|D1| / (f - 1), |D0| / (f (f - 1))). Either is capped by the guaranteed max(V - lower, upper - V). When the error is too large the next run
 // goes straight to the depth the convergence order predicts. It stops, and says so, before a depth whose
 // predicted cells would pass the budget. progress (may be empty) hears each run.
 ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions options, const ErrorControlOptions& control,

@@ -1,5 +1,7 @@
 #include "volume/leaf_estimate.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 
@@ -33,7 +35,94 @@ double squareAreaAntiderivative(double n1, double n2, double t)
     return atN12 + (t - n12);
 }
 
+// Unit vectors t1, t2 with (n, t1, t2) orthonormal, for unit n, without a division by a small number
+// (Duff et al., "Building an orthonormal basis, revisited", JCGT 2017).
+void planeBasis(const Vec3& n, Vec3& t1, Vec3& t2)
+{
+    const double sign = std::copysign(1.0, n.z());
+    const double a = -1 / (sign + n.z());
+    const double b = n.x() * n.y() * a;
+    t1 = Vec3(1 + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
+    t2 = Vec3(b, sign + n.y() * n.y() * a, -n.y());
+}
+
+// The cube's twelve edges: edge 4 a + k runs along axis a, from the corner whose other two coordinates
+// are given by the two bits of k; corner c has x_i = +half_i where bit i of c is set.
+constexpr int kEdgeStart[12] = {0, 2, 4, 6, 0, 1, 4, 5, 0, 1, 2, 3};
+constexpr int kEdgeAxis[12] = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2};
+// The four edges of each face: face 2 a + side lies at x_a = (side ? +half_a : -half_a).
+constexpr int kFaceEdges[6][4] = {{4, 6, 8, 10}, {5, 7, 9, 11}, {0, 2, 9, 8}, {1, 3, 11, 10},
+                                  {0, 1, 5, 4},  {2, 3, 7, 6}};
+
 } // namespace
+
+double planeSectionQuadraticIntegral(double a, const Vec3& g, const Eigen::Matrix3d& hessian, const Vec3& half)
+{
+    const double gg = g.squaredNorm();
+    if (!(gg > 0) || a * a >= gg * half.squaredNorm())
+        return 0; // the plane misses the ball that holds the cube
+    const Vec3 n = g / std::sqrt(gg);
+    Vec3 t1, t2;
+    planeBasis(n, t1, t2);
+    // Where the plane a + g . x = 0 crosses each edge, in plane coordinates (s, t) = (x . t1, x . t2).
+    double w[8], cs[8], ct[8];
+    for (int c = 0; c < 8; ++c) {
+        const double x = c & 1 ? half.x() : -half.x(), y = c & 2 ? half.y() : -half.y(),
+                     z = c & 4 ? half.z() : -half.z();
+        w[c] = a + g.x() * x + g.y() * y + g.z() * z;
+        cs[c] = t1.x() * x + t1.y() * y + t1.z() * z;
+        ct[c] = t2.x() * x + t2.y() * y + t2.z() * z;
+    }
+    bool crossed[12];
+    double ps[12], pt[12];
+    for (int e = 0; e < 12; ++e) {
+        const int c0 = kEdgeStart[e], c1 = c0 | (1 << kEdgeAxis[e]);
+        crossed[e] = (w[c0] > 0) != (w[c1] > 0);
+        if (crossed[e]) {
+            const double lambda = w[c0] / (w[c0] - w[c1]);
+            ps[e] = cs[c0] + lambda * (cs[c1] - cs[c0]);
+            pt[e] = ct[c0] + lambda * (ct[c1] - ct[c0]);
+        }
+    }
+    // The section's boundary is one segment per face the plane crosses (a linear function changes sign on
+    // a square's boundary zero or two times). Green's theorem turns the polygon's moments up to order 2 into
+    // sums over those segments, each taken with the polygon on its left: the direction n x m for the face's
+    // outward normal m.
+    double area = 0, ms = 0, mt = 0, mss = 0, mtt = 0, mst = 0;
+    for (int f = 0; f < 6; ++f) {
+        int ends[2], found = 0;
+        for (int k = 0; k < 4 && found < 2; ++k)
+            if (crossed[kFaceEdges[f][k]])
+                ends[found++] = kFaceEdges[f][k];
+        if (found < 2)
+            continue;
+        const int axis = f / 2;
+        const double m = f & 1 ? 1.0 : -1.0;
+        // With (t1, t2, n) right-handed, n x m in plane coordinates is (-m t2_axis, m t1_axis).
+        const double ds = ps[ends[1]] - ps[ends[0]], dt = pt[ends[1]] - pt[ends[0]];
+        const bool forward = m * (dt * t1[axis] - ds * t2[axis]) >= 0;
+        const int from = forward ? ends[0] : ends[1], to = forward ? ends[1] : ends[0];
+        const double s0 = ps[from], t0 = pt[from], s1 = ps[to], t1e = pt[to];
+        const double cross = s0 * t1e - s1 * t0;
+        area += cross;
+        ms += (s0 + s1) * cross;
+        mt += (t0 + t1e) * cross;
+        mss += (s0 * s0 + s0 * s1 + s1 * s1) * cross;
+        mtt += (t0 * t0 + t0 * t1e + t1e * t1e) * cross;
+        mst += (s0 * t1e + 2 * s0 * t0 + 2 * s1 * t1e + s1 * t0) * cross;
+    }
+    area /= 2;
+    ms /= 6;
+    mt /= 6;
+    mss /= 12;
+    mtt /= 12;
+    mst /= 24;
+    // x = foot + s t1 + t t2 on the plane, so (1/2) x^T H x is a quadratic in (s, t).
+    const Vec3 foot = (-a / gg) * g;
+    const Vec3 hFoot = hessian * foot, h1 = hessian * t1, h2 = hessian * t2;
+    return 0.5 * foot.dot(hFoot) * area + t1.dot(hFoot) * ms + t2.dot(hFoot) * mt + 0.5 * t1.dot(h1) * mss +
+           t1.dot(h2) * mst + 0.5 * t2.dot(h2) * mtt;
+}
 
 double cubeHalfspaceFraction(Vec3 n, double alpha)
 {
@@ -64,17 +153,46 @@ double leafFraction(const Field& field, const Box& cell, const uint32_t* ids, si
     if (rule == LeafRule::Half)
         return 0.5;
     const Vec3 c = cell.center();
-    const FieldSample s = field.sampleOver(c, ids, count);
-    // In cell coordinates u in [0,1]^3, the model F(c) + h * g . (u - 1/2) > 0 reads n . u < alpha.
     const Vec3 h = cell.size();
-    const Vec3 n = -(h.array() * s.gradient.array()).matrix();
-    const double alpha = s.value - 0.5 * (h.array() * s.gradient.array()).sum();
-    return cubeHalfspaceFraction(n, alpha);
+    // In cell coordinates u in [0,1]^3, the model F(c) + h * g . (u - 1/2) > 0 reads n . u < alpha.
+    const auto planeFraction = [&](double value, const Vec3& gradient) {
+        const Vec3 n = -(h.array() * gradient.array()).matrix();
+        const double alpha = value - 0.5 * (h.array() * gradient.array()).sum();
+        return cubeHalfspaceFraction(n, alpha);
+    };
+    if (rule == LeafRule::Linear) {
+        const FieldSample s = field.sampleOver(c, ids, count);
+        return planeFraction(s.value, s.gradient);
+    }
+    // The volume of {F > 0} moves by the integral of dF / |grad F| over the surface when F moves by dF;
+    // with dF the quadratic term, that removes the linear rule's h^2 error term. It is computed in units of
+    // the cell's half edge L (g -> g L, H -> H L^2), so that scenes of any scale stay in range.
+    const SecondOrderSample s = field.secondOrderOver(c, ids, count);
+    const double linear = planeFraction(s.value, s.gradient);
+    const double unit = 0.5 * h.maxCoeff();
+    const Vec3 g = s.gradient * unit;
+    const double gradNorm = g.norm();
+    if (!(gradNorm > 0) || !std::isfinite(gradNorm))
+        return linear;
+    const Vec3 half = (0.5 / unit) * h;
+    const double integral = planeSectionQuadraticIntegral(s.value, g, s.hessian * (unit * unit), half);
+    const double change = integral / (gradNorm * (2 * half).prod());
+    if (!std::isfinite(change))
+        return linear;
+    return std::clamp(linear + change, 0.0, 1.0);
 }
 
 const char* toString(LeafRule rule)
 {
-    return rule == LeafRule::Half ? "half" : "linear";
+    switch (rule) {
+    case LeafRule::Half:
+        return "half";
+    case LeafRule::Linear:
+        return "linear";
+    case LeafRule::Quadratic:
+        return "quadratic";
+    }
+    return "?";
 }
 
 } // namespace mv

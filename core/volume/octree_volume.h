@@ -17,7 +17,7 @@ struct SubdivisionOptions {
     int depth = 8;           // smallest cell = bounding cube / 2^depth (used when eps <= 0)
     double eps = 0;          // > 0: smallest cell edge in scene units, on a lattice aligned to eps * 2^k
     Criterion criterion = Criterion::Tight;
-    LeafRule leaf = LeafRule::Linear;
+    LeafRule leaf = LeafRule::Quadratic;
     uint64_t cellBudget = kDefaultCellBudget; // visited cells; the job is refused or stopped past it
 };
 

@@ -1,8 +1,8 @@
 // metavol_volume_bench: issue 2's benchmark table (not run by ctest). For each bundled scene, each criterion
-// and each leaf rule at the depth where tight + linear reaches the target: depth, estimate, bounds, cells,
+// and each leaf rule at the depth where the default (tight + quadratic) reaches the target: depth, estimate, bounds, cells,
 // evaluations, time, true error. Beside them, --rel-error, uniform sampling and the VTK pipeline
 // (vtkSampleFunction + vtkFlyingEdges3D + vtkMassProperties) at equal error.
-// Usage: metavol_volume_bench [relative error, default 1e-4]
+// Usage: metavol_volume_bench [relative error, default 1e-4] [scene file in data/ ...; default: five scenes]
 #include "test_support.h"
 
 #include "field/kernel.h"
@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -93,7 +94,7 @@ void benchScene(const std::string& file, double target)
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     const int depth = controlled.result.depth;
     for (Criterion cr : {Criterion::Tight, Criterion::Interval, Criterion::Range}) {
-        for (LeafRule leaf : {LeafRule::Linear, LeafRule::Half}) {
+        for (LeafRule leaf : {LeafRule::Quadratic, LeafRule::Linear, LeafRule::Half}) {
             SubdivisionOptions o;
             o.depth = depth;
             o.criterion = cr;
@@ -164,10 +165,17 @@ void benchScene(const std::string& file, double target)
 int main(int argc, char** argv)
 {
     const double target = argc > 1 ? std::atof(argv[1]) : 1e-4;
+    if (!(target > 0)) {
+        std::fprintf(stderr, "usage: metavol_volume_bench [relative error > 0, default 1e-4] [scene.json ...]\n");
+        return 2;
+    }
     std::printf("# metavol_volume_bench: subdivision volume (paper Sect. 3) at relative error %g, %d threads\n", target,
                 int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
-    for (const char* file : {"sphere-murakami.json", "fig3-five-balls.json", "ten-balls-one-point.json", "sheet-38.json",
-                             "blob-1000.json"})
+    std::vector<std::string> files(argv + std::min(argc, 2), argv + argc);
+    if (files.empty())
+        files = {"sphere-murakami.json", "fig3-five-balls.json", "ten-balls-one-point.json", "sheet-38.json",
+                 "blob-1000.json"};
+    for (const std::string& file : files)
         benchScene(file, target);
     return 0;
 }

@@ -60,6 +60,36 @@ TEST(FieldEq1, GradientMatchesCentralDifferences)
     }
 }
 
+// The quadratic leaf rule's model: the Hessian is the derivative of the gradient, for every kernel (and the
+// value and gradient agree with the first-order sample).
+TEST(FieldEq1, HessianMatchesCentralDifferencesOfTheGradient)
+{
+    std::mt19937 rng(9);
+    for (const char* name : {"murakami", "wyvill", "nishimura"}) {
+        const Field field(randomBalls(rng, 40, 2.0), kernelByName(name), 0.3);
+        std::vector<uint32_t> all(field.balls().size());
+        for (uint32_t i = 0; i < all.size(); ++i)
+            all[i] = i;
+        std::uniform_real_distribution<double> p(-2.5, 2.5);
+        for (int i = 0; i < 300; ++i) {
+            const Vec3 x(p(rng), p(rng), p(rng));
+            const SecondOrderSample s = field.secondOrderOver(x, all.data(), all.size());
+            const FieldSample first = field.sample(x);
+            EXPECT_NEAR(s.value, first.value, 1e-13);
+            EXPECT_NEAR((s.gradient - first.gradient).norm(), 0, 1e-12);
+            EXPECT_NEAR((s.hessian - s.hessian.transpose()).norm(), 0, 1e-12);
+            const double h = 1e-6;
+            for (int a = 0; a < 3; ++a) {
+                Vec3 e = Vec3::Zero();
+                e[a] = h;
+                const Vec3 column = (field.sample(x + e).gradient - field.sample(x - e).gradient) / (2 * h);
+                for (int b = 0; b < 3; ++b)
+                    EXPECT_NEAR(s.hessian(b, a), column[b], 1e-4) << name << " at " << x.transpose();
+            }
+        }
+    }
+}
+
 TEST(SpatialIndex, BoxQueryFindsEveryOverlappingSphereOnce)
 {
     std::mt19937 rng(9);

@@ -69,5 +69,28 @@ TEST(KernelRegistry, UnknownNameIsRefused)
     EXPECT_EQ(kernelNames(), "murakami, wyvill, nishimura");
 }
 
+// The slope d g / du each kernel gives for the Hessian agrees with a difference of g, and a kernel that
+// gives only f and g (as a fourth kernel may) gets that difference.
+class SlopeOnly final : public KernelWith<SlopeOnly> {
+public:
+    static double f(double u) { return u < 1 ? (1 - u) * (1 - u) : 0.0; }
+    static double g(double u) { return u < 1 ? -4 * (1 - u) : 0.0; }
+    const char* name() const override { return "slope-only"; }
+    Range naturalRangeSq(double uLo, double uHi) const override { return {f(uHi), f(uLo)}; }
+};
+
+TEST_P(KernelFig1, SlopeOfTheGradientFactorMatchesADifference)
+{
+    const Kernel& k = kernelByName(GetParam());
+    for (double u : {0.02, 0.2, 0.35, 0.5, 0.8, 0.97}) {
+        const double h = 1e-6;
+        const double difference = (k.gradientFactorSq(u + h) - k.gradientFactorSq(u - h)) / (2 * h);
+        EXPECT_NEAR(k.gradientFactorSlopeSq(u), difference, 1e-5 * std::max(1.0, std::fabs(difference))) << u;
+    }
+    EXPECT_EQ(k.gradientFactorSlopeSq(1.2), 0.0);
+    const SlopeOnly fallback;
+    EXPECT_NEAR(fallback.gradientFactorSlopeSq(0.4), 4.0, 1e-8);
+}
+
 } // namespace
 } // namespace mv

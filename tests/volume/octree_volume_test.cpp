@@ -27,9 +27,10 @@ TEST_P(SingleBallSect3, MatchesExactSphereWithinBoundsAndConverges)
 {
     const Field field = oneBall(GetParam());
     const double exact = test::singleBallVolume(field.kernel(), 1.0, 1.0, 0.25);
-    double previousError = INFINITY, previousWidth = INFINITY;
+    double previousError = INFINITY, previousWidth = INFINITY, quadraticError = INFINITY;
     for (int depth : {4, 5, 6, 7, 8}) {
-        for (LeafRule leaf : {LeafRule::Half, LeafRule::Linear}) {
+        double linearError = INFINITY;
+        for (LeafRule leaf : {LeafRule::Half, LeafRule::Linear, LeafRule::Quadratic}) {
             SubdivisionOptions o;
             o.depth = depth;
             o.leaf = leaf;
@@ -38,33 +39,72 @@ TEST_P(SingleBallSect3, MatchesExactSphereWithinBoundsAndConverges)
             EXPECT_GE(r.upper, exact) << "depth " << depth;
             EXPECT_LE(r.lower, r.volume);
             EXPECT_GE(r.upper, r.volume);
+            const double error = std::fabs(r.volume - exact) / exact;
             if (leaf == LeafRule::Linear) {
-                const double error = std::fabs(r.volume - exact) / exact;
                 EXPECT_LT(error, previousError) << "depth " << depth;
-                previousError = error;
+                previousError = linearError = error;
                 const double width = r.upper - r.lower;
                 EXPECT_LT(width, 0.6 * previousWidth) << "depth " << depth;
                 previousWidth = width;
             }
+            if (leaf == LeafRule::Quadratic) {
+                // An order faster than linear from the first depth that resolves the sphere.
+                if (depth >= 5)
+                    EXPECT_LT(error * 10, linearError) << "depth " << depth;
+                quadraticError = error;
+            }
         }
     }
     EXPECT_LT(previousError, 1e-4);
+    EXPECT_LT(quadraticError, 1e-7);
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, SingleBallSect3, ::testing::Values("murakami", "wyvill", "nishimura"));
 
-// Sect. 3: the linear leaf rule converges an order faster than the paper's half rule.
-TEST(LeafRuleSect3, LinearBeatsHalfOnTheSheet)
+// Sect. 3: the linear leaf rule converges an order faster than the paper's half rule, and the quadratic
+// rule an order faster than the linear one.
+TEST(LeafRuleSect3, EachRuleBeatsTheSimplerOneOnTheSheet)
 {
     const Field field = test::fieldOf(test::loadData("sheet-38.json"));
     SubdivisionOptions o;
-    o.depth = 11;
+    o.depth = 10;
+    o.leaf = LeafRule::Quadratic;
     const double reference = subdivisionVolume(field, o).volume;
-    o.depth = 8;
+    o.depth = 7;
+    const double quadratic = subdivisionVolume(field, o).volume;
+    o.leaf = LeafRule::Linear;
     const double linear = subdivisionVolume(field, o).volume;
     o.leaf = LeafRule::Half;
     const double half = subdivisionVolume(field, o).volume;
     EXPECT_LT(std::fabs(linear - reference) * 10, std::fabs(half - reference));
+    EXPECT_LT(std::fabs(quadratic - reference) * 10, std::fabs(linear - reference));
+}
+
+// Sect. 3 on 1000 balls: the quadratic rule's error falls like h^3 (by about 8 per level), the linear rule's
+// like h^2, which is what the error control's Richardson step assumes.
+TEST(LeafRuleSect3, ConvergenceOrdersOnTheBlob)
+{
+    const Field field = test::fieldOf(test::loadData("blob-1000.json"));
+    SubdivisionOptions o;
+    o.depth = 9;
+    o.leaf = LeafRule::Quadratic;
+    const VolumeResult deep = subdivisionVolume(field, o);
+    const double reference = deep.volume + (deep.volume - deep.coarser[0]) / 7;
+    for (LeafRule leaf : {LeafRule::Linear, LeafRule::Quadratic}) {
+        std::vector<double> edges, errors;
+        for (int depth : {5, 6, 7}) {
+            o.depth = depth;
+            o.leaf = leaf;
+            const VolumeResult r = subdivisionVolume(field, o);
+            edges.push_back(r.leafEdge);
+            errors.push_back(std::fabs(r.volume - reference));
+        }
+        const double order = test::convergenceOrder(edges, errors);
+        if (leaf == LeafRule::Linear)
+            EXPECT_NEAR(order, 2, 0.5);
+        else
+            EXPECT_NEAR(order, 3, 0.5);
+    }
 }
 
 // Two far-apart balls: the volume is the sum of the two spheres.
@@ -166,8 +206,8 @@ namespace mv {
 namespace {
 
 // Sect. 3's pseudocode as written, with every ball in every cell: no culling, no index, one thread.
-void bruteForce(const Field& field, const Box& box, int level, int depth, std::vector<uint32_t>& all, double& inside,
-                double& estimate, uint64_t& undetermined)
+void bruteForce(const Field& field, const Box& box, int level, int depth, LeafRule leaf, std::vector<uint32_t>& all,
+                double& inside, double& estimate, uint64_t& undetermined)
 {
     const Range r = inclusion(field, box, all.data(), all.size(), Criterion::Tight);
     const CellState state = classify(r);
@@ -180,7 +220,7 @@ void bruteForce(const Field& field, const Box& box, int level, int depth, std::v
         return;
     if (level == depth) {
         ++undetermined;
-        estimate += box.volume() * leafFraction(field, box, all.data(), all.size(), LeafRule::Linear);
+        estimate += box.volume() * leafFraction(field, box, all.data(), all.size(), leaf);
         return;
     }
     const Vec3 mid = box.center();
@@ -188,7 +228,7 @@ void bruteForce(const Field& field, const Box& box, int level, int depth, std::v
         Box child = box;
         for (int a = 0; a < 3; ++a)
             ((c >> a) & 1 ? child.lo[a] : child.hi[a]) = mid[a];
-        bruteForce(field, child, level + 1, depth, all, inside, estimate, undetermined);
+        bruteForce(field, child, level + 1, depth, leaf, all, inside, estimate, undetermined);
     }
 }
 
@@ -196,19 +236,22 @@ void bruteForce(const Field& field, const Box& box, int level, int depth, std::v
 TEST(CullingSect3, SameNumbersAsBruteForce)
 {
     for (const char* name : {"fig3-five-balls.json", "sheet-38.json"}) {
-        const Field field = test::fieldOf(test::loadData(name));
-        SubdivisionOptions o;
-        o.depth = 6;
-        const VolumeResult r = subdivisionVolume(field, o);
-        std::vector<uint32_t> all(field.balls().size());
-        for (uint32_t i = 0; i < all.size(); ++i)
-            all[i] = i;
-        double inside = 0, estimate = 0;
-        uint64_t undetermined = 0;
-        bruteForce(field, r.root, 0, 6, all, inside, estimate, undetermined);
-        EXPECT_EQ(r.cells.undetermined, undetermined) << name;
-        EXPECT_NEAR(r.lower, inside, 1e-12 * inside) << name;
-        EXPECT_NEAR(r.volume, estimate, 1e-12 * estimate) << name;
+        for (LeafRule leaf : {LeafRule::Linear, LeafRule::Quadratic}) {
+            const Field field = test::fieldOf(test::loadData(name));
+            SubdivisionOptions o;
+            o.depth = 6;
+            o.leaf = leaf;
+            const VolumeResult r = subdivisionVolume(field, o);
+            std::vector<uint32_t> all(field.balls().size());
+            for (uint32_t i = 0; i < all.size(); ++i)
+                all[i] = i;
+            double inside = 0, estimate = 0;
+            uint64_t undetermined = 0;
+            bruteForce(field, r.root, 0, 6, leaf, all, inside, estimate, undetermined);
+            EXPECT_EQ(r.cells.undetermined, undetermined) << name;
+            EXPECT_NEAR(r.lower, inside, 1e-12 * inside) << name;
+            EXPECT_NEAR(r.volume, estimate, 1e-12 * estimate) << name << " " << toString(leaf);
+        }
     }
 }
 
