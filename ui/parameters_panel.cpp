@@ -40,6 +40,8 @@ ParametersPanel::ParametersPanel(QWidget* parent)
     leaf_->addItem("quadratic", int(LeafRule::Quadratic));
     leaf_->addItem("linear", int(LeafRule::Linear));
     leaf_->addItem("half (the paper's)", int(LeafRule::Half));
+    leaf_->setToolTip("undetermined finest cells: quadratic = the plane cut of F's linear model plus the change from "
+                      "its Hessian term (error ~h^3); linear = the plane cut alone (~h^2); half = half the cell (~h)");
     form->addRow(new QLabel("<b>Scene</b>", this));
     form->addRow("Kernel", kernel_);
     form->addRow("T0", threshold_);

@@ -70,11 +70,14 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
     options.eps = 0;
     ControlledVolume out;
     double seconds = 0;
+    uint64_t evaluations = 0, ballTerms = 0;
     int depth = std::clamp(control.startDepth, 2, control.maxDepth);
     for (;;) {
         options.depth = depth;
         out.result = subdivisionVolume(field, options);
         seconds += out.result.seconds;
+        evaluations += out.result.evaluations;
+        ballTerms += out.result.ballTerms;
         const VolumeResult& r = out.result;
         const DepthAnalysis a = analyse(r, options.leaf);
         out.estimatedError = a.error;
@@ -105,6 +108,8 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
         depth = next;
     }
     out.result.seconds = seconds;
+    out.result.evaluations = evaluations;
+    out.result.ballTerms = ballTerms;
     return out;
 }
 

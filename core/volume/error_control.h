@@ -13,7 +13,8 @@ struct ErrorControlOptions {
 };
 
 struct ControlledVolume {
-    VolumeResult result;        // at the last depth run (result.volume is that depth's plain estimate)
+    VolumeResult result;        // at the last depth run (result.volume is that depth's plain estimate), but its
+                                // seconds, evaluations and ballTerms are the totals over every depth run
     double volume = 0;          // the best estimate: result.volume, or its Richardson extrapolation
     bool extrapolated = false;  // volume is extrapolated from depths d, d - 1, d - 2
     double estimatedError = 0;  // absolute; see refineToRelativeError
