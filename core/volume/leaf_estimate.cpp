@@ -169,6 +169,8 @@ double leafFraction(const Field& field, const Box& cell, const uint32_t* ids, si
     // the cell's half edge L (g -> g L, H -> H L^2), so that scenes of any scale stay in range.
     const SecondOrderSample s = field.secondOrderOver(c, ids, count);
     const double linear = planeFraction(s.value, s.gradient);
+    if (linear <= 0 || linear >= 1)
+        return linear; // the plane misses the cell: no section, no change to first order
     const double unit = 0.5 * h.maxCoeff();
     const Vec3 g = s.gradient * unit;
     const double gradNorm = g.norm();
