@@ -121,8 +121,20 @@ TEST(AnimateExport, WritesOneMeshPerFrameAndTheSeries)
     }
     std::ifstream csv(dir.file("out/volumes.csv"));
     int rows = 0;
-    for (std::string line; std::getline(csv, line);)
-        ++rows;
+    for (std::string line; std::getline(csv, line);) {
+        if (rows++ == 0)
+            continue;
+        // Each frame's enclosure is filled in and holds the frame's volume: lower <= volume <= upper.
+        std::vector<std::string> fields;
+        std::stringstream cells(line);
+        for (std::string cell; std::getline(cells, cell, ',');)
+            fields.push_back(cell);
+        ASSERT_GE(fields.size(), 5u) << line;
+        const double volume = std::stod(fields[2]), lower = std::stod(fields[3]), upper = std::stod(fields[4]);
+        EXPECT_LE(lower, volume) << line;
+        EXPECT_GE(upper, volume) << line;
+        EXPECT_GT(lower, 0) << line;
+    }
     EXPECT_EQ(rows, 1 + 4);
 }
 
