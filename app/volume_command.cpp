@@ -166,7 +166,8 @@ Action addVolumeCommand(CLI::App& app)
                     "[f/1.6, 1.5 f] (the rule's h^p regime; not for half) the volume is Richardson-extrapolated "
                     "to V_d + D1/(f-1) with error max(|f D1 - D0|/((2f-1)(f-1)), |D1|/(10(f-1))), else it is "
                     "V_d with error max(|D1|/(f-1), |D0|/(f(f-1))); capped by the guaranteed "
-                    "max(V - lower, upper - V)")
+                    "max(V - lower, upper - V). The first pass is at depth 7; evaluations and seconds count "
+                    "every pass, cells the last")
         ->check(positiveNumber());
     cmd->add_option("--criterion", o->criterion,
                     "cell test: tight (Sect. 3.2, exact per-ball ranges), range (Fig. 2, influence spheres only), "
