@@ -164,7 +164,7 @@ Action addVolumeCommand(CLI::App& app)
                     "three). The leaf rule's error shrinks by f = 2^p per level (p = 3 quadratic, 2 linear, 1 "
                     "half). With changes D1 = V_d - V_(d-1), D0 = V_(d-1) - V_(d-2): when D0/D1 is in "
                     "[f/1.6, 1.5 f] (the rule's h^p regime; not for half) the volume is Richardson-extrapolated "
-                    "to V_d + D1/(f-1) with error max(|f D1 - D0|/((2f-1)(f-1)), |D1|/(10(f-1))), else it is "
+                    "to V_d + D1/(f-1) with error max(|f D1 - D0|/((2f-1)(f-1)), |D1|/(3(f-1))), else it is "
                     "V_d with error max(|D1|/(f-1), |D0|/(f(f-1))); capped by the guaranteed "
                     "max(V - lower, upper - V). The first pass is at depth 7; evaluations and seconds count "
                     "every pass, cells the last")

@@ -26,6 +26,12 @@ if(METAVOL_CLI_TESTS)
   gtest_discover_tests(metavol_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 endif()
 
+# Not run by ctest: how honest --rel-error's estimate is, against runs refined to 1e-9.
+add_executable(metavol_error_estimate_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/error_estimate_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+target_include_directories(metavol_error_estimate_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(metavol_error_estimate_bench PRIVATE metavol_core)
+target_compile_definitions(metavol_error_estimate_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
 # Not run by ctest: the mu solver's benchmark table (per-frame time, volume evaluations; bisection vs Illinois).
 add_executable(metavol_preserve_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/preserve_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
 target_include_directories(metavol_preserve_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -145,7 +145,11 @@ struct PreservingAnimation::State {
         const double wanted = options.latticeRelError > 0 ? options.latticeRelError
                                                           : kLatticeErrorPerTolerance * options.solver.tolerance;
         const Field field(frame0, kernel, scene.threshold);
+        // The lattice is judged with the set measure's own rule (the linear one; see SetVolumeOptions): the
+        // error formula below is that rule's, and a finer rule would pick a lattice too coarse for it.
         SubdivisionOptions s;
+        s.criterion = volume.criterion;
+        s.leaf = volume.leaf;
         s.cellBudget = options.cellBudget;
         VolumeResult r;
         double error = 0;

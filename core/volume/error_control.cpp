@@ -52,7 +52,9 @@ DepthAnalysis analyse(const VolumeResult& r, LeafRule leaf)
     if (leaf != LeafRule::Half && ratio >= f / 1.6 && ratio <= f * 1.5) {
         a.extrapolated = true;
         a.value = v0 + d1 / (f - 1);
-        a.error = std::max(std::fabs(f * d1 - d0) / ((2 * f - 1) * (f - 1)), std::fabs(d1) / (10 * (f - 1)));
+        // The floor, a third of the correction, covers an order that is still rising (ratios growing from f
+        // towards 2f, as on ten-merge, where the b term alone under-estimates the error fourfold).
+        a.error = std::max(std::fabs(f * d1 - d0) / ((2 * f - 1) * (f - 1)), std::fabs(d1) / (3 * (f - 1)));
         a.order = p + 1;
     } else {
         a.error = std::max(std::fabs(d1) / (f - 1), std::fabs(d0) / (f * (f - 1)));

@@ -27,7 +27,7 @@ struct ControlledVolume {
 // linear 2, quadratic 3), by f = 2^p per level. With changes D1 = V_d - V_(d-1) and D0 = V_(d-1) - V_(d-2):
 // when D0 / D1 lies in [f / 1.6, 1.5 f] (linear or quadratic) the rule is in its h^p regime, the volume is
 // Richardson-extrapolated to V_d + D1 / (f - 1) and its error estimated as
-// max(|f D1 - D0| / ((2f - 1)(f - 1)), |D1| / (10 (f - 1))); otherwise the volume is V_d with error
+// max(|f D1 - D0| / ((2f - 1)(f - 1)), |D1| / (3 (f - 1))); otherwise the volume is V_d with error
 // max(|D1| / (f - 1), |D0| / (f (f - 1))). Either is capped by the guaranteed max(V - lower, upper - V). When the error is too large the next run
 // goes straight to the depth the convergence order predicts. It stops, and says so, before a depth whose
 // predicted cells would pass the budget. progress (may be empty) hears each run.

@@ -3,6 +3,7 @@
 
 #include "graph/partition_union.h"
 #include "test_support.h"
+#include "volume/error_control.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -56,6 +57,26 @@ TEST(Animation, Drops38GlobalPreservesAndEndsWithEqualQ)
         if (!b.moving && b.ball.center.z() == 0.0)
             EXPECT_DOUBLE_EQ(b.ball.density, q0); // one weight, one mu: the sheet's balls stay identical
     }
+}
+
+// Sect. 5: the liquid's true volume stays, not only the lattice's measure of it. Frame 0 and the last frame
+// measured apart from the solver (refined to 1e-6) agree within the tolerance.
+TEST(Animation, Drops38TrueVolumeStaysWithinTheTolerance)
+{
+    const Scene scene = test::loadData("drops-38.json");
+    const std::vector<FrameResult> frames = runAnimation(scene, optionsFor(scene, PreserveMode::Global));
+    ASSERT_EQ(frames.size(), 60u);
+    const auto trueVolume = [&](const FrameResult& f) {
+        std::vector<Ball> balls;
+        for (const BallResult& b : f.balls)
+            balls.push_back(b.ball);
+        ErrorControlOptions c;
+        c.relError = 1e-6;
+        return refineToRelativeError(Field(balls, kernelByName(scene.kernel), scene.threshold), SubdivisionOptions{}, c)
+            .volume;
+    };
+    const double first = trueVolume(frames.front()), last = trueVolume(frames.back());
+    EXPECT_LE(std::fabs(last - first), scene.preserve.tolerance * first);
 }
 
 // Sect. 4.2 and Fig. 8: local preservation with c = [4, 4, 2, 0.2]. The change of q fades with the hop

@@ -188,6 +188,31 @@ TEST(ErrorControlSect3, ReachesTargetOnOneBall)
     EXPECT_LT(std::fabs(v.result.volume - exact) / exact, 3e-4);
 }
 
+
+// --rel-error on scenes of one to 38 balls: the true error (against a run refined to 1e-9) stays within the
+// target, and the estimate is within a factor of 4 of the true error when it falls short of it (an estimate
+// from successive depths, not a bound).
+TEST(ErrorControlSect3, TrueErrorWithinTheTargetOnTheBundledScenes)
+{
+    for (const char* name : {"fig3-five-balls.json", "sheet-38.json", "ten-merge.json", "drops-38.json",
+                             "sphere-wyvill.json"}) {
+        const Field field = test::fieldOf(test::loadData(name));
+        ErrorControlOptions fine;
+        fine.relError = 1e-9;
+        fine.maxDepth = 10;
+        const double truth = refineToRelativeError(field, SubdivisionOptions{}, fine).volume;
+        for (double target : {1e-3, 1e-4, 1e-5}) {
+            ErrorControlOptions c;
+            c.relError = target;
+            const ControlledVolume v = refineToRelativeError(field, SubdivisionOptions{}, c);
+            const double error = std::fabs(v.volume - truth) / truth;
+            EXPECT_TRUE(v.converged) << name << " " << target;
+            EXPECT_LE(error, target) << name << " " << target;
+            EXPECT_LE(error, 4 * v.estimatedError / v.volume) << name << " " << target;
+        }
+    }
+}
+
 // An empty liquid (T0 above the field's maximum) is volume 0, exactly.
 TEST(EmptyLiquidSect3, ThresholdAboveMaximumGivesZero)
 {
