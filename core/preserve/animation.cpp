@@ -153,11 +153,12 @@ struct PreservingAnimation::State {
         s.cellBudget = options.cellBudget;
         VolumeResult r;
         double error = 0;
+        const double f = std::ldexp(1.0, convergenceOrder(volume.leaf));
         for (int depth = 4; depth <= 24; ++depth) {
             s.depth = depth;
             r = subdivisionVolume(field, s);
             const double d1 = r.volume - r.coarser[0], d0 = r.coarser[0] - r.coarser[1];
-            error = std::isnan(d0) ? r.upper - r.lower : std::max(std::fabs(d1) / 3, std::fabs(d0) / 12);
+            error = std::isnan(d0) ? r.upper - r.lower : std::max(std::fabs(d1) / (f - 1), std::fabs(d0) / (f * (f - 1)));
             if (r.upper == 0 || error <= wanted * r.volume)
                 break;
             if (double(r.cells.visited) * 4.5 > double(options.cellBudget))

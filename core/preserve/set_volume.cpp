@@ -22,7 +22,8 @@ SetVolume setVolume(const std::vector<Ball>& balls, const Kernel& kernel, double
     s.leaf = options.leaf;
     s.cellBudget = options.cellBudget;
     const VolumeResult r = subdivisionVolume(field, s);
-    out.volume = std::isnan(r.coarser[0]) ? r.volume : r.volume + (r.volume - r.coarser[0]) / 3;
+    const double f = std::ldexp(1.0, convergenceOrder(options.leaf));
+    out.volume = std::isnan(r.coarser[0]) ? r.volume : r.volume + (r.volume - r.coarser[0]) / (f - 1);
     out.plainVolume = r.volume;
     out.cells = r.cells.visited;
     out.seconds = r.seconds;

@@ -17,20 +17,6 @@ struct DepthAnalysis {
     double order = 2;   // convergence order assumed for predicting the next depth
 };
 
-// The order p of a leaf rule's error c h^p once cells resolve the surface.
-int convergenceOrder(LeafRule leaf)
-{
-    switch (leaf) {
-    case LeafRule::Half:
-        return 1;
-    case LeafRule::Linear:
-        return 2;
-    case LeafRule::Quadratic:
-        return 3;
-    }
-    return 1;
-}
-
 DepthAnalysis analyse(const VolumeResult& r, LeafRule leaf)
 {
     DepthAnalysis a;

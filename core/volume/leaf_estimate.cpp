@@ -184,6 +184,19 @@ double leafFraction(const Field& field, const Box& cell, const uint32_t* ids, si
     return std::clamp(linear + change, 0.0, 1.0);
 }
 
+int convergenceOrder(LeafRule rule)
+{
+    switch (rule) {
+    case LeafRule::Half:
+        return 1;
+    case LeafRule::Linear:
+        return 2;
+    case LeafRule::Quadratic:
+        return 3;
+    }
+    return 1;
+}
+
 const char* toString(LeafRule rule)
 {
     switch (rule) {

@@ -14,6 +14,10 @@ enum class LeafRule {
 
 const char* toString(LeafRule rule);
 
+// The order p of the rule's error c h^p once cells resolve the surface (half 1, linear 2, quadratic 3): the
+// error shrinks by 2^p per level, which error control and the solver's extrapolation rely on.
+int convergenceOrder(LeafRule rule);
+
 // Fraction of the unit cube [0,1]^3 where n . u < alpha. Exact, and stable when some n_i are 0 or tiny.
 double cubeHalfspaceFraction(Vec3 n, double alpha);
 
