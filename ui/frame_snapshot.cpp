@@ -41,6 +41,7 @@ FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameter
     else
         recorded.depth = std::min(6, parameters.maxRecordedDepth);
     recorded.eps = 0;
+    s.leaf = recorded.leaf;
     if (!s.balls.empty())
         s.octree = recordOctree(field, recorded, parameters.maxRecordedCells);
 

@@ -29,6 +29,7 @@ struct FrameSnapshot {
     VolumeResult volume;         // at the parameters' depth or relative error
     double estimatedError = -1;  // with a relative error target; -1 otherwise
     OctreeRecord octree;         // recorded at min(depth, maxRecordedDepth)
+    LeafRule leaf = LeafRule::Quadratic; // the rule behind the octree's leaf fractions
     std::vector<LevelCounts> levels;
     double seconds = 0;          // computing this snapshot
 

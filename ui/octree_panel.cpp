@@ -127,12 +127,18 @@ void OctreePanel::showCell(const FrameSnapshot& snapshot, int index, const CellI
                        : cell.state == CellState::Outside ? kOutsideColour
                                                           : kUndeterminedColour;
     const QString state = cell.split ? "undetermined, split" : toString(cell.state);
+    // A finest undetermined cell counts the leaf rule's fraction of its volume as liquid (Sect. 3).
+    const QString leaf = cell.state == CellState::Undetermined && !cell.split
+                             ? QString("<br>leaf estimate (%1 rule): %2% of the cell counted as liquid")
+                                   .arg(toString(snapshot.leaf))
+                                   .arg(100 * cell.fraction, 0, 'f', 1)
+                             : QString();
     cellText_->setText(
         QString("<b>cell %1</b>, level %2: %3<br>"
                 "box [%4, %5] x [%6, %7] x [%8, %9]<br>"
                 "inclusion [lb, ub] = [%10, %11]<br>"
                 "F sampled inside (9<sup>3</sup> points): [%12, %13]<br>"
-                "balls kept (%14): %15")
+                "balls kept (%14): %15%16")
             .arg(index)
             .arg(cell.level)
             .arg(colourHeader(state, colour))
@@ -140,8 +146,11 @@ void OctreePanel::showCell(const FrameSnapshot& snapshot, int index, const CellI
                  number(cell.box.lo.z()), number(cell.box.hi.z()))
             .arg(number(cell.enclosure.lo), number(cell.enclosure.hi), number(c.sampled.lo), number(c.sampled.hi))
             .arg(c.balls.size())
-            .arg(balls.isEmpty() ? QString("none") : balls));
+            .arg(balls.isEmpty() ? QString("none") : balls)
+            .arg(leaf));
 }
+
+QString OctreePanel::cellText() const { return cellText_->text(); }
 
 void OctreePanel::clearCell() { cellText_->setText("<i>Ctrl+click a cell in the view (octree layer on) to inspect it.</i>"); }
 

@@ -26,6 +26,8 @@ public:
     int depthLimit() const;
     QTableWidget* table() const { return table_; }
     QSlider* depthSlider() const { return slider_; }
+    // The picked cell's description as shown (rich text).
+    QString cellText() const;
 
 signals:
     void depthLimitChanged(int level);

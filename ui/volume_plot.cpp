@@ -140,8 +140,20 @@ void VolumePlot::rebuild()
         for (size_t i = 0; i < specs.size(); ++i)
             table->SetValue(vtkIdType(f), vtkIdType(i + 1), specs[i].line.y[f]);
     }
+    // A scene of one frame has one value per series: a point each (a line needs two).
+    const int kind = n >= 2 ? vtkChart::LINE : vtkChart::POINTS;
+    // The frame axis spans the frames; one frame gets a unit either side instead of VTK's +-1e-7.
+    vtkAxis* frames = d_->chart->GetAxis(vtkAxis::BOTTOM);
+    if (n >= 2) {
+        frames->SetBehavior(vtkAxis::AUTO);
+        frames->SetNumberOfTicks(-1);
+    } else {
+        frames->SetBehavior(vtkAxis::FIXED);
+        frames->SetRange(-1, 1);
+        frames->SetNumberOfTicks(3);
+    }
     for (size_t i = 0; i < specs.size(); ++i) {
-        vtkPlot* line = d_->chart->AddPlot(vtkChart::LINE);
+        vtkPlot* line = d_->chart->AddPlot(kind);
         line->SetInputData(table, 0, vtkIdType(i + 1));
         const Rgb& c = specs[i].colour;
         line->SetColor(c[0], c[1], c[2]);

@@ -7,6 +7,8 @@
 #include "ui/criteria_view.h"
 #include "ui/main_window.h"
 #include "ui/parameters_panel.h"
+#include "ui/scene_view.h"
+#include "ui/octree_panel.h"
 #include "ui/series_worker.h"
 #include "ui/volume_plot.h"
 
@@ -14,6 +16,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QLineEdit>
+#include <QMouseEvent>
 #include <QTableWidget>
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -22,8 +25,11 @@
 #include <QUndoStack>
 
 #include <gtest/gtest.h>
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkRenderer.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -250,6 +256,66 @@ unsigned long long visitedIn(const std::string& caption)
 {
     const size_t colon = caption.find(": ");
     return colon == std::string::npos ? 0 : std::stoull(caption.substr(colon + 2));
+}
+
+// The subdivision debugger: a Ctrl+click on the view picks the cell drawn under the mouse (its box, projected,
+// holds the click) and the octree panel describes it; a finest undetermined cell shows its leaf estimate.
+TEST_F(MainWindowTest, CtrlClickPicksTheCellUnderTheMouseAndShowsItsLeafEstimate)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("fig3-five-balls.json")));
+    window->setLayer(Layer::Octree, true);
+    const FrameSnapshot& snapshot = window->snapshot();
+    int deepest = 0, leaf = -1;
+    for (size_t k = 0; k < snapshot.octree.cells.size(); ++k)
+        deepest = std::max(deepest, snapshot.octree.cells[k].level);
+    for (size_t k = 0; k < snapshot.octree.cells.size() && leaf < 0; ++k) {
+        const OctreeCell& c = snapshot.octree.cells[k];
+        if (c.level == deepest && c.state == CellState::Undetermined && !c.split)
+            leaf = int(k);
+    }
+    ASSERT_GE(leaf, 0);
+    window->octreePanel()->setDepthLimit(deepest);
+    QApplication::processEvents();
+    window->view().render();
+
+    vtkRenderer* renderer = window->view().renderer();
+    const auto toDisplay = [&](const Vec3& p) {
+        renderer->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+        renderer->WorldToDisplay();
+        const double* d = renderer->GetDisplayPoint();
+        return QPointF(d[0], d[1]);
+    };
+    const QPointF target = toDisplay(snapshot.octree.cells[size_t(leaf)].box.center());
+    QWidget* widget = window->vtkWidget();
+    const double ratio = widget->devicePixelRatioF();
+    const QPoint at(int(std::lround(target.x() / ratio)), int(std::lround(widget->height() - 1 - target.y() / ratio)));
+    QMouseEvent press(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, Qt::ControlModifier);
+    QMouseEvent release(QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, Qt::ControlModifier);
+    QApplication::sendEvent(widget, &press);
+    QApplication::sendEvent(widget, &release);
+    QApplication::processEvents();
+
+    const QString text = window->octreePanel()->cellText();
+    ASSERT_TRUE(text.startsWith("<b>cell ")) << text.toStdString();
+    const int picked = text.mid(8, text.indexOf("</b>") - 8).toInt();
+    ASSERT_GE(picked, 0);
+    ASSERT_LT(size_t(picked), snapshot.octree.cells.size());
+    const Box& box = snapshot.octree.cells[size_t(picked)].box;
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (int corner = 0; corner < 8; ++corner) {
+        const QPointF p = toDisplay(Vec3(corner & 1 ? box.hi.x() : box.lo.x(), corner & 2 ? box.hi.y() : box.lo.y(),
+                                         corner & 4 ? box.hi.z() : box.lo.z()));
+        x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+    }
+    const double slack = 2 * ratio; // the click lands on whole pixels
+    EXPECT_GE(target.x(), x0 - slack);
+    EXPECT_LE(target.x(), x1 + slack);
+    EXPECT_GE(target.y(), y0 - slack);
+    EXPECT_LE(target.y(), y1 + slack);
+
+    window->selectCell(leaf);
+    const QString leafText = window->octreePanel()->cellText();
+    EXPECT_NE(leafText.indexOf("leaf estimate (quadratic rule)"), -1) << leafText.toStdString();
 }
 
 TEST_F(MainWindowTest, CriteriaSideBySideShowTheTightTestVisitingFewestCells)
