@@ -595,10 +595,11 @@ void MainWindow::refresh()
             for (size_t i = 0; i < after.size(); ++i)
                 after[i].center = keyed[i].center;
             PreserveOptions options = preserveOptionsFor(scene_, parameters_);
-            // While the mouse moves, a lattice four times as coarse (1/64 of the cells) keeps the drag
-            // interactive; the tolerance holds in that lattice's measure. The series computed when the drag
+            // While the mouse moves, a lattice four times as coarse (1/64 of the cells) and the linear rule keep
+            // the drag interactive; the tolerance holds in that lattice's measure. The series computed when the drag
             // ends uses the full lattice.
             options.eps = kDragLatticeFactor * leafEdge_;
+            options.measureLeaf = LeafRule::Linear;
             const auto solveStart = std::chrono::steady_clock::now();
             edit_ = preserveEdit(scene_, dragBefore_, after, options);
             lastResolveSeconds_ =

@@ -99,6 +99,7 @@ struct PreservingAnimation::State {
             if (!(c >= 0) || !std::isfinite(c))
                 throw InputError("the coefficients must be finite and >= 0");
         volume.cellBudget = options.cellBudget;
+        volume.leaf = options.measureLeaf;
     }
 
     double measure(const std::vector<Ball>& set) const
@@ -119,9 +120,9 @@ struct PreservingAnimation::State {
         return w;
     }
 
-    // The coarsest lattice whose own estimate (not an extrapolation of it: the solver measures on the lattice)
-    // has an estimated relative error within the request. Each run at depth d also gives the estimates at d - 1
-    // and d - 2; with the linear leaf rule's h^2 convergence, V_d is off by about (V_d - V_(d-1)) / 3.
+    // The coarsest lattice whose plain linear-rule estimate (not an extrapolation of it) has an estimated
+    // relative error within the request. Each run at depth d also gives the estimates at d - 1 and d - 2; with
+    // the linear rule's h^2 convergence, V_d is off by about (V_d - V_(d-1)) / 3.
     void chooseLattice(const std::vector<Ball>& frame0)
     {
         if (options.eps > 0) {
@@ -145,15 +146,18 @@ struct PreservingAnimation::State {
         const double wanted = options.latticeRelError > 0 ? options.latticeRelError
                                                           : kLatticeErrorPerTolerance * options.solver.tolerance;
         const Field field(frame0, kernel, scene.threshold);
-        // The lattice is judged with the set measure's own rule (the linear one; see SetVolumeOptions): the
-        // error formula below is that rule's, and a finer rule would pick a lattice too coarse for it.
+        // The lattice is judged by the linear rule's plain estimate, whatever rule measures the sets: the
+        // quadratic measure (extrapolated) is more accurate on that lattice than this estimate says, whereas
+        // judged by the quadratic rule's own plain estimate the lattice came out too coarse for it (a true drift
+        // of 7e-3 on ten-merge).
+        constexpr LeafRule kJudge = LeafRule::Linear;
         SubdivisionOptions s;
         s.criterion = volume.criterion;
-        s.leaf = volume.leaf;
+        s.leaf = kJudge;
         s.cellBudget = options.cellBudget;
         VolumeResult r;
         double error = 0;
-        const double f = std::ldexp(1.0, convergenceOrder(volume.leaf));
+        const double f = std::ldexp(1.0, convergenceOrder(kJudge));
         for (int depth = 4; depth <= 24; ++depth) {
             s.depth = depth;
             r = subdivisionVolume(field, s);

@@ -31,6 +31,8 @@ struct PreserveOptions {
                                 // most this, and that leaf edge stays for every frame; 0: kLatticeErrorPerTolerance
                                 // times the tolerance. The lattice's error is a bias shared by targets and
                                 // volumes: the solver meets the tolerance in the lattice's measure.
+    LeafRule measureLeaf = LeafRule::Quadratic; // the sets' measure (SetVolumeOptions::leaf); the window's drag
+                                                // preview takes the cheaper linear rule
     int frames = 0;            // frames to run; 0: the scene's animation.frames
     uint64_t cellBudget = kDefaultCellBudget; // per volume measurement
 };
