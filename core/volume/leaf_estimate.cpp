@@ -1,7 +1,5 @@
 #include "volume/leaf_estimate.h"
 
-#include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 
