@@ -150,21 +150,8 @@ int run(const AnimateOptions& o)
         }
 #ifdef METAVOL_WITH_MESH
         if (exporter) {
-            std::vector<Ball> balls;
-            balls.reserve(f.balls.size());
-            for (const BallResult& b : f.balls)
-                balls.push_back(b.ball);
-            // The animation measures each set apart and keeps no enclosure of the whole frame: one pass over
-            // all its balls on the same lattice gives it (the leaf rule does not change the bounds, so the
-            // cheapest serves). Frame 0's estimated relative error stands for every frame's.
-            SubdivisionOptions lattice;
-            lattice.eps = animation.leafEdge();
-            lattice.leaf = LeafRule::Half;
-            const VolumeResult whole =
-                subdivisionVolume(Field(balls, kernelByName(scene.kernel), scene.threshold), lattice);
-            const FrameCrossCheck& c = exporter->addFrame(
-                f.frame, balls,
-                SubdivisionVolume{f.totalVolume, whole.lower, whole.upper, animation.latticeError() * f.totalVolume});
+            // Frame 0's estimated relative error stands for every frame's.
+            const FrameCrossCheck& c = exporter->addPreservedFrame(f, animation.leafEdge(), animation.latticeError());
             if (!c.withinExpectedError) {
                 ++exportMisses;
                 std::cerr << "metavol animate: warning: frame " << f.frame << ": the mesh "

@@ -839,11 +839,7 @@ bool MainWindow::exportSeriesTo(const QString& directory)
                 statusBar()->showMessage("time series cancelled after " + QString::number(k) + " frame(s)", 8000);
                 return false;
             }
-            std::vector<Ball> balls;
-            for (const BallResult& b : frames[k].balls)
-                balls.push_back(b.ball);
-            const double unknown = std::numeric_limits<double>::quiet_NaN();
-            exporter.addFrame(frames[k].frame, balls, SubdivisionVolume{frames[k].totalVolume, unknown, unknown, 0.0});
+            exporter.addPreservedFrame(frames[k], series_->leafEdge, 0.0);
         }
         progress.setValue(int(frames.size()));
         statusBar()->showMessage(QString::number(frames.size()) + " frames written; open " +

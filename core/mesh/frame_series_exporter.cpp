@@ -101,6 +101,21 @@ std::string FrameSeriesExporter::csvPath() const
     return (std::filesystem::path(directory_) / "volumes.csv").string();
 }
 
+const FrameCrossCheck& FrameSeriesExporter::addPreservedFrame(const FrameResult& frame, double latticeEdge,
+                                                              double relativeError)
+{
+    std::vector<Ball> balls;
+    balls.reserve(frame.balls.size());
+    for (const BallResult& b : frame.balls)
+        balls.push_back(b.ball);
+    SubdivisionOptions lattice;
+    lattice.eps = latticeEdge;
+    lattice.leaf = LeafRule::Half; // the leaf rule does not change the bounds: the cheapest serves
+    const VolumeResult whole = subdivisionVolume(Field(balls, kernelByName(scene_.kernel), scene_.threshold), lattice);
+    return addFrame(frame.frame, balls,
+                    SubdivisionVolume{frame.totalVolume, whole.lower, whole.upper, relativeError * frame.totalVolume});
+}
+
 const FrameCrossCheck& FrameSeriesExporter::addFrame(int frame, const std::vector<Ball>& balls,
                                                      const SubdivisionVolume& subdivision)
 {

@@ -1,6 +1,7 @@
 #pragma once
 #include "mesh/frame_cross_check.h"
 #include "mesh/isosurface.h"
+#include "preserve/animation.h"
 #include "scene/scene.h"
 
 #include <string>
@@ -32,6 +33,10 @@ public:
 
     // Extracts and cross-checks the frame's surface from its balls, then writes its files.
     const FrameCrossCheck& addFrame(int frame, const std::vector<Ball>& balls, const SubdivisionVolume& subdivision);
+    // A frame of a preserved animation, measured by the solver set by set on the lattice of this leaf edge. The
+    // solver keeps no enclosure of the whole frame, so one pass over all its balls on that lattice gives it;
+    // relativeError is the lattice's estimated relative error (0 when unknown).
+    const FrameCrossCheck& addPreservedFrame(const FrameResult& frame, double latticeEdge, double relativeError);
 
     const std::vector<FrameCrossCheck>& frames() const { return checks_; }
     std::string meshPath(int frame) const;

@@ -2,6 +2,8 @@
 // open then save round-trips the file, a bad file leaves the scene untouched.
 #include "ui_test_support.h"
 
+#include "test_support.h"
+
 #include "scene/scene_io.h"
 #include "ui/balls_panel.h"
 #include "ui/criteria_view.h"
@@ -389,6 +391,17 @@ TEST_F(MainWindowTest, ExportsTheMeshTheTimeSeriesAndTheTables)
     for (size_t at = pvd.find("<DataSet "); at != std::string::npos; at = pvd.find("<DataSet ", at + 1))
         ++datasets;
     EXPECT_EQ(datasets, size_t(window->scene().animation.frames));
+    // Each frame's row has its enclosure (subdivision_lower, subdivision_upper), as animate --export writes it.
+    std::stringstream volumes(fileText(series + "/volumes.csv"));
+    std::string row;
+    std::getline(volumes, row);
+    while (std::getline(volumes, row)) {
+        const std::vector<std::string> cells = mv::test::csvFields(row);
+        ASSERT_GE(cells.size(), 5u) << row;
+        ASSERT_FALSE(cells[3].empty() || cells[4].empty()) << row;
+        EXPECT_LE(std::stod(cells[3]), std::stod(cells[2])) << row;
+        EXPECT_GE(std::stod(cells[4]), std::stod(cells[2])) << row;
+    }
 
     // An unwritable place is reported and writes nothing.
     EXPECT_FALSE(window->exportCsvTo("/nonexistent-dir/sets.csv", "/nonexistent-dir/balls.csv"));
