@@ -2,10 +2,21 @@
 #include "field/field.h"
 #include "scene/scene.h"
 
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace mv::test {
+
+// The comma-separated fields of one CSV line (the project's CSVs quote nothing).
+inline std::vector<std::string> csvFields(const std::string& line)
+{
+    std::vector<std::string> out;
+    std::stringstream in(line);
+    for (std::string field; std::getline(in, field, ',');)
+        out.push_back(field);
+    return out;
+}
 
 // Path of a bundled scene in data/.
 std::string dataPath(const std::string& name);

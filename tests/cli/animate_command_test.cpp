@@ -1,5 +1,6 @@
 // metavol animate against ../shared/CLI.md (paper Sect. 2 Step 4, Sect. 5).
 #include "cli/cli_support.h"
+#include "test_support.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -24,15 +25,6 @@ std::vector<std::string> lines(const std::string& path)
     return out;
 }
 
-std::vector<std::string> fields(const std::string& line)
-{
-    std::vector<std::string> out;
-    std::stringstream in(line);
-    for (std::string f; std::getline(in, f, ',');)
-        out.push_back(f);
-    return out;
-}
-
 TEST(AnimateCommand, CsvFilesHaveTheContractHeadersAndOneRowPerFrameAndSet)
 {
     TempDir dir;
@@ -46,7 +38,7 @@ TEST(AnimateCommand, CsvFilesHaveTheContractHeadersAndOneRowPerFrameAndSet)
     EXPECT_EQ(sets.size(), 1u + 6 * 2 + 1 + 5 * 2);
     bool unionSeen = false;
     for (size_t k = 1; k < sets.size(); ++k) {
-        const auto f = fields(sets[k]);
+        const auto f = csvFields(sets[k]);
         ASSERT_EQ(f.size(), 9u) << sets[k];
         if (f[0] == "6") {
             EXPECT_EQ(f[2], "0;1;2;3;4");
@@ -58,7 +50,7 @@ TEST(AnimateCommand, CsvFilesHaveTheContractHeadersAndOneRowPerFrameAndSet)
     const auto balls = lines(dir.file("balls.csv"));
     EXPECT_EQ(balls[0], "frame,ball,x,y,z,radius,density,weight,set");
     EXPECT_EQ(balls.size(), 1u + 12 * 5);
-    EXPECT_EQ(fields(balls[1]).size(), 9u);
+    EXPECT_EQ(csvFields(balls[1]).size(), 9u);
 }
 
 TEST(AnimateCommand, TenMergeWithQAloneWarnsWithFrameSetAndGapAndGoesOn)

@@ -1,6 +1,7 @@
 // Determinism (issue 6, CLI.md "gives the same numbers for any N"): the same scene gives byte-identical
 // results across runs and across --threads 1 and --threads 2, the timing column and key aside.
 #include "cli/cli_support.h"
+#include "test_support.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -34,10 +35,7 @@ std::string withoutSeconds(const std::string& csv)
     int secondsColumn = -1;
     bool header = true;
     while (std::getline(in, line)) {
-        std::vector<std::string> cells;
-        std::stringstream ls(line);
-        for (std::string cell; std::getline(ls, cell, ',');)
-            cells.push_back(cell);
+        const std::vector<std::string> cells = csvFields(line);
         if (header) {
             for (size_t c = 0; c < cells.size(); ++c)
                 if (cells[c] == "seconds")

@@ -1,6 +1,7 @@
 // metavol mesh and metavol animate --export against ../shared/CLI.md (issue 4). Skipped in a build without the
 // mesh module.
 #include "cli/cli_support.h"
+#include "test_support.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -125,10 +126,7 @@ TEST(AnimateExport, WritesOneMeshPerFrameAndTheSeries)
         if (rows++ == 0)
             continue;
         // Each frame's enclosure is filled in and holds the frame's volume: lower <= volume <= upper.
-        std::vector<std::string> fields;
-        std::stringstream cells(line);
-        for (std::string cell; std::getline(cells, cell, ',');)
-            fields.push_back(cell);
+        const std::vector<std::string> fields = csvFields(line);
         ASSERT_GE(fields.size(), 5u) << line;
         const double volume = std::stod(fields[2]), lower = std::stod(fields[3]), upper = std::stod(fields[4]);
         EXPECT_LE(lower, volume) << line;
