@@ -6,6 +6,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSlider>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -58,7 +59,13 @@ OctreePanel::OctreePanel(QWidget* parent)
     cellText_->setWordWrap(true);
     cellText_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     cellText_->setText("<i>Ctrl+click a cell in the view (octree layer on) to inspect it.</i>");
-    layout->addWidget(cellText_);
+    // The picked cell's description scrolls when the dock is short rather than losing its last lines.
+    auto* cellScroll = new QScrollArea(this);
+    cellScroll->setWidget(cellText_);
+    cellScroll->setWidgetResizable(true);
+    cellScroll->setFrameShape(QFrame::NoFrame);
+    cellText_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    layout->addWidget(cellScroll, 1);
 
     table_->setColumnCount(5);
     table_->setHorizontalHeaderLabels({"level", "inside", "undetermined", "split", "outside"});
