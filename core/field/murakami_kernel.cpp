@@ -1,6 +1,9 @@
+#include "field/kernel_with.h"
 #include "field/kernels.h"
 
 #include <boost/numeric/interval.hpp>
+
+#include <array>
 
 #include <cmath>
 
@@ -18,6 +21,7 @@ public:
         const double t = u < 1 ? 1 - u : 0.0;
         return t * t;
     }
+    static constexpr std::array<double, 0> kJoins{};
     const char* name() const override { return "murakami"; }
     static double g(double u) { return u < 1 ? -4 * (1 - u) : 0.0; }
     static double dg(double u) { return u < 1 ? 4.0 : 0.0; }

@@ -1,6 +1,9 @@
+#include "field/kernel_with.h"
 #include "field/kernels.h"
 
 #include <boost/numeric/interval.hpp>
+
+#include <array>
 
 #include <cmath>
 
@@ -23,6 +26,7 @@ public:
         const double t = 1 - std::sqrt(u);
         return 1.5 * t * t;
     }
+    static constexpr std::array<double, 1> kJoins = {1.0 / 9.0};
     const char* name() const override { return "nishimura"; }
     static double g(double u)
     {

@@ -1,6 +1,9 @@
+#include "field/kernel_with.h"
 #include "field/kernels.h"
 
 #include <boost/numeric/interval.hpp>
+
+#include <array>
 
 namespace mv {
 
@@ -16,6 +19,7 @@ public:
         const double p = ((-4.0 / 9.0 * u + 17.0 / 9.0) * u - 22.0 / 9.0) * u + 1.0;
         return u < 1 ? p : 0.0;
     }
+    static constexpr std::array<double, 0> kJoins{};
     const char* name() const override { return "wyvill"; }
     static double g(double u)
     {

@@ -1,100 +1,133 @@
 #include "volume/error_control.h"
 
-#include "error.h"
-
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace mv {
 
 namespace {
 
-// Successive-depth analysis of one run: its estimates at depth, depth - 1 and depth - 2.
-struct DepthAnalysis {
-    double value = 0;   // the best estimate: Richardson-extrapolated when the changes are asymptotic
-    double error = 0;   // estimated absolute error of value
-    bool extrapolated = false;
-    double order = 2;   // convergence order assumed for predicting the next depth
-};
+// The two unrelated general lattices error control compares.
+constexpr int kFirstLattice = 0;
+constexpr int kSecondLattice = 1;
+// The noise (the part of the error that depends on where the lattice lies) is taken to fall at least this
+// much per level when a coarser level's spread stands in for the finest one's; it falls 8 to 15 times on
+// the benchmark's scenes once the cells resolve the surface.
+constexpr double kNoiseFallPerLevel = 4;
 
-DepthAnalysis analyse(const VolumeResult& r, LeafRule leaf)
+std::string number(double v)
 {
-    DepthAnalysis a;
-    a.value = r.volume;
-    const double v0 = r.volume, v1 = r.coarser[0], v2 = r.coarser[1];
-    if (std::isnan(v1) || std::isnan(v2)) {
-        a.error = std::max(r.volume - r.lower, r.upper - r.volume);
-        return a;
-    }
-    const int p = convergenceOrder(leaf);
-    const double f = std::ldexp(1.0, p); // how much the error shrinks per level
-    const double d1 = v0 - v1, d0 = v1 - v2;
-    const double ratio = d1 != 0 ? d0 / d1 : INFINITY;
-    a.order = p;
-    // In the asymptotic regime successive changes shrink by f = 2^p, and removing the h^p term (Richardson)
-    // leaves an error of order p + 1: with V_d = V + a h^p + b h^(p+1), the extrapolated V_d + D1 / (f - 1)
-    // is off by (f D1 - D0) / ((2 f - 1)(f - 1)). Changes that do not shrink like that are not yet
-    // asymptotic, and the plain estimate is kept. The half rule's steps are too irregular to extrapolate.
-    if (leaf != LeafRule::Half && ratio >= f / 1.6 && ratio <= f * 1.5) {
-        a.extrapolated = true;
-        a.value = v0 + d1 / (f - 1);
-        // The floor, a third of the correction, covers an order that is still rising (ratios growing from f
-        // towards 2f, as on ten-merge, where the b term alone under-estimates the error fourfold).
-        a.error = std::max(std::fabs(f * d1 - d0) / ((2 * f - 1) * (f - 1)), std::fabs(d1) / (3 * (f - 1)));
-        a.order = p + 1;
-    } else {
-        a.error = std::max(std::fabs(d1) / (f - 1), std::fabs(d0) / (f * (f - 1)));
-    }
-    a.value = std::clamp(a.value, r.lower, r.upper);
-    a.error = std::min(a.error, std::max(a.value - r.lower, r.upper - a.value));
-    return a;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", v);
+    return text;
 }
 
 } // namespace
 
+int resolutionDepth(const Field& field, const LatticePlacement& placement)
+{
+    if (field.balls().empty())
+        return 0;
+    double smallest = INFINITY;
+    for (const Ball& b : field.balls())
+        smallest = std::min(smallest, b.radius);
+    int depth = 0;
+    const LatticeFrame frame = latticeFrame(field.balls(), placement, 0, depth, kMaxDepth);
+    int d = 0;
+    while (d < kMaxDepth && std::ldexp(frame.rootEdge, -d) > 0.25 * smallest)
+        ++d;
+    return d;
+}
+
+DepthEstimate estimateAtDepth(const VolumeResult& a, const VolumeResult& b, LeafRule leaf)
+{
+    DepthEstimate e;
+    e.lower = std::max(a.lower, b.lower);
+    e.upper = std::min(a.upper, b.upper);
+    e.volume = 0.5 * (a.volume + b.volume);
+    const double f = std::ldexp(1.0, convergenceOrder(leaf));
+    double mean[kCoarseLevels + 1], spread[kCoarseLevels + 1];
+    mean[0] = e.volume;
+    spread[0] = 0.5 * std::fabs(a.volume - b.volume);
+    for (int k = 1; k <= kCoarseLevels; ++k) {
+        mean[k] = 0.5 * (a.coarser[size_t(k - 1)] + b.coarser[size_t(k - 1)]);
+        spread[k] = 0.5 * std::fabs(a.coarser[size_t(k - 1)] - b.coarser[size_t(k - 1)]);
+    }
+    // Levels above the root (NaN) leave their terms out; the certified cap below still holds.
+    const auto term = [](double v) { return std::isnan(v) ? 0.0 : v; };
+    double error = std::max(term(std::fabs(mean[0] - mean[1]) / (f - 1)), term(std::fabs(mean[1] - mean[2]) / (f * (f - 1))));
+    double fall = 1;
+    for (int k = 0; k <= 2; ++k, fall *= kNoiseFallPerLevel)
+        error = std::max(error, term(2 * spread[k] / fall));
+    if (std::isnan(mean[1]))
+        error = INFINITY; // one level only: nothing to compare
+    e.volume = std::clamp(e.volume, std::min(e.lower, e.upper), std::max(e.lower, e.upper));
+    e.estimatedError = std::min(error, std::max(e.volume - e.lower, e.upper - e.volume));
+    return e;
+}
+
 ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions options, const ErrorControlOptions& control,
-                                       const std::function<void(const VolumeResult&, double estimate)>& progress)
+                                       const std::function<void(const VolumeResult&, const DepthEstimate&)>& progress)
 {
     options.eps = 0;
+    options.certify = true;
     ControlledVolume out;
     double seconds = 0;
     uint64_t evaluations = 0, ballTerms = 0;
-    int depth = std::clamp(control.startDepth, 2, control.maxDepth);
+    const LatticePlacement first = generalPlacement(kFirstLattice), second = generalPlacement(kSecondLattice);
+    int depth = std::clamp(std::max(control.startDepth, resolutionDepth(field, first)), 2, control.maxDepth);
     for (;;) {
         options.depth = depth;
-        out.result = subdivisionVolume(field, options);
-        seconds += out.result.seconds;
-        evaluations += out.result.evaluations;
-        ballTerms += out.result.ballTerms;
-        const VolumeResult& r = out.result;
-        const DepthAnalysis a = analyse(r, options.leaf);
-        out.estimatedError = a.error;
-        out.extrapolated = a.extrapolated;
-        out.volume = a.value;
+        options.placement = first;
+        const VolumeResult a = subdivisionVolume(field, options);
+        options.placement = second;
+        const VolumeResult b = subdivisionVolume(field, options);
+        out.passes += 2;
+        for (const VolumeResult* r : {&a, &b}) {
+            seconds += r->seconds;
+            evaluations += r->evaluations;
+            ballTerms += r->ballTerms;
+        }
+        out.result = a;
+        DepthEstimate e = estimateAtDepth(a, b, options.leaf);
+        if (control.certified) {
+            e.volume = 0.5 * (e.lower + e.upper);
+            e.estimatedError = 0.5 * (e.upper - e.lower);
+        }
+        out.estimate = e;
         if (progress)
-            progress(r, a.error);
-        if (r.upper == 0 || a.error <= control.relError * std::fabs(a.value)) {
-            out.converged = true; // an empty liquid is known exactly once no cell is left undetermined
+            progress(a, e);
+        const double scale = control.certified ? e.lower : e.volume;
+        if (e.upper <= 0 || (scale > 0 && e.estimatedError <= control.relError * scale)) {
+            out.converged = true; // an empty liquid is known exactly once the upper bound is 0
+            out.certified = control.certified;
             break;
         }
-        // Jump straight to the depth the convergence order predicts, so that most of the work is one run.
-        const double ratio = a.error / (control.relError * std::max(std::fabs(a.value), 1e-300));
-        const int levels = std::clamp(int(std::ceil(std::log(ratio) / std::log(std::pow(2.0, a.order)))), 1, 3);
+        // Jump to the depth the convergence order predicts (the bounds' width falls 4 times per level), one
+        // level at a time while nothing is seen under a positive upper bound.
+        int levels = 1;
+        if (scale > 0) {
+            const double ratio = e.estimatedError / (control.relError * scale);
+            const double fall = control.certified ? 4.0 : std::ldexp(1.0, convergenceOrder(options.leaf));
+            levels = std::clamp(int(std::ceil(std::log(ratio) / std::log(fall))), 1, 3);
+        }
         const int next = depth + levels;
         if (next > control.maxDepth) {
             out.stopReason = "reached the deepest level allowed (" + std::to_string(control.maxDepth) + ")";
             break;
         }
         const double growth = options.criterion == Criterion::Range ? 8.0 : 4.5;
-        const double predicted = double(r.cells.visited) * std::pow(growth, levels);
+        const double predicted = double(a.cells.visited + b.cells.visited) * std::pow(growth, levels);
         if (predicted > double(options.cellBudget)) {
-            out.stopReason = "depth " + std::to_string(next) + " would visit about " +
-                             std::to_string(uint64_t(predicted)) + " cells, past the cell budget of " +
-                             std::to_string(options.cellBudget);
+            out.stopReason = "depth " + std::to_string(next) + " would visit about " + number(predicted) +
+                             " cells, past the cell budget of " + std::to_string(options.cellBudget);
             break;
         }
         depth = next;
     }
+    if (!out.converged && out.estimate.volume == 0 && out.estimate.upper > 0)
+        out.stopReason += "; no liquid was seen, but up to " + number(out.estimate.upper) + " may be there";
     out.result.seconds = seconds;
     out.result.evaluations = evaluations;
     out.result.ballTerms = ballTerms;

@@ -7,31 +7,51 @@
 namespace mv {
 
 struct ErrorControlOptions {
-    double relError = 1e-4; // target estimated relative error of the volume
-    int startDepth = 7;     // first depth tried: resolves most scenes at 1e-4 in one run
+    double relError = 1e-4; // target relative error of the volume
+    int startDepth = 5;     // first depth tried; raised until the finest cells resolve the smallest ball
     int maxDepth = 24;      // never refine past this
+    bool certified = false; // stop on the certified bounds, (upper - lower) / 2 <= relError * lower
+};
+
+// What a pass at one depth found, and what error control concluded from it.
+struct DepthEstimate {
+    double volume = 0;         // the mean of the two lattices' estimates
+    double estimatedError = 0; // absolute; see refineToRelativeError
+    double lower = 0;          // certified: the larger of the two lattices' lower bounds
+    double upper = 0;          // certified: the smaller of their upper bounds
 };
 
 struct ControlledVolume {
-    VolumeResult result;        // at the last depth run (result.volume is that depth's plain estimate), but its
-                                // seconds, evaluations and ballTerms are the totals over every depth run
-    double volume = 0;          // the best estimate: result.volume, or its Richardson extrapolation
-    bool extrapolated = false;  // volume is extrapolated from depths d, d - 1, d - 2
-    double estimatedError = 0;  // absolute; see refineToRelativeError
-    bool converged = false;     // estimatedError <= relError * volume
-    std::string stopReason;     // why refinement stopped when it did not converge
+    VolumeResult result;  // the last pass on the first lattice (cells, depth, lattice), with its evaluations,
+                          // ball terms and seconds replaced by the totals over every pass on both lattices
+    DepthEstimate estimate;
+    bool converged = false;  // the stopping rule held (see refineToRelativeError)
+    bool certified = false;  // converged on the certified bounds (ErrorControlOptions::certified)
+    int passes = 0;          // subdivisions run
+    std::string stopReason;  // why refinement stopped when it did not converge
 };
 
-// Refines until the estimated relative error is at most relError. Each run at depth d also yields the
-// estimates at d - 1 and d - 2 (VolumeResult::coarser). The leaf rule's error falls like h^p (half p = 1,
-// linear 2, quadratic 3), by f = 2^p per level. With changes D1 = V_d - V_(d-1) and D0 = V_(d-1) - V_(d-2):
-// when D0 / D1 lies in [f / 1.6, 1.5 f] (linear or quadratic) the rule is in its h^p regime, the volume is
-// Richardson-extrapolated to V_d + D1 / (f - 1) and its error estimated as
-// max(|f D1 - D0| / ((2f - 1)(f - 1)), |D1| / (3 (f - 1))); otherwise the volume is V_d with error
-// max(|D1| / (f - 1), |D0| / (f (f - 1))). Either is capped by the guaranteed max(V - lower, upper - V). When the error is too large the next run
-// goes straight to the depth the convergence order predicts. It stops, and says so, before a depth whose
-// predicted cells would pass the budget. progress (may be empty) hears each run.
+// The depth at which the finest cells of this placement resolve every ball: an edge at most a quarter of
+// the smallest influence radius.
+int resolutionDepth(const Field& field, const LatticePlacement& placement);
+
+// The estimate from two passes at one depth on two unrelated general lattices, each with its estimates at
+// depth - 1 .. depth - 3 (VolumeResult::coarser). With the means M_j of the two lattices' estimates at
+// depth j, their half differences S_j, and the leaf rule's factor f = 2^p per level (p = 3 quadratic, 2
+// linear, 1 half):
+//     error = max(|M_d - M_(d-1)| / (f - 1), |M_(d-1) - M_(d-2)| / (f (f - 1)),
+//                 2 S_d, 2 S_(d-1) / 4, 2 S_(d-2) / 16),
+// capped by max(V - lower, upper - V), which holds by the certified bounds. The first two terms are the
+// error that falls with depth; the others the part that depends on where the lattice lies, which a single
+// lattice cannot see (docs/method.md, "Error control").
+DepthEstimate estimateAtDepth(const VolumeResult& a, const VolumeResult& b, LeafRule leaf);
+
+// Refines until the estimated relative error is at most relError, or with certified, until the certified
+// bounds are that close (the volume is then their midpoint). The first depth resolves every ball; an
+// estimate of 0 under a positive upper bound is not converged. When the error is too large the next depth
+// is the one the convergence order predicts. It stops, and says so, before a depth whose predicted cells
+// would pass the budget or past maxDepth. progress (may be empty) hears each pass's estimate.
 ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions options, const ErrorControlOptions& control,
-                                       const std::function<void(const VolumeResult&, double estimate)>& progress = {});
+                                       const std::function<void(const VolumeResult&, const DepthEstimate&)>& progress = {});
 
 } // namespace mv

@@ -47,20 +47,6 @@ Range intervalInclusion(const Field& field, const Box& box, const uint32_t* ids,
 
 } // namespace
 
-SquaredDistanceRange squaredDistanceRange(const Box& box, double cx, double cy, double cz)
-{
-    SquaredDistanceRange r;
-    const double c[3] = {cx, cy, cz};
-    for (int axis = 0; axis < 3; ++axis) {
-        const double lo = box.lo[axis], hi = box.hi[axis], x = c[axis];
-        const double far = x < 0.5 * (lo + hi) ? hi - x : lo - x;
-        r.max += far * far;
-        const double near = x < lo ? lo - x : (x > hi ? x - hi : 0.0);
-        r.min += near * near;
-    }
-    return r;
-}
-
 Range inclusion(const Field& field, const Box& box, const uint32_t* ids, size_t count, Criterion criterion)
 {
     if (count == 0)
@@ -73,33 +59,13 @@ Range inclusion(const Field& field, const Box& box, const uint32_t* ids, size_t 
     return {-field.threshold(), std::numeric_limits<double>::infinity()};
 }
 
-CellState classify(const Range& enclosure)
+CellState classify(const Range& enclosure, double slack)
 {
-    if (enclosure.lo > 0)
+    if (enclosure.lo > slack)
         return CellState::Inside;
-    if (enclosure.hi <= 0)
+    if (enclosure.hi <= -slack)
         return CellState::Outside;
     return CellState::Undetermined;
-}
-
-const char* toString(Criterion c)
-{
-    switch (c) {
-    case Criterion::Tight: return "tight";
-    case Criterion::Range: return "range";
-    case Criterion::Interval: return "interval";
-    }
-    return "tight";
-}
-
-const char* toString(CellState s)
-{
-    switch (s) {
-    case CellState::Outside: return "outside";
-    case CellState::Inside: return "inside";
-    case CellState::Undetermined: return "undetermined";
-    }
-    return "undetermined";
 }
 
 } // namespace mv

@@ -1,4 +1,5 @@
 #pragma once
+#include "enum_names.h"
 #include "field/field.h"
 
 #include <cstdint>
@@ -14,21 +15,24 @@ enum class Criterion {
 
 enum class CellState { Outside, Inside, Undetermined };
 
-const char* toString(Criterion c);
-const char* toString(CellState s);
-
-// Min and max of |p - c|^2 over the box, per axis as the printed code of Sect. 3.2 does.
-struct SquaredDistanceRange {
-    double min = 0;
-    double max = 0;
+template <>
+struct EnumNames<Criterion> {
+    static constexpr std::array names = {std::pair{Criterion::Tight, "tight"}, std::pair{Criterion::Range, "range"},
+                                         std::pair{Criterion::Interval, "interval"}};
 };
-SquaredDistanceRange squaredDistanceRange(const Box& box, double cx, double cy, double cz);
+
+template <>
+struct EnumNames<CellState> {
+    static constexpr std::array names = {std::pair{CellState::Undetermined, "undetermined"},
+                                         std::pair{CellState::Inside, "inside"}, std::pair{CellState::Outside, "outside"}};
+};
 
 // An enclosure [lb, ub] of F over the box, from the given balls (those whose influence sphere meets the
 // box; the others contribute exactly 0). Range gives the weakest: [-T0, +inf) unless no ball is given.
 Range inclusion(const Field& field, const Box& box, const uint32_t* ids, size_t count, Criterion criterion);
 
-// Inside when lb > 0, outside when ub <= 0, undetermined otherwise.
-CellState classify(const Range& enclosure);
+// Inside when lb > slack, outside when ub <= -slack, undetermined otherwise. The slack is what rounding may
+// have cost the enclosure (RoundingBound::value), so that inside and outside are certain, not computed.
+CellState classify(const Range& enclosure, double slack = 0);
 
 } // namespace mv

@@ -1,5 +1,7 @@
 #include "volume/leaf_estimate.h"
 
+#include "volume/certified_fraction.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -146,40 +148,70 @@ double cubeHalfspaceFraction(Vec3 n, double alpha)
     return std::clamp(v, 0.0, 1.0);
 }
 
-double leafFraction(const Field& field, const Box& cell, const uint32_t* ids, size_t count, LeafRule rule)
+double planeCutFraction(double value, const Vec3& gradient, const Vec3& edge)
 {
-    if (rule == LeafRule::Half)
-        return 0.5;
-    const Vec3 c = cell.center();
-    const Vec3 h = cell.size();
-    // In cell coordinates u in [0,1]^3, the model F(c) + h * g . (u - 1/2) > 0 reads n . u < alpha.
-    const auto planeFraction = [&](double value, const Vec3& gradient) {
-        const Vec3 n = -(h.array() * gradient.array()).matrix();
-        const double alpha = value - 0.5 * (h.array() * gradient.array()).sum();
-        return cubeHalfspaceFraction(n, alpha);
-    };
-    if (rule == LeafRule::Linear) {
-        const FieldSample s = field.sampleOver(c, ids, count);
-        return planeFraction(s.value, s.gradient);
-    }
-    // The volume of {F > 0} moves by the integral of dF / |grad F| over the surface when F moves by dF;
-    // with dF the quadratic term, that removes the linear rule's h^2 error term. It is computed in units of
-    // the cell's half edge L (g -> g L, H -> H L^2), so that scenes of any scale stay in range.
-    const SecondOrderSample s = field.secondOrderOver(c, ids, count);
-    const double linear = planeFraction(s.value, s.gradient);
+    // In cell coordinates u in [0,1]^3, value + edge * gradient . (u - 1/2) > 0 reads n . u < alpha.
+    const Vec3 n = -(edge.array() * gradient.array()).matrix();
+    const double alpha = value - 0.5 * (edge.array() * gradient.array()).sum();
+    return cubeHalfspaceFraction(n, alpha);
+}
+
+namespace {
+
+// The volume of {F > 0} moves by the integral of dF / |grad F| over the surface when F moves by dF; with dF
+// the quadratic term, that removes the linear rule's h^2 error term. It is computed in units of the cell's
+// half edge L (g -> g L, H -> H L^2), so that scenes of any scale stay in range.
+double quadraticFraction(const SecondOrderSample& s, const Vec3& edge)
+{
+    const double linear = planeCutFraction(s.value, s.gradient, edge);
     if (linear <= 0 || linear >= 1)
         return linear; // the plane misses the cell: no section, no change to first order
-    const double unit = 0.5 * h.maxCoeff();
+    const double unit = 0.5 * edge.maxCoeff();
     const Vec3 g = s.gradient * unit;
     const double gradNorm = g.norm();
     if (!(gradNorm > 0) || !std::isfinite(gradNorm))
         return linear;
-    const Vec3 half = (0.5 / unit) * h;
+    const Vec3 half = (0.5 / unit) * edge;
     const double integral = planeSectionQuadraticIntegral(s.value, g, s.hessian * (unit * unit), half);
     const double change = integral / (gradNorm * (2 * half).prod());
     if (!std::isfinite(change))
         return linear;
     return std::clamp(linear + change, 0.0, 1.0);
+}
+
+} // namespace
+
+LeafEstimate evaluateLeaf(const Field& field, const Box& cell, const uint32_t* ids, size_t count, LeafRule rule,
+                          const RoundingBound* rounding)
+{
+    LeafEstimate out;
+    const Vec3 c = cell.center();
+    const Vec3 edge = cell.size();
+    double value = 0;
+    Vec3 gradient = Vec3::Zero();
+    if (rule == LeafRule::Quadratic) {
+        const SecondOrderSample s = field.secondOrderOver(c, ids, count);
+        out.fraction = quadraticFraction(s, edge);
+        value = s.value;
+        gradient = s.gradient;
+    } else if (rule == LeafRule::Linear || rounding) {
+        const FieldSample s = field.sampleOver(c, ids, count);
+        if (rule == LeafRule::Linear)
+            out.fraction = planeCutFraction(s.value, s.gradient, edge);
+        value = s.value;
+        gradient = s.gradient;
+    }
+    if (!rounding)
+        return out;
+    out.certified = certifiedFraction(field, cell, ids, count, value, gradient, *rounding);
+    if (rule != LeafRule::Half)
+        out.fraction = std::clamp(out.fraction, out.certified.lo, out.certified.hi);
+    return out;
+}
+
+double leafFraction(const Field& field, const Box& cell, const uint32_t* ids, size_t count, LeafRule rule)
+{
+    return evaluateLeaf(field, cell, ids, count, rule, nullptr).fraction;
 }
 
 int convergenceOrder(LeafRule rule)
@@ -193,19 +225,6 @@ int convergenceOrder(LeafRule rule)
         return 3;
     }
     return 1;
-}
-
-const char* toString(LeafRule rule)
-{
-    switch (rule) {
-    case LeafRule::Half:
-        return "half";
-    case LeafRule::Linear:
-        return "linear";
-    case LeafRule::Quadratic:
-        return "quadratic";
-    }
-    return "?";
 }
 
 } // namespace mv

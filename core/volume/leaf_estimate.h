@@ -1,5 +1,7 @@
 #pragma once
+#include "enum_names.h"
 #include "field/field.h"
+#include "volume/rounding_bound.h"
 
 namespace mv {
 
@@ -12,7 +14,11 @@ enum class LeafRule {
     Quadratic,
 };
 
-const char* toString(LeafRule rule);
+template <>
+struct EnumNames<LeafRule> {
+    static constexpr std::array names = {std::pair{LeafRule::Quadratic, "quadratic"}, std::pair{LeafRule::Linear, "linear"},
+                                         std::pair{LeafRule::Half, "half"}};
+};
 
 // The order p of the rule's error c h^p once cells resolve the surface (half 1, linear 2, quadratic 3): the
 // error shrinks by 2^p per level, which error control and the solver's extrapolation rely on.
@@ -26,8 +32,25 @@ double cubeHalfspaceFraction(Vec3 n, double alpha);
 // integrated by their edge midpoints, a rule exact for quadratics.
 double planeSectionQuadraticIntegral(double a, const Vec3& g, const Eigen::Matrix3d& hessian, const Vec3& half);
 
-// Fraction of the cell (0..1) that the rule counts as liquid; ids are the balls that meet the cell.
-// Linear and Quadratic cost one field evaluation (value and derivatives at the centre), Half none.
+// Fraction of a cell of the given edges where value + gradient . x > 0, x from the cell's centre: the exact
+// plane cut.
+double planeCutFraction(double value, const Vec3& gradient, const Vec3& edge);
+
+// What a finest undetermined cell contributes: the rule's fraction of the cell counted as liquid and, when
+// certified, an interval that provably holds the true fraction (certified_fraction.h). The linear and
+// quadratic fractions are kept inside that interval; the half rule's is the paper's, wherever it falls.
+struct LeafEstimate {
+    double fraction = 0.5;
+    Range certified{0, 1};
+};
+
+// ids are the balls that meet the cell (others may be listed: they add exactly 0). Linear and Quadratic
+// cost one field evaluation (value and derivatives at the centre), Half none; certifying adds an enclosure
+// of the Hessian over the cell (rounding non-null), with the value and gradient at the centre for Half too.
+LeafEstimate evaluateLeaf(const Field& field, const Box& cell, const uint32_t* ids, size_t count, LeafRule rule,
+                          const RoundingBound* rounding);
+
+// The rule's fraction alone.
 double leafFraction(const Field& field, const Box& cell, const uint32_t* ids, size_t count, LeafRule rule);
 
 } // namespace mv

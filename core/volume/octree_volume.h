@@ -1,23 +1,30 @@
 #pragma once
 #include "field/field.h"
 #include "volume/inclusion.h"
+#include "volume/lattice.h"
 #include "volume/leaf_estimate.h"
 
-#include <cmath>
+#include <array>
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 namespace mv {
 
 // Default ceiling on the cells one subdivision may visit: a few minutes of work on 2 cores.
 constexpr uint64_t kDefaultCellBudget = 1'000'000'000;
+// Cell indices stay exact in int64 and doubles down to this level.
+constexpr int kMaxDepth = 40;
+// Estimates at depth - 1 .. depth - kCoarseLevels come with every run (VolumeResult::coarser).
+constexpr int kCoarseLevels = 3;
 
 struct SubdivisionOptions {
-    int depth = 8;           // smallest cell = bounding cube / 2^depth (used when eps <= 0)
-    double eps = 0;          // > 0: smallest cell edge in scene units, on a lattice aligned to eps * 2^k
+    int depth = 8;           // smallest cell = root edge / 2^depth (used when eps <= 0)
+    double eps = 0;          // > 0: smallest cell edge in scene units, on one fixed lattice of space
     Criterion criterion = Criterion::Tight;
     LeafRule leaf = LeafRule::Quadratic;
+    LatticePlacement placement = generalPlacement(0);
+    bool certify = true;     // certified bounds for the finest undetermined cells (costs a Hessian enclosure)
+    bool successiveDepths = true; // also the estimates at depth - 1 .. depth - 3 (VolumeResult::coarser)
     uint64_t cellBudget = kDefaultCellBudget; // visited cells; the job is refused or stopped past it
 };
 
@@ -27,36 +34,44 @@ struct CellCounts {
     uint64_t visited = 0;      // every cell looked at, the root included
 };
 
+// Per level of the subdivision: what a view of the octree lists beside it.
+struct LevelCounts {
+    uint64_t visited = 0;
+    uint64_t inside = 0;
+    uint64_t undetermined = 0; // at the finest level: left undetermined; above it: split
+};
+
 struct VolumeResult {
-    double volume = 0; // the estimate
-    double lower = 0;  // inside cells: <= true volume
-    double upper = 0;  // inside plus undetermined cells: >= true volume
+    double volume = 0;     // the estimate: inside cells plus each finest undetermined cell's leaf fraction
+    double lower = 0;      // a certified lower bound of the true volume (the paper's cellsLower when not certified)
+    double upper = 0;      // a certified upper bound
+    double cellsLower = 0; // the paper's enclosure (Sect. 3): the inside cells
+    double cellsUpper = 0; // the inside plus the undetermined cells
+    bool certified = false;
     CellCounts cells;
+    std::vector<LevelCounts> levels; // index = level, 0 = the root
     uint64_t evaluations = 0; // field evaluations: 2 per inclusion test (Sect. 3.2), 1 per linear leaf
     uint64_t ballTerms = 0;   // kernel terms summed in those evaluations
     int depth = 0;            // levels below the root
     double leafEdge = 0;      // edge of the finest cells
-    Box root;                 // the subdivided cube
+    LatticeFrame lattice;     // where the cells lie
     double seconds = 0;
-    // The estimates that runs at depth - 1 and depth - 2 over the same root would give (NaN above the root),
-    // gathered in the same pass: successive depths for error control at ~10% extra work.
-    double coarser[2] = {0, 0};
+    // The estimates that runs at depth - 1, depth - 2, depth - 3 on the same lattice would give (NaN above
+    // the root, or when not asked for), gathered in the same pass: successive depths for error control.
+    std::array<double, kCoarseLevels> coarser{};
 };
 
-// The cube that is subdivided: the bounding cube of the influence spheres for a depth, or the
-// eps-aligned cube that holds them. depthOut gets the number of levels.
-Box subdivisionRoot(const Box& bounds, const SubdivisionOptions& options, int& depthOut);
-
-// Volume of {F > 0} by recursive subdivision (Sect. 3), parallel over subtrees with TBB. The criterion
-// only decides where subdivision may stop early; each finest cell is judged with the tight inclusion,
-// so the three criteria give the same estimate at one depth and differ in work. The result is
-// bit-identical for any thread count. Throws BudgetError when the job would pass options.cellBudget.
+// Volume of {F > 0} by recursive subdivision (Sect. 3), parallel over subtrees with TBB, in the lattice
+// coordinates of options.placement. The criterion only decides where subdivision may stop early; each
+// finest cell is judged with the tight inclusion, so the three criteria give the same estimate at one
+// depth and differ in work. The result is bit-identical for any thread count. Throws BudgetError when the
+// job would pass options.cellBudget.
 VolumeResult subdivisionVolume(const Field& field, const SubdivisionOptions& options);
 
 // Cells visited at the requested depth, predicted from two shallow runs (for refusing up front).
 double predictVisitedCells(const Field& field, const SubdivisionOptions& options);
 
-// One cell as the subdivision saw it, for display and debugging.
+// One cell as the subdivision saw it, for display and debugging. Its box is in lattice coordinates.
 struct OctreeCell {
     Box box;
     int level = 0;
@@ -65,6 +80,7 @@ struct OctreeCell {
     Range enclosure;      // the criterion's [lb, ub] of F over the cell
     uint32_t balls = 0;   // balls kept (their influence sphere meets the cell)
     double fraction = 0;  // leaf estimate of a finest undetermined cell, else 0 or 1
+    Range certified{0, 0}; // a finest undetermined cell's certified fraction; [0, 0] or [1, 1] otherwise
 };
 
 struct OctreeRecord {
@@ -75,5 +91,10 @@ struct OctreeRecord {
 
 // The subdivision's cells, single-threaded; stops recording after maxCells.
 OctreeRecord recordOctree(const Field& field, const SubdivisionOptions& options, size_t maxCells);
+
+// The record's boxes moved from lattice to scene coordinates, and the root cube there. Only an axis-aligned
+// placement (paperPlacement) maps boxes to boxes; other placements throw std::invalid_argument.
+void moveToScene(OctreeRecord& record);
+Box sceneRoot(const LatticeFrame& frame);
 
 } // namespace mv

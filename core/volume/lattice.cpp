@@ -1,0 +1,114 @@
+#include "volume/lattice.h"
+
+#include "error.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+namespace mv {
+
+namespace {
+
+double fraction(double x)
+{
+    return x - std::floor(x);
+}
+
+} // namespace
+
+double exactLatticeEdge(double edge)
+{
+    int exponent = 0;
+    const double mantissa = std::frexp(edge, &exponent);
+    return std::ldexp(std::ceil(std::ldexp(mantissa, 12)), exponent - 12);
+}
+
+LatticePlacement paperPlacement()
+{
+    LatticePlacement p;
+    p.centred = true;
+    return p;
+}
+
+LatticePlacement generalPlacement(int k)
+{
+    // Axis, angle and shift from fractional parts of irrational numbers: placement k is the k-th step of
+    // each sequence. These constants keep every placement at least 36 degrees from each of the cube's 24
+    // rotational symmetries and the placements at least 31 degrees apart (lattice_test checks it).
+    const double kk = double(k);
+    const Vec3 axis(fraction(std::sqrt(2.0) + kk * std::sqrt(17.0)) - 0.5, fraction(std::sqrt(3.0) + kk * std::numbers::pi) - 0.5,
+                    fraction(std::sqrt(5.0) + kk * std::numbers::e) - 0.5);
+    const double angle = fraction(0.6 + kk * std::numbers::phi) + 0.55;
+    LatticePlacement p;
+    p.axes = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+    p.shift = Vec3(fraction(std::sqrt(2.0) * (kk + 1)), fraction(std::sqrt(3.0) * (kk + 1)),
+                   fraction(std::sqrt(5.0) * (kk + 1)));
+    return p;
+}
+
+LatticeFrame latticeFrame(const std::vector<Ball>& balls, const LatticePlacement& placement, double eps, int& depth,
+                          int maxDepth)
+{
+    // depth is the request on entry for a depth run, the levels the eps lattice needs on return.
+    LatticeFrame frame;
+    frame.axes = placement.axes;
+    if (balls.empty()) {
+        depth = 0;
+        return frame;
+    }
+    // Bounds of the influence spheres along the lattice's axes, relative to the anchor.
+    frame.anchor = eps > 0 ? Vec3::Zero() : balls.front().center;
+    Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+    for (const Ball& b : balls) {
+        const Vec3 c = placement.axes.transpose() * (b.center - frame.anchor);
+        lo = lo.cwiseMin(c - Vec3::Constant(b.radius));
+        hi = hi.cwiseMax(c + Vec3::Constant(b.radius));
+    }
+    // One rounding of each coordinate on the way: widen by a few units in the last place.
+    const Vec3 pad = 4 * std::numeric_limits<double>::epsilon() * lo.cwiseAbs().cwiseMax(hi.cwiseAbs());
+    lo -= pad;
+    hi += pad;
+    const double extent = (hi - lo).maxCoeff();
+    if (eps > 0) {
+        eps = exactLatticeEdge(eps);
+        // Corners at (i + shift) eps: one grid of space for every set and frame, so an unchanged set keeps its
+        // cells and the measure moves continuously with the balls.
+        const Vec3 index = (lo / eps - placement.shift).array().floor().matrix();
+        frame.rootLo = (index + placement.shift) * eps;
+        const double need = (hi - frame.rootLo).maxCoeff();
+        for (int d = 0; d <= maxDepth && frame.rootLo.allFinite() && std::isfinite(need); ++d) {
+            const double edge = std::ldexp(eps, d);
+            if (edge >= need) {
+                depth = d;
+                frame.rootEdge = edge;
+                return frame;
+            }
+        }
+        char text[64];
+        std::snprintf(text, sizeof text, "%g", eps);
+        throw BudgetError("eps " + std::string(text) + " is too small for the scene: it would need more than " +
+                          std::to_string(maxDepth) + " levels");
+    }
+    if (placement.centred) {
+        frame.rootEdge = exactLatticeEdge(extent);
+        frame.rootLo = 0.5 * (lo + hi) - Vec3::Constant(0.5 * frame.rootEdge);
+    } else {
+        frame.rootEdge = exactLatticeEdge(extent * (1 + kLatticeMargin));
+        frame.rootLo = lo - placement.shift * (frame.rootEdge - extent);
+    }
+    return frame;
+}
+
+std::vector<Ball> ballsInLattice(const std::vector<Ball>& balls, const LatticeFrame& frame)
+{
+    std::vector<Ball> out = balls;
+    for (Ball& b : out)
+        b.center = frame.toLocal(b.center);
+    return out;
+}
+
+} // namespace mv
