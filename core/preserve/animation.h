@@ -24,23 +24,25 @@ struct PreserveOptions {
     PreserveMode mode = PreserveMode::Global;
     WeightScheme localWeights = WeightScheme::Walks; // local mode's duties; global mode uses Equal
     std::vector<double> coefficients{4, 4, 2, 1};     // c_0, c_1, ... (local mode)
-    SolverOptions solver;                             // method, control, tolerance
+    SolverOptions solver;                             // method and control; solver.tolerance is the user's
+                                                      // tolerance tau on the true volume (see below)
     TargetRule target = TargetRule::Carried;
     double eps = 0;            // lattice leaf edge (scene units); 0: chosen at frame 0 from latticeRelError
     double latticeRelError = 0; // frame 0's whole scene is refined until its estimated relative error is at
-                                // most this, and that leaf edge stays for every frame; 0: kLatticeErrorPerTolerance
-                                // times the tolerance. The lattice's error is a bias shared by targets and
-                                // volumes: the solver meets the tolerance in the lattice's measure.
+                                // most this, and that leaf edge stays for every frame; 0: tau / 6
     LeafRule measureLeaf = LeafRule::Quadratic; // the sets' measure (SetVolumeOptions::leaf); the window's drag
                                                 // preview takes the cheaper linear rule
     int frames = 0;            // frames to run; 0: the scene's animation.frames
     uint64_t cellBudget = kDefaultCellBudget; // per volume measurement
 };
 
-// The default lattice error per unit of tolerance: 20 gives 2e-3 at the default tolerance 1e-4. The lattice's
-// bias changes as sets change shape, so it shows as true drift (measured in the README); a finer lattice costs
-// four times the cells per halving.
-constexpr double kLatticeErrorPerTolerance = 20;
+// How the tolerance tau on the true volume is shared. The solver stops within tau / 2 of the target in the
+// lattice's measure, and the lattice is chosen so that error control estimates frame 0's error at tau / 6,
+// which bounds one lattice's error by about tau / 4 (the estimate covers the spread of two lattices). A
+// set's true volume then stays within 3 tau / 4 of its target, whose own error is the measure's at frame 0:
+// within tau of the true volume the animation started with.
+constexpr double kSolverShareOfTolerance = 0.5;
+constexpr double kLatticeShareOfTolerance = 1.0 / 6.0;
 
 // The scene's preserve block over the program's defaults.
 PreserveOptions preserveOptionsOf(const Scene& scene);
@@ -96,6 +98,8 @@ public:
     double leafEdge() const;
     // Estimated relative error of the lattice volume of the whole frame 0 (0 when eps was given).
     double latticeError() const;
+    // The relative gap to the target the solver accepts: tau / 2.
+    double solverTolerance() const;
     const PreserveOptions& options() const;
 
 private:

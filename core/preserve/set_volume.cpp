@@ -2,6 +2,7 @@
 
 #include "error.h"
 #include "field/field.h"
+#include "volume/error_control.h"
 
 #include <cmath>
 
@@ -15,19 +16,34 @@ SetVolume setVolume(const std::vector<Ball>& balls, const Kernel& kernel, double
     SetVolume out;
     if (balls.empty())
         return out;
-    const Field field(balls, kernel, threshold);
     SubdivisionOptions s;
     s.eps = options.eps;
     s.criterion = options.criterion;
     s.leaf = options.leaf;
     s.cellBudget = options.cellBudget;
-    const VolumeResult r = subdivisionVolume(field, s);
-    const double f = std::ldexp(1.0, convergenceOrder(options.leaf));
-    out.volume = std::isnan(r.coarser[0]) ? r.volume : r.volume + (r.volume - r.coarser[0]) / (f - 1);
-    out.plainVolume = r.volume;
+    s.certify = false;
+    s.successiveDepths = false;
+    const VolumeResult r = subdivisionVolume(Field(balls, kernel, threshold), s);
+    out.volume = r.volume;
     out.cells = r.cells.visited;
     out.seconds = r.seconds;
     return out;
+}
+
+SetVolumeOptions chooseSetLattice(const std::vector<Ball>& frame0, const Kernel& kernel, double threshold,
+                                  double relError, uint64_t cellBudget, double& estimatedError)
+{
+    SetVolumeOptions o;
+    o.cellBudget = cellBudget;
+    const Field field(frame0, kernel, threshold);
+    ErrorControlOptions control;
+    control.relError = relError;
+    SubdivisionOptions s;
+    s.cellBudget = cellBudget;
+    const ControlledVolume c = refineToRelativeError(field, s, control);
+    o.eps = exactLatticeEdge(c.result.leafEdge > 0 ? c.result.leafEdge : 1.0);
+    estimatedError = c.estimate.volume > 0 ? c.estimate.estimatedError / c.estimate.volume : 0;
+    return o;
 }
 
 } // namespace mv

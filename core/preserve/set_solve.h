@@ -1,0 +1,45 @@
+#pragma once
+#include "graph/metaball_graph.h"
+#include "preserve/animation.h"
+#include "preserve/set_volume.h"
+
+#include <vector>
+
+namespace mv {
+
+// A set after this frame's solve: its result, its weights and its balls with their new R and q.
+struct SolvedSet {
+    SetResult result;
+    std::vector<double> weights; // aligned with result.balls
+    std::vector<Ball> balls;     // the set's balls after the solve, aligned with result.balls
+};
+
+// Measures and solves one set of an animation (paper Sect. 2 Step 4): the lattice, the weights of
+// Sect. 4.2, and the search for mu.
+class SetSolver {
+public:
+    SetSolver(const Kernel& kernel, double threshold, const PreserveOptions& options);
+
+    // Chooses the lattice from frame 0 (or checks options.eps against the budget); returns frame 0's
+    // estimated relative error on it (0 when eps was given).
+    double chooseLattice(const std::vector<Ball>& frame0);
+    double measure(const std::vector<Ball>& set) const;
+    // Solves the set of balls ids of the frame's balls for the target; known is its volume when the caller
+    // knows it (an unchanged set), else null.
+    SolvedSet solve(const std::vector<uint32_t>& ids, double target, const double* known,
+                    const std::vector<Ball>& frameBalls, const MetaballGraph& graph,
+                    const std::vector<char>& moving) const;
+    double leafEdge() const { return volume_.eps; }
+    double tolerance() const { return tolerance_; }
+
+private:
+    bool reached(double v, double target) const;
+
+    const Kernel& kernel_;
+    double threshold_;
+    const PreserveOptions& options_;
+    double tolerance_; // the solver's share of the user's tolerance
+    SetVolumeOptions volume_;
+};
+
+} // namespace mv
