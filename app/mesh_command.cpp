@@ -144,10 +144,7 @@ int run(MeshOptions& o)
     if (!v.converged && !o.quiet)
         std::cerr << "metavol mesh: warning: " << o.common.scenePath << ": the subdivision stopped short of --rel-error "
                   << human(o.relError) << ": " << v.stopReason << "\n";
-    // The last depth's change bounds the error of an estimate that converges at least linearly; it guards the
-    // error control's sharper estimate, which assumes the leaf rule's h^p regime.
-    const double lastChange = std::abs(v.result.volume - v.result.coarser[0]);
-    SubdivisionVolume sub{v.volume, v.result.lower, v.result.upper, std::max(v.estimatedError, lastChange)};
+    const SubdivisionVolume sub{v.estimate.volume, v.estimate.lower, v.estimate.upper, v.estimate.estimatedError};
     const double subdivisionSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     const Isosurface surface = extractIsosurface(field, iso);

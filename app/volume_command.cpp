@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 
 #include <iostream>
-#include <map>
 
 namespace mv::app {
 
@@ -20,49 +19,71 @@ struct VolumeOptions {
     double eps = 0;
     int depth = -1;
     double relError = 0;
-    std::string criterion = "tight";
-    std::string leaf = "quadratic";
+    bool certified = false;
+    std::string criterion = toString(Criterion::Tight);
+    std::string leaf = toString(LeafRule::Quadratic);
+    std::string lattice = "general";
     uint64_t cellBudget = kDefaultCellBudget;
     bool quiet = false;
 };
 
-const std::map<std::string, Criterion> kCriteria = {
-    {"tight", Criterion::Tight}, {"range", Criterion::Range}, {"interval", Criterion::Interval}};
-const std::map<std::string, LeafRule> kLeafRules = {
-    {"half", LeafRule::Half}, {"linear", LeafRule::Linear}, {"quadratic", LeafRule::Quadratic}};
-
 constexpr double kDefaultRelError = 1e-4;
 
-nlohmann::json resultJson(const VolumeResult& r, const VolumeOptions& o)
+// What one run reports, whichever way it was controlled.
+struct Report {
+    VolumeResult result;         // cells, depth, lattice, evaluations and seconds
+    double volume = 0;
+    double lower = 0, upper = 0; // certified
+    const ControlledVolume* controlled = nullptr;
+};
+
+nlohmann::json resultJson(const Report& r, const VolumeOptions& o)
 {
+    const VolumeResult& v = r.result;
     nlohmann::json j;
     j["volume"] = r.volume;
     j["lower"] = r.lower;
     j["upper"] = r.upper;
-    j["cells"] = {{"inside", r.cells.inside}, {"undetermined", r.cells.undetermined}, {"visited", r.cells.visited}};
-    j["evaluations"] = r.evaluations;
-    j["seconds"] = r.seconds;
-    j["ball_terms"] = r.ballTerms;
-    j["depth"] = r.depth;
-    j["leaf_edge"] = r.leafEdge;
+    j["cells_lower"] = v.cellsLower;
+    j["cells_upper"] = v.cellsUpper;
+    j["cells"] = {{"inside", v.cells.inside}, {"undetermined", v.cells.undetermined}, {"visited", v.cells.visited}};
+    j["evaluations"] = v.evaluations;
+    j["seconds"] = v.seconds;
+    j["ball_terms"] = v.ballTerms;
+    j["depth"] = v.depth;
+    j["leaf_edge"] = v.leafEdge;
     j["criterion"] = o.criterion;
     j["leaf"] = o.leaf;
+    j["lattice"] = r.controlled ? "general" : o.lattice;
+    if (const ControlledVolume* c = r.controlled) {
+        j["rel_error_target"] = o.relError;
+        j["estimated_error"] = c->estimate.estimatedError;
+        j["converged"] = c->converged;
+        j["certified"] = c->certified;
+        j["passes"] = c->passes;
+        if (!c->converged)
+            j["stop_reason"] = c->stopReason;
+    }
     return j;
 }
 
-void printSummary(const Scene& scene, const Field& field, const VolumeResult& r, const VolumeOptions& o,
-                  const ControlledVolume* controlled)
+void printSummary(const Scene& scene, const Field& field, const Report& r, const VolumeOptions& o)
 {
+    const VolumeResult& v = r.result;
     std::cout << "scene " << o.common.scenePath << ": " << scene.balls.size() << " balls, " << scene.kernel
               << " kernel, T0 = " << human(scene.threshold) << ", frame " << o.common.frame << "\n";
-    std::cout << "volume " << human(r.volume) << "  (encloses: " << human(r.lower) << " <= V <= " << human(r.upper)
+    std::cout << "volume " << human(r.volume) << "  (certified: " << human(r.lower) << " <= V <= " << human(r.upper)
               << ")\n";
-    if (controlled)
-        std::cout << "estimated relative error " << human(r.volume != 0 ? controlled->estimatedError / r.volume : 0)
-                  << (controlled->converged ? "" : "  (NOT converged: " + controlled->stopReason + ")") << "\n";
-    std::cout << "depth " << r.depth << ", finest cell " << human(r.leafEdge) << "; cells: " << r.cells.inside
-              << " inside, " << r.cells.undetermined << " undetermined, " << r.cells.visited << " visited; "
-              << r.evaluations << " field evaluations; " << human(r.seconds) << " s (" << o.criterion << ", leaf "
+    if (const ControlledVolume* c = r.controlled) {
+        const double relative = r.volume != 0 ? c->estimate.estimatedError / r.volume : 0;
+        std::cout << (c->certified ? "certified relative error " : "estimated relative error ") << human(relative)
+                  << (c->converged ? "" : "  (NOT converged: " + c->stopReason + ")") << "\n";
+    }
+    std::cout << "paper's enclosure (Sect. 3, inside and undetermined cells): " << human(v.cellsLower)
+              << " <= V <= " << human(v.cellsUpper) << "\n";
+    std::cout << "depth " << v.depth << ", finest cell " << human(v.leafEdge) << "; cells: " << v.cells.inside
+              << " inside, " << v.cells.undetermined << " undetermined, " << v.cells.visited << " visited; "
+              << v.evaluations << " field evaluations; " << human(v.seconds) << " s (" << o.criterion << ", leaf "
               << o.leaf << ")\n";
     const Box b = field.bounds();
     if (!b.empty())
@@ -84,66 +105,66 @@ void printSummary(const Scene& scene, const Field& field, const VolumeResult& r,
                   << " is above the field's maximum)\n";
 }
 
-int run(VolumeOptions& o, CLI::App& cmd)
+Report controlledRun(const Field& field, const SubdivisionOptions& s, const VolumeOptions& o, ControlledVolume& c)
+{
+    ErrorControlOptions control;
+    control.relError = o.relError;
+    control.certified = o.certified;
+    c = refineToRelativeError(field, s, control, [&](const VolumeResult& r, const DepthEstimate& e) {
+        if (!o.quiet && r.cells.visited > 5'000'000)
+            std::cerr << "metavol volume: depth " << r.depth << ": " << human(e.volume) << " (error "
+                      << human(e.volume != 0 ? e.estimatedError / e.volume : 0) << ", " << r.cells.visited
+                      << " cells)\n";
+    });
+    if (!c.converged)
+        std::cerr << "metavol volume: warning: " << o.common.scenePath << ": relative error "
+                  << human(c.estimate.estimatedError / std::max(c.estimate.volume, 1e-300)) << " > "
+                  << human(o.relError) << ": " << c.stopReason << "\n";
+    return Report{c.result, c.estimate.volume, c.estimate.lower, c.estimate.upper, &c};
+}
+
+Report fixedRun(const Field& field, SubdivisionOptions s, const VolumeOptions& o)
+{
+    s.placement = o.lattice == "paper" ? paperPlacement() : generalPlacement(0);
+    try {
+        const double predicted = predictVisitedCells(field, s);
+        if (predicted > double(s.cellBudget))
+            throw BudgetError("this subdivision would visit about " + human(predicted) + " cells, past the budget of " +
+                              std::to_string(s.cellBudget) +
+                              " (--cell-budget); use a smaller --depth, a larger --eps or --rel-error");
+        const VolumeResult r = subdivisionVolume(field, s);
+        return Report{r, r.volume, r.lower, r.upper, nullptr};
+    } catch (const BudgetError& e) {
+        // The engine's budget messages name no file; the contract's messages do.
+        throw BudgetError(o.common.scenePath + ": " + e.what());
+    }
+}
+
+int run(VolumeOptions& o)
 {
     const int chosen = int(o.eps > 0) + int(o.depth >= 0) + int(o.relError > 0);
     if (chosen > 1)
         throw InputError("--eps, --depth and --rel-error exclude each other: give one");
+    if (o.certified && (o.eps > 0 || o.depth >= 0))
+        throw InputError("--certified refines until the certified bounds meet --rel-error: it excludes --eps and --depth");
     if (chosen == 0)
         o.relError = kDefaultRelError;
     ThreadLimit limit(o.common.threads);
     const Scene scene = loadScene(o.common);
     const Field field = fieldAtFrame(scene, o.common.frame);
     SubdivisionOptions s;
-    s.criterion = kCriteria.at(o.criterion);
-    s.leaf = kLeafRules.at(o.leaf);
+    s.criterion = *fromString<Criterion>(o.criterion);
+    s.leaf = *fromString<LeafRule>(o.leaf);
     s.cellBudget = o.cellBudget;
     s.eps = o.eps;
     s.depth = o.depth >= 0 ? o.depth : 8;
 
-    VolumeResult result;
     ControlledVolume controlled;
-    if (o.relError > 0) {
-        ErrorControlOptions c;
-        c.relError = o.relError;
-        controlled = refineToRelativeError(field, s, c, [&](const VolumeResult& r, double estimate) {
-            if (!o.quiet && r.cells.visited > 5'000'000)
-                std::cerr << "metavol volume: depth " << r.depth << ": " << human(r.volume) << " (estimated error "
-                          << human(r.volume != 0 ? estimate / r.volume : 0) << ", " << r.cells.visited
-                          << " cells)\n";
-        });
-        result = controlled.result;
-        result.volume = controlled.volume;
-        if (!controlled.converged)
-            std::cerr << "metavol volume: warning: " << o.common.scenePath << ": relative error "
-                      << human(controlled.estimatedError / std::max(result.volume, 1e-300)) << " > " << human(o.relError)
-                      << ": " << controlled.stopReason << "\n";
-    } else {
-        try {
-            const double predicted = predictVisitedCells(field, s);
-            if (predicted > double(s.cellBudget))
-                throw BudgetError("this subdivision would visit about " + human(predicted) +
-                                  " cells, past the budget of " + std::to_string(s.cellBudget) +
-                                  " (--cell-budget); use a smaller --depth, a larger --eps or --rel-error");
-            result = subdivisionVolume(field, s);
-        } catch (const BudgetError& e) {
-            // The engine's budget messages name no file; the contract's messages do.
-            throw BudgetError(o.common.scenePath + ": " + e.what());
-        }
-    }
-
-    if (o.common.json) {
-        nlohmann::json j = resultJson(result, o);
-        if (o.relError > 0) {
-            j["rel_error_target"] = o.relError;
-            j["estimated_error"] = controlled.estimatedError;
-            j["converged"] = controlled.converged;
-            j["extrapolated"] = controlled.extrapolated;
-        }
-        std::cout << j.dump(2) << "\n";
-    } else {
-        printSummary(scene, field, result, o, o.relError > 0 ? &controlled : nullptr);
-    }
+    const Report report = o.relError > 0 ? controlledRun(field, s, o, controlled) : fixedRun(field, s, o);
+    if (o.common.json)
+        std::cout << resultJson(report, o).dump(2) << "\n";
+    else
+        printSummary(scene, field, report, o);
     return 0;
 }
 
@@ -155,38 +176,45 @@ Action addVolumeCommand(CLI::App& app)
     CLI::App* cmd = app.add_subcommand("volume", "volume of {F > 0} by recursive subdivision (paper Sect. 3)");
     addSceneArgument(*cmd, o->common);
     addFrameOption(*cmd, o->common);
-    cmd->add_option("--eps", o->eps, "smallest cell edge (scene units); cells lie on a lattice aligned to eps")
+    cmd->add_option("--eps", o->eps,
+                    "smallest cell edge (scene units, rounded to 12 significant bits); one pass on a fixed lattice")
         ->check(positiveNumber());
-    cmd->add_option("--depth", o->depth, "smallest cell = bounding cube / 2^D")->check(CLI::Range(0, 40));
+    cmd->add_option("--depth", o->depth, "smallest cell = root cube / 2^D; one pass")->check(CLI::Range(0, 40));
     cmd->add_option("--rel-error", o->relError,
-                    "refine depth by depth until the estimated relative error is at most R (the default, with "
-                    "R = 1e-4). The error is estimated from successive depths d, d-1, d-2 (one pass gives all "
-                    "three). The leaf rule's error shrinks by f = 2^p per level (p = 3 quadratic, 2 linear, 1 "
-                    "half). With changes D1 = V_d - V_(d-1), D0 = V_(d-1) - V_(d-2): when D0/D1 is in "
-                    "[f/1.6, 1.5 f] (the rule's h^p regime; not for half) the volume is Richardson-extrapolated "
-                    "to V_d + D1/(f-1) with error max(|f D1 - D0|/((2f-1)(f-1)), |D1|/(3(f-1))), else it is "
-                    "V_d with error max(|D1|/(f-1), |D0|/(f(f-1))); capped by the guaranteed "
-                    "max(V - lower, upper - V). The first pass is at depth 7; evaluations and seconds count "
-                    "every pass, cells the last")
+                    "refine until the estimated relative error is at most R (the default, with R = 1e-4). Each "
+                    "depth runs on two unrelated tilted lattices; the volume is their mean. The error estimate is "
+                    "the larger of the mean's change from the previous depth over (2^p - 1) (p = 3 quadratic, 2 "
+                    "linear, 1 half) and twice the half difference of the two lattices (coarser levels' differences "
+                    "count a quarter per level), and never more than the certified bounds allow. The first depth "
+                    "resolves the smallest ball (cells at most R_min / 4); an estimate of 0 under a positive upper "
+                    "bound is not converged. Evaluations and seconds count every pass, cells the last")
         ->check(positiveNumber());
+    cmd->add_flag("--certified", o->certified,
+                  "with --rel-error R: refine until the certified bounds are within R, (upper - lower) / 2 <= R * "
+                  "lower, and report their midpoint: a proven error, not an estimate");
     cmd->add_option("--criterion", o->criterion,
                     "cell test: tight (Sect. 3.2, exact per-ball ranges), range (Fig. 2, influence spheres only), "
                     "interval (Sect. 3.1, natural interval arithmetic); same estimate, different work")
-        ->check(CLI::IsMember({"tight", "range", "interval"}))
+        ->check(CLI::IsMember(enumNames<Criterion>()))
         ->capture_default_str();
     cmd->add_option("--leaf", o->leaf,
                     "undetermined finest cells: quadratic (the linear rule plus the first-order volume change "
                     "from F's quadratic Taylor term: error ~h^3), linear (exact volume under the plane of F's "
                     "linear model at the cell centre: ~h^2) or half (the paper's half rule: ~h)")
-        ->check(CLI::IsMember({"half", "linear", "quadratic"}))
+        ->check(CLI::IsMember(enumNames<LeafRule>()))
+        ->capture_default_str();
+    cmd->add_option("--lattice", o->lattice,
+                    "with --depth or --eps: general (a tilted lattice, as error control uses) or paper (axis "
+                    "aligned, the bounding cube of the influence spheres, as the paper draws it)")
+        ->check(CLI::IsMember({"general", "paper"}))
         ->capture_default_str();
     cmd->add_option("--cell-budget", o->cellBudget, "refuse or stop a job that would visit more cells than this")
         ->check(positiveNumber())
         ->capture_default_str();
     addThreadsOption(*cmd, o->common);
-    cmd->add_flag("--json", o->common.json, "print the result as JSON (keys as in CLI.md)");
+    cmd->add_flag("--json", o->common.json, "print the result as JSON (keys in docs/cli.md)");
     cmd->add_flag("--quiet", o->quiet, "no progress on stderr");
-    return [o, cmd] { return run(*o, *cmd); };
+    return [o] { return run(*o); };
 }
 
 } // namespace mv::app

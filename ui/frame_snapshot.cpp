@@ -41,9 +41,13 @@ FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameter
     else
         recorded.depth = std::min(6, parameters.maxRecordedDepth);
     recorded.eps = 0;
+    recorded.placement = paperPlacement();
     s.leaf = recorded.leaf;
-    if (!s.balls.empty())
+    if (!s.balls.empty()) {
         s.octree = recordOctree(field, recorded, parameters.maxRecordedCells);
+        moveToScene(s.octree);
+        s.octreeRoot = sceneRoot(s.octree.result.lattice);
+    }
 
     if (s.balls.empty()) {
         s.volume = {};
@@ -52,10 +56,10 @@ FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameter
         control.relError = parameters.relError;
         const ControlledVolume c = refineToRelativeError(field, parameters.subdivision, control);
         s.volume = c.result;
-        s.estimatedError = c.estimatedError;
-    } else if (recorded.depth == parameters.subdivision.depth && parameters.subdivision.eps <= 0 &&
-               !s.octree.truncated) {
-        s.volume = s.octree.result;
+        s.volume.volume = c.estimate.volume;
+        s.volume.lower = c.estimate.lower;
+        s.volume.upper = c.estimate.upper;
+        s.estimatedError = c.estimate.estimatedError;
     } else {
         s.volume = subdivisionVolume(field, parameters.subdivision);
     }

@@ -26,9 +26,12 @@ struct FrameSnapshot {
     MetaballGraph graph;
     Partition sets;              // connected components (Sect. 4.1)
     std::vector<uint32_t> setOf; // ball -> index in sets
-    VolumeResult volume;         // at the parameters' depth or relative error
+    VolumeResult volume;         // at the parameters' depth or relative error (volume, lower and upper: the
+                                 // error control's estimate and certified bounds)
     double estimatedError = -1;  // with a relative error target; -1 otherwise
-    OctreeRecord octree;         // recorded at min(depth, maxRecordedDepth)
+    OctreeRecord octree;         // recorded at min(depth, maxRecordedDepth) on the paper's axis-aligned lattice,
+                                 // with the cells' boxes in scene coordinates
+    Box octreeRoot;              // the recorded octree's root cube, in scene coordinates
     LeafRule leaf = LeafRule::Quadratic; // the rule behind the octree's leaf fractions
     std::vector<LevelCounts> levels;
     double seconds = 0;          // computing this snapshot

@@ -357,7 +357,7 @@ struct SceneView::Internals {
     void buildCube()
     {
         vtkNew<vtkOutlineSource> outline;
-        const Box& b = snapshot.volume.root;
+        const Box& b = snapshot.octreeRoot;
         outline->SetBounds(b.lo.x(), b.hi.x(), b.lo.y(), b.hi.y(), b.lo.z(), b.hi.z());
         outline->Update();
         static_cast<vtkPolyDataMapper*>(cube->GetMapper())->SetInputData(outline->GetOutput());
@@ -546,7 +546,7 @@ void SceneView::setFontScale(double scale) { d_->fontScale = scale; }
 void SceneView::resetCamera()
 {
     vtkCamera* camera = d_->renderer->GetActiveCamera();
-    const Box& b = d_->snapshot.volume.root;
+    const Box& b = d_->snapshot.octreeRoot;
     const Vec3 centre = b.empty() ? Vec3::Zero() : b.center();
     const double size = b.empty() ? 4.0 : std::max(1e-9, b.size().norm());
     // A three-quarter view from the front and above, z up: the paper's drops fall along -z.
