@@ -1,16 +1,28 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The independent reference: ray integration with exact per-ray roots, sharing no code with the engine.
+add_library(metavol_oracle STATIC ${CMAKE_CURRENT_SOURCE_DIR}/oracle/ray_volume.cpp ${CMAKE_CURRENT_SOURCE_DIR}/oracle/scene_oracle.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/oracle/reference_cache.cpp)
+target_include_directories(metavol_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(metavol_oracle PUBLIC metavol_core TBB::tbb PRIVATE metavol_warnings)
+target_compile_definitions(metavol_oracle PRIVATE METAVOL_ORACLE_REFERENCES="${CMAKE_CURRENT_SOURCE_DIR}/oracle/references.txt")
+add_executable(metavol_oracle_tool ${CMAKE_CURRENT_SOURCE_DIR}/oracle/oracle_main.cpp)
+set_target_properties(metavol_oracle_tool PROPERTIES OUTPUT_NAME metavol_oracle)
+target_link_libraries(metavol_oracle_tool PRIVATE metavol_oracle)
+
 # Core tests: they mirror core/ and name the paper's section or figure each one checks.
 file(GLOB METAVOL_CORE_TESTS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/field/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/volume/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/graph/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/preserve/*.cpp)
-add_executable(metavol_core_tests ${METAVOL_CORE_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/preserve/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/oracle/*_test.cpp)
+add_executable(metavol_core_tests ${METAVOL_CORE_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/scene_family.cpp)
 target_include_directories(metavol_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(metavol_core_tests PRIVATE metavol_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(metavol_core_tests PRIVATE metavol_core metavol_oracle GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(metavol_core_tests PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(metavol_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
@@ -27,9 +39,10 @@ if(METAVOL_CLI_TESTS)
 endif()
 
 # Not run by ctest: how honest --rel-error's estimate is, against runs refined to 1e-9.
-add_executable(metavol_error_estimate_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/error_estimate_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+add_executable(metavol_error_estimate_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/error_estimate_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/scene_family.cpp)
 target_include_directories(metavol_error_estimate_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(metavol_error_estimate_bench PRIVATE metavol_core)
+target_link_libraries(metavol_error_estimate_bench PRIVATE metavol_core metavol_oracle)
 target_compile_definitions(metavol_error_estimate_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # Not run by ctest: the mu solver's benchmark table (per-frame time, volume evaluations; bisection vs Illinois).
@@ -62,7 +75,7 @@ if(TARGET metavol_mesh)
   # Issue 2's table: the subdivision against uniform sampling and the VTK pipeline at equal error.
   add_executable(metavol_volume_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/volume_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
   target_include_directories(metavol_volume_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(metavol_volume_bench PRIVATE metavol_mesh)
+  target_link_libraries(metavol_volume_bench PRIVATE metavol_mesh metavol_oracle)
   target_compile_definitions(metavol_volume_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data" METAVOL_WITH_MESH=1)
   add_executable(metavol_mesh_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/mesh_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
   target_include_directories(metavol_mesh_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

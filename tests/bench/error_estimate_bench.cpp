@@ -1,15 +1,23 @@
-// metavol_error_estimate_bench: how honest --rel-error's estimate is (not run by ctest). For each bundled scene,
-// its first and last frame as written, and targets 1e-3 to 1e-6: the depth reached, whether the value was
-// extrapolated, its true error against a run refined to 1e-9 and the estimated error; then a summary.
-// Usage: metavol_error_estimate_bench [scene file in data/ ...; default: every bundled scene]
-#include "test_support.h"
+// metavol_error_estimate_bench: how far --rel-error's promise holds (not run by ctest). For every scene of the
+// benchmark family (tests/bench/scene_family.h) and targets 1e-3 to 1e-6 it runs error control and compares
+// the volume with the independent ray oracle's (tests/oracle), then prints per target: the worst ratio of
+// true to requested error, the share of runs whose estimated error covers the true one, the worst
+// under-estimate and the time. Exit 1 when some true error passes its target.
+// Usage: metavol_error_estimate_bench [--small] [--rows] [--certified] [NAME ...]
+//   --small leaves out the scenes over 2,000 balls; --rows prints every run; NAME picks scenes by name.
+#include "bench/scene_family.h"
+#include "oracle/reference_cache.h"
+#include "oracle/scene_oracle.h"
 
 #include "field/kernel.h"
 #include "volume/error_control.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,58 +25,83 @@ namespace {
 
 using namespace mv;
 
+constexpr double kTargets[] = {1e-3, 1e-4, 1e-5, 1e-6};
+
 struct Tally {
-    int runs = 0, overTarget = 0, underEstimated = 0;
-    double worstUnder = 1;
+    int runs = 0, covered = 0, over = 0, unconverged = 0;
+    double worstRatio = 0, worstUnder = 1, seconds = 0;
 };
 
-void benchScene(const std::string& file, Tally& tally)
+double reference(const test::FamilyScene& s)
 {
-    const Scene scene = test::loadData(file);
-    std::vector<int> frames = {0};
-    if (scene.animation.frames > 1)
-        frames.push_back(scene.animation.frames - 1);
-    for (int frame : frames) {
-        const Field field(scene.ballsAtFrame(frame), kernelByName(scene.kernel), scene.threshold);
-        ErrorControlOptions fine;
-        fine.relError = 1e-9;
-        fine.maxDepth = 11;
-        const ControlledVolume truth = refineToRelativeError(field, SubdivisionOptions{}, fine);
-        for (double target : {1e-3, 1e-4, 1e-5, 1e-6}) {
-            ErrorControlOptions c;
-            c.relError = target;
-            const ControlledVolume v = refineToRelativeError(field, SubdivisionOptions{}, c);
-            const double error = std::fabs(v.volume - truth.volume) / truth.volume;
-            const double estimate = v.estimatedError / v.volume;
-            ++tally.runs;
-            tally.overTarget += error > target;
-            if (error > estimate) {
-                ++tally.underEstimated;
-                tally.worstUnder = std::max(tally.worstUnder, error / estimate);
-            }
-            std::printf("| %s | %d | %.0e | %d | %s | %.2e | %.2e | %s |\n", file.c_str(), frame, target, v.result.depth,
-                        v.extrapolated ? "extrapolated" : "plain", error, estimate,
-                        error > target ? "OVER THE TARGET" : (error > estimate ? "under-estimated" : ""));
-        }
-    }
+    const oracle::OracleScene scene = oracle::oracleScene(s.kernel, s.threshold, s.reference);
+    return s.copies * oracle::referenceVolume(scene, s.name);
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-    std::vector<std::string> files(argv + 1, argv + argc);
-    if (files.empty())
-        files = {"sphere-murakami.json", "sphere-wyvill.json", "sphere-nishimura.json", "fig3-five-balls.json",
-                 "fig3-animation.json", "fig6a.json", "fig6b.json", "ten-balls-one-point.json", "ten-merge.json",
-                 "sheet-38.json", "drops-38.json", "default.json", "blob-1000.json"};
-    std::printf("# metavol_error_estimate_bench: --rel-error's estimate against the true error (truth: 1e-9)\n\n");
-    std::printf("| scene | frame | target | depth | value | true error | estimated | |\n|---|---|---|---|---|---|---|---|\n");
-    Tally tally;
-    for (const std::string& file : files)
-        benchScene(file, tally);
-    std::printf("\n%d runs: the true error passed the target in %d; the estimate fell below the true error in %d, "
-                "by at most %.1fx\n",
-                tally.runs, tally.overTarget, tally.underEstimated, tally.worstUnder);
-    return tally.overTarget > 0 ? 1 : 0;
+    bool small = false, rows = false, certified = false;
+    std::vector<std::string> names;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--small"))
+            small = true;
+        else if (!std::strcmp(argv[i], "--rows"))
+            rows = true;
+        else if (!std::strcmp(argv[i], "--certified"))
+            certified = true;
+        else
+            names.emplace_back(argv[i]);
+    }
+    std::vector<test::FamilyScene> family = test::sceneFamily(!small);
+    if (!names.empty())
+        std::erase_if(family, [&](const test::FamilyScene& s) {
+            return std::find(names.begin(), names.end(), s.name) == names.end();
+        });
+    std::map<double, Tally, std::greater<>> tally;
+    std::printf("# metavol_error_estimate_bench: %zu scenes, --rel-error%s against the ray oracle (%.0e)\n\n",
+                family.size(), certified ? " --certified" : "", oracle::kReferenceTolerance);
+    if (rows)
+        std::printf("| scene | balls | target | depth | true error | estimated | s | |\n|---|---|---|---|---|---|---|---|\n");
+    for (const test::FamilyScene& s : family) {
+        const double truth = reference(s);
+        const Field field(s.balls, kernelByName(s.kernel), s.threshold);
+        for (double target : kTargets) {
+            ErrorControlOptions control;
+            control.relError = target;
+            control.certified = certified;
+            const auto start = std::chrono::steady_clock::now();
+            const ControlledVolume v = refineToRelativeError(field, SubdivisionOptions{}, control);
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const double error = std::fabs(v.estimate.volume - truth) / truth;
+            const double estimate = v.estimate.estimatedError / truth;
+            Tally& t = tally[target];
+            ++t.runs;
+            t.seconds += seconds;
+            t.covered += estimate >= error;
+            t.unconverged += !v.converged;
+            if (v.converged) {
+                t.worstRatio = std::max(t.worstRatio, error / target);
+                t.over += error > target;
+            }
+            if (estimate < error)
+                t.worstUnder = std::max(t.worstUnder, estimate > 0 ? error / estimate : INFINITY);
+            if (rows)
+                std::printf("| %s | %zu | %.0e | %d | %.2e | %.2e | %.3f | %s |\n", s.name.c_str(), s.balls.size(), target,
+                            v.result.depth, error, estimate, seconds,
+                            !v.converged ? "not converged" : error > target ? "OVER THE TARGET"
+                                                         : error > estimate ? "under-estimated" : "");
+            std::fflush(stdout);
+        }
+    }
+    std::printf("\n| target | runs | worst true / target | estimate covers | worst under-estimate | not converged | time (s) |\n"
+                "|---|---|---|---|---|---|---|\n");
+    int over = 0;
+    for (const auto& [target, t] : tally) {
+        std::printf("| %.0e | %d | %.2f | %.0f %% | %.2fx | %d | %.1f |\n", target, t.runs, t.worstRatio,
+                    100.0 * t.covered / t.runs, t.worstUnder, t.unconverged, t.seconds);
+        over += t.over;
+    }
+    return over > 0 ? 1 : 0;
 }

@@ -1,8 +1,11 @@
-// metavol_volume_bench: issue 2's benchmark table (not run by ctest). For each bundled scene, each criterion
-// and each leaf rule at the depth where the default (tight + quadratic) reaches the target: depth, estimate, bounds, cells,
-// evaluations, time, true error. Beside them, --rel-error, uniform sampling and the VTK pipeline
-// (vtkSampleFunction + vtkFlyingEdges3D + vtkMassProperties) at equal error.
+// metavol_volume_bench: the subdivision volume's benchmark table (not run by ctest). For each scene: error
+// control at the target, certified error control at 1e-2, 1e-3 and 1e-4, the certified bounds' width at the
+// default depth against the paper's cell enclosure, then each criterion and leaf rule at the depth error control
+// reached. Beside them, uniform sampling and the VTK pipeline (vtkSampleFunction + vtkFlyingEdges3D +
+// vtkMassProperties) at equal error. True errors are against the independent ray oracle (tests/oracle).
 // Usage: metavol_volume_bench [relative error, default 1e-4] [scene file in data/ ...; default: five scenes]
+#include "oracle/reference_cache.h"
+#include "oracle/scene_oracle.h"
 #include "test_support.h"
 
 #include "field/kernel.h"
@@ -27,6 +30,12 @@ namespace {
 
 using namespace mv;
 
+template <typename T>
+struct Timed {
+    T value;
+    double seconds;
+};
+
 // The fastest of a few runs: the machine may be busy, and the minimum is the least disturbed.
 template <typename Fn>
 auto fastestOf(int runs, Fn&& fn)
@@ -40,27 +49,9 @@ auto fastestOf(int runs, Fn&& fn)
     return best;
 }
 
-struct Reference {
-    double volume;
-    const char* how;
-};
-
-Reference referenceVolume(const Scene& scene, const Field& field)
+double referenceVolume(const Scene& scene)
 {
-    // One ball, or balls that all share a centre, is a sphere with NOTES.md's radius.
-    bool shared = true;
-    double q = 0, radius = field.balls()[0].radius;
-    for (const Ball& b : field.balls()) {
-        shared = shared && b.center == field.balls()[0].center && b.radius == radius;
-        q += b.density;
-    }
-    if (shared)
-        return {test::singleBallVolume(field.kernel(), radius, q, scene.threshold), "exact sphere"};
-    ErrorControlOptions c;
-    c.relError = 2e-7;
-    c.maxDepth = 12;
-    const ControlledVolume v = refineToRelativeError(field, SubdivisionOptions{}, c);
-    return {v.volume, "subdivision at 2e-7"};
+    return oracle::referenceVolume(oracle::oracleScene(scene), scene.name);
 }
 
 double relative(double v, double ref)
@@ -68,27 +59,55 @@ double relative(double v, double ref)
     return ref != 0 ? std::fabs(v - ref) / ref : std::fabs(v);
 }
 
+// Certified error control: the depth, time and evaluations that prove each relative width.
+void benchCertified(const Field& field, double reference)
+{
+    std::printf("| --certified | depth | lower | upper | half width / lower | holds | evaluations | s |\n|---|---|---|---|---|---|---|---|\n");
+    for (double target : {1e-2, 1e-3, 1e-4}) {
+        ErrorControlOptions c;
+        c.relError = target;
+        c.certified = true;
+        const ControlledVolume v = fastestOf(2, [&] {
+            ControlledVolume r = refineToRelativeError(field, SubdivisionOptions{}, c);
+            return Timed<ControlledVolume>{r, r.result.seconds};
+        }).value;
+        const DepthEstimate& e = v.estimate;
+        std::printf("| %.0e | %d | %.10g | %.10g | %.2e | %s | %llu | %.4f |\n", target, v.result.depth, e.lower, e.upper,
+                    0.5 * (e.upper - e.lower) / e.lower, e.lower <= reference && reference <= e.upper ? "yes" : "NO",
+                    (unsigned long long)v.result.evaluations, v.result.seconds);
+    }
+}
+
+// The certified bounds against the paper's enclosure (inside cells; inside plus undetermined) at the default depth.
+void benchWidth(const Field& field)
+{
+    const VolumeResult r = subdivisionVolume(field, SubdivisionOptions{});
+    std::printf("\nat the default depth %d: certified width %.4g, the paper's enclosure %.4g, %.0fx narrower\n\n",
+                r.depth, r.upper - r.lower, r.cellsUpper - r.cellsLower, (r.cellsUpper - r.cellsLower) / (r.upper - r.lower));
+}
+
 void benchScene(const std::string& file, double target)
 {
     const Scene scene = test::loadData(file);
     const Field field = test::fieldOf(scene);
-    const Reference ref = referenceVolume(scene, field);
-    std::printf("\n### %s (%zu balls, %s; reference %.10g, %s)\n\n", file.c_str(), scene.balls.size(),
-                scene.kernel.c_str(), ref.volume, ref.how);
+    const double reference = referenceVolume(scene);
+    std::printf("\n### %s (%zu balls, %s; ray oracle %.12g)\n\n", file.c_str(), scene.balls.size(),
+                scene.kernel.c_str(), reference);
 
     ErrorControlOptions c;
     c.relError = target;
-    ControlledVolume controlled = refineToRelativeError(field, SubdivisionOptions{}, c);
-    for (int run = 0; run < 2; ++run) {
-        const ControlledVolume again = refineToRelativeError(field, SubdivisionOptions{}, c);
-        if (again.result.seconds < controlled.result.seconds) // seconds: the total over the depths run
-            controlled = again;
-    }
-    const double achieved = std::max(relative(controlled.volume, ref.volume), 1e-12);
-    std::printf("--rel-error %g: depth %d, volume %.10g (%s), true error %.2e, estimated %.2e, %llu cells, %.4f s\n\n",
-                target, controlled.result.depth, controlled.volume, controlled.extrapolated ? "extrapolated" : "plain",
-                achieved, controlled.estimatedError / controlled.volume,
-                (unsigned long long)controlled.result.cells.visited, controlled.result.seconds);
+    const ControlledVolume controlled = fastestOf(3, [&] {
+        ControlledVolume r = refineToRelativeError(field, SubdivisionOptions{}, c);
+        return Timed<ControlledVolume>{r, r.result.seconds}; // seconds: the total over every pass
+    }).value;
+    const double achieved = std::max(relative(controlled.estimate.volume, reference), 1e-12);
+    std::printf("--rel-error %g: depth %d, volume %.10g, true error %.2e, estimated %.2e, %d passes, %llu evaluations, "
+                "%.4f s\n\n",
+                target, controlled.result.depth, controlled.estimate.volume, achieved,
+                controlled.estimate.estimatedError / controlled.estimate.volume, controlled.passes,
+                (unsigned long long)controlled.result.evaluations, controlled.result.seconds);
+    benchCertified(field, reference);
+    benchWidth(field);
 
     std::printf("| criterion | leaf | depth | estimate | lower | upper | true error | cells visited | evaluations | s |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
@@ -106,7 +125,7 @@ void benchScene(const std::string& file, double target)
             }
             const VolumeResult r = fastestOf(cr == Criterion::Tight ? 3 : 1, [&] { return subdivisionVolume(field, o); });
             std::printf("| %s | %s | %d | %.10g | %.8g | %.8g | %.2e | %llu | %llu | %.4f |\n", toString(cr), toString(leaf),
-                        depth, r.volume, r.lower, r.upper, relative(r.volume, ref.volume),
+                        depth, r.volume, r.lower, r.upper, relative(r.volume, reference),
                         (unsigned long long)r.cells.visited, (unsigned long long)r.evaluations, r.seconds);
         }
     }
@@ -126,7 +145,7 @@ void benchScene(const std::string& file, double target)
         } catch (const std::exception&) {
             break;
         }
-        const double e = relative(u.volume, ref.volume);
+        const double e = relative(u.volume, reference);
         std::printf("  resolution %4d: error %.2e, %llu evaluations, %.3f s\n", n, e, (unsigned long long)u.evaluations,
                     u.seconds);
         if (e <= equal) {
@@ -148,7 +167,7 @@ void benchScene(const std::string& file, double target)
             std::printf("  resolution %d: %s\n", n, e.what());
             break;
         }
-        const double e = relative(p.volume, ref.volume);
+        const double e = relative(p.volume, reference);
         std::printf("  resolution %4d: error %.2e, %.3f s\n", n, e, p.seconds);
         if (e <= equal) {
             reached = true;

@@ -69,16 +69,7 @@ TEST(KernelRegistry, UnknownNameIsRefused)
     EXPECT_EQ(kernelNames(), "murakami, wyvill, nishimura");
 }
 
-// The slope d g / du each kernel gives for the Hessian agrees with a difference of g, and a kernel that
-// gives only f and g (as a fourth kernel may) gets that difference.
-class SlopeOnly final : public KernelWith<SlopeOnly> {
-public:
-    static double f(double u) { return u < 1 ? (1 - u) * (1 - u) : 0.0; }
-    static double g(double u) { return u < 1 ? -4 * (1 - u) : 0.0; }
-    const char* name() const override { return "slope-only"; }
-    Range naturalRangeSq(double uLo, double uHi) const override { return {f(uHi), f(uLo)}; }
-};
-
+// The slope d g / du each kernel gives for the Hessian agrees with a difference of g.
 TEST_P(KernelFig1, SlopeOfTheGradientFactorMatchesADifference)
 {
     const Kernel& k = kernelByName(GetParam());
@@ -88,8 +79,75 @@ TEST_P(KernelFig1, SlopeOfTheGradientFactorMatchesADifference)
         EXPECT_NEAR(k.gradientFactorSlopeSq(u), difference, 1e-5 * std::max(1.0, std::fabs(difference))) << u;
     }
     EXPECT_EQ(k.gradientFactorSlopeSq(1.2), 0.0);
-    const SlopeOnly fallback;
-    EXPECT_NEAR(fallback.gradientFactorSlopeSq(0.4), 4.0, 1e-8);
+}
+
+// The certified bounds rest on two facts about each kernel, checked here densely: |f_u| <= 4, |g| <= 8 and
+// |dg| <= 64 on [0, 1) (RoundingBound's constants), and factorRangesSq gives the exact range of g and dg
+// over any interval (each piece between joins is monotone in both).
+TEST_P(KernelFig1, DerivativesStayWithinTheRoundingBoundsConstants)
+{
+    const Kernel& k = kernelByName(GetParam());
+    for (int i = 0; i < 100000; ++i) {
+        const double u = i / 100000.0;
+        EXPECT_LE(std::fabs(0.5 * k.gradientFactorSq(u)), 4.0) << u; // f_u = g / 2
+        EXPECT_LE(std::fabs(k.gradientFactorSq(u)), 8.0) << u;
+        EXPECT_LE(std::fabs(k.gradientFactorSlopeSq(u)), 64.0) << u;
+    }
+}
+
+TEST_P(KernelFig1, FactorRangesAreExactOverEveryInterval)
+{
+    const Kernel& k = kernelByName(GetParam());
+    const double ends[] = {0.0, 0.05, 1.0 / 9.0, 0.2, 0.37, 0.5, 0.77, 0.95, 0.999, 1.0, 1.3};
+    for (double lo : ends)
+        for (double hi : ends) {
+            if (!(hi >= lo) || lo >= 1)
+                continue;
+            Range g, dg;
+            k.factorRangesSq(lo, hi, g, dg);
+            Range seenG{INFINITY, -INFINITY}, seenDg{INFINITY, -INFINITY};
+            for (int i = 0; i <= 4000; ++i) {
+                const double u = lo + (hi - lo) * i / 4000;
+                const double a = k.gradientFactorSq(u), b = k.gradientFactorSlopeSq(u);
+                seenG = {std::min(seenG.lo, a), std::max(seenG.hi, a)};
+                seenDg = {std::min(seenDg.lo, b), std::max(seenDg.hi, b)};
+            }
+            // Encloses every sample, and no wider than the samples and the one-sided limits at the ends.
+            EXPECT_LE(g.lo, seenG.lo + 1e-12) << lo << " " << hi;
+            EXPECT_GE(g.hi, seenG.hi - 1e-12) << lo << " " << hi;
+            EXPECT_LE(dg.lo, seenDg.lo + 1e-12) << lo << " " << hi;
+            EXPECT_GE(dg.hi, seenDg.hi - 1e-12) << lo << " " << hi;
+            EXPECT_GE(g.lo, seenG.lo - 1e-3 * (1 + std::fabs(seenG.lo))) << lo << " " << hi;
+            EXPECT_LE(g.hi, seenG.hi + 1e-3 * (1 + std::fabs(seenG.hi))) << lo << " " << hi;
+        }
+}
+
+// The Hessian enclosure over a box holds the Hessian at every point of the box.
+TEST_P(KernelFig1, HessianEnclosureHoldsTheHessianOverTheBox)
+{
+    const Kernel& k = kernelByName(GetParam());
+    const double x[3] = {0.1, -0.2, 0.3}, y[3] = {0.45, 0.05, -0.4}, z[3] = {-0.2, 0.3, 0.0};
+    const double inv[3] = {1.0, 1 / 0.64, 1 / 1.44}, q[3] = {1.0, 0.7, 1.3}, r2[3] = {1.0, 0.64, 1.44};
+    const BallView balls{x, y, z, inv, q, r2};
+    const uint32_t ids[3] = {0, 1, 2};
+    for (double edge : {0.05, 0.3, 1.2}) {
+        const double lo[3] = {0.05, -0.1, 0.0}, hi[3] = {0.05 + edge, -0.1 + edge, edge};
+        Range h[6];
+        double magnitude[6];
+        k.hessianEnclosure(lo, hi, balls, ids, 3, h, magnitude);
+        for (int i = 0; i <= 12; ++i)
+            for (int j = 0; j <= 12; ++j)
+                for (int l = 0; l <= 12; ++l) {
+                    const double p[3] = {lo[0] + edge * i / 12, lo[1] + edge * j / 12, lo[2] + edge * l / 12};
+                    double gradient[3], hessian[6];
+                    k.sampleSecondOrderSum(p, balls, ids, 3, gradient, hessian);
+                    for (int e = 0; e < 6; ++e) {
+                        EXPECT_LE(h[e].lo, hessian[e] + 1e-12) << edge << " entry " << e;
+                        EXPECT_GE(h[e].hi, hessian[e] - 1e-12) << edge << " entry " << e;
+                        EXPECT_GE(magnitude[e] + 1e-12, std::fabs(hessian[e]));
+                    }
+                }
+    }
 }
 
 } // namespace

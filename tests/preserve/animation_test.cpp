@@ -3,6 +3,9 @@
 
 #include "graph/partition_union.h"
 #include "test_support.h"
+
+#include "oracle/reference_cache.h"
+#include "oracle/scene_oracle.h"
 #include "volume/error_control.h"
 
 #include <gtest/gtest.h>
@@ -60,7 +63,7 @@ TEST(Animation, Drops38GlobalPreservesAndEndsWithEqualQ)
 }
 
 // Sect. 5: the liquid's true volume stays, not only the lattice's measure of it. Frame 0 and the last frame
-// measured apart from the solver (refined to 1e-6) agree within the tolerance.
+// measured by the independent oracle agree within the tolerance.
 TEST(Animation, Drops38TrueVolumeStaysWithinTheTolerance)
 {
     const Scene scene = test::loadData("drops-38.json");
@@ -70,10 +73,7 @@ TEST(Animation, Drops38TrueVolumeStaysWithinTheTolerance)
         std::vector<Ball> balls;
         for (const BallResult& b : f.balls)
             balls.push_back(b.ball);
-        ErrorControlOptions c;
-        c.relError = 1e-6;
-        return refineToRelativeError(Field(balls, kernelByName(scene.kernel), scene.threshold), SubdivisionOptions{}, c)
-            .volume;
+        return oracle::referenceVolume(oracle::oracleScene(scene.kernel, scene.threshold, balls));
     };
     const double first = trueVolume(frames.front()), last = trueVolume(frames.back());
     EXPECT_LE(std::fabs(last - first), scene.preserve.tolerance * first);

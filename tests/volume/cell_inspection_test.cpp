@@ -39,8 +39,10 @@ TEST(InspectCell, KeptBallsMatchTheRecordedOctree)
                       murakamiKernel(), 0.25);
     SubdivisionOptions options;
     options.depth = 4;
-    const OctreeRecord record = recordOctree(field, options, 100000);
+    options.placement = paperPlacement();
+    OctreeRecord record = recordOctree(field, options, 100000);
     ASSERT_FALSE(record.truncated);
+    moveToScene(record);
     size_t checked = 0;
     for (const OctreeCell& cell : record.cells) {
         const CellInspection c = inspectCell(field, cell.box, Criterion::Tight, 2);

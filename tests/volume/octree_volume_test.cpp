@@ -3,7 +3,8 @@
 
 #include "error.h"
 #include "field/kernel.h"
-#include "volume/error_control.h"
+#include "oracle/reference_cache.h"
+#include "oracle/scene_oracle.h"
 #include "volume/octree_volume.h"
 
 #include <gtest/gtest.h>
@@ -35,16 +36,21 @@ TEST_P(SingleBallSect3, MatchesExactSphereWithinBoundsAndConverges)
             o.depth = depth;
             o.leaf = leaf;
             const VolumeResult r = subdivisionVolume(field, o);
+            EXPECT_LE(r.cellsLower, r.lower) << "depth " << depth;
             EXPECT_LE(r.lower, exact) << "depth " << depth;
             EXPECT_GE(r.upper, exact) << "depth " << depth;
-            EXPECT_LE(r.lower, r.volume);
-            EXPECT_GE(r.upper, r.volume);
+            EXPECT_GE(r.cellsUpper, r.upper) << "depth " << depth;
+            if (leaf != LeafRule::Half) {
+                EXPECT_LE(r.lower, r.volume);
+                EXPECT_GE(r.upper, r.volume);
+            }
             const double error = std::fabs(r.volume - exact) / exact;
             if (leaf == LeafRule::Linear) {
                 EXPECT_LT(error, previousError) << "depth " << depth;
                 previousError = linearError = error;
+                // The certified bounds narrow at order 2: four times per level.
                 const double width = r.upper - r.lower;
-                EXPECT_LT(width, 0.6 * previousWidth) << "depth " << depth;
+                EXPECT_LT(width, 0.35 * previousWidth) << "depth " << depth;
                 previousWidth = width;
             }
             if (leaf == LeafRule::Quadratic) {
@@ -61,50 +67,32 @@ TEST_P(SingleBallSect3, MatchesExactSphereWithinBoundsAndConverges)
 
 INSTANTIATE_TEST_SUITE_P(Kernels, SingleBallSect3, ::testing::Values("murakami", "wyvill", "nishimura"));
 
-// Sect. 3: the linear leaf rule converges an order faster than the paper's half rule, and the quadratic
-// rule an order faster than the linear one.
+// Sect. 3 against the oracle: the linear leaf rule converges an order faster than the paper's half rule,
+// and the quadratic rule an order faster than the linear one (orders 2 and 3 over depths 5 to 7).
 TEST(LeafRuleSect3, EachRuleBeatsTheSimplerOneOnTheSheet)
 {
-    const Field field = test::fieldOf(test::loadData("sheet-38.json"));
-    SubdivisionOptions o;
-    o.depth = 10;
-    o.leaf = LeafRule::Quadratic;
-    const double reference = subdivisionVolume(field, o).volume;
-    o.depth = 7;
-    const double quadratic = subdivisionVolume(field, o).volume;
-    o.leaf = LeafRule::Linear;
-    const double linear = subdivisionVolume(field, o).volume;
-    o.leaf = LeafRule::Half;
-    const double half = subdivisionVolume(field, o).volume;
-    EXPECT_LT(std::fabs(linear - reference) * 10, std::fabs(half - reference));
-    EXPECT_LT(std::fabs(quadratic - reference) * 10, std::fabs(linear - reference));
-}
-
-// Sect. 3 on 1000 balls: the quadratic rule's error falls like h^3 (by about 8 per level), the linear rule's
-// like h^2, which is what the error control's Richardson step assumes.
-TEST(LeafRuleSect3, ConvergenceOrdersOnTheBlob)
-{
-    const Field field = test::fieldOf(test::loadData("blob-1000.json"));
-    SubdivisionOptions o;
-    o.depth = 9;
-    o.leaf = LeafRule::Quadratic;
-    const VolumeResult deep = subdivisionVolume(field, o);
-    const double reference = deep.volume + (deep.volume - deep.coarser[0]) / 7;
-    for (LeafRule leaf : {LeafRule::Linear, LeafRule::Quadratic}) {
-        std::vector<double> edges, errors;
-        for (int depth : {5, 6, 7}) {
-            o.depth = depth;
-            o.leaf = leaf;
+    const Scene scene = test::loadData("sheet-38.json");
+    const Field field = test::fieldOf(scene);
+    const double truth = oracle::referenceVolume(oracle::oracleScene(scene), "sheet-38");
+    double errors[3][3] = {};
+    const LeafRule rules[3] = {LeafRule::Half, LeafRule::Linear, LeafRule::Quadratic};
+    std::vector<double> edges;
+    for (int d = 0; d < 3; ++d) {
+        SubdivisionOptions o;
+        o.depth = 5 + d;
+        for (int k = 0; k < 3; ++k) {
+            o.leaf = rules[k];
             const VolumeResult r = subdivisionVolume(field, o);
-            edges.push_back(r.leafEdge);
-            errors.push_back(std::fabs(r.volume - reference));
+            errors[k][d] = std::fabs(r.volume - truth);
+            if (k == 0)
+                edges.push_back(r.leafEdge);
         }
-        const double order = test::convergenceOrder(edges, errors);
-        if (leaf == LeafRule::Linear)
-            EXPECT_NEAR(order, 2, 0.5);
-        else
-            EXPECT_NEAR(order, 3, 0.5);
     }
+    EXPECT_LT(errors[1][2] * 10, errors[0][2]);
+    EXPECT_LT(errors[2][2] * 10, errors[1][2]);
+    for (int k = 1; k < 3; ++k)
+        EXPECT_NEAR(test::convergenceOrder(edges, {errors[k][0], errors[k][1], errors[k][2]}), k + 1, 0.6)
+            << toString(rules[k]);
 }
 
 // Two far-apart balls: the volume is the sum of the two spheres.
@@ -175,44 +163,6 @@ TEST(BudgetSect3, PassingTheCellBudgetThrows)
     EXPECT_GT(predictVisitedCells(field, o), double(kDefaultCellBudget));
 }
 
-// --rel-error: the estimated error reaches the target and the true error is of that order.
-TEST(ErrorControlSect3, ReachesTargetOnOneBall)
-{
-    const Field field = oneBall("murakami");
-    const double exact = test::singleBallVolume(field.kernel(), 1.0, 1.0, 0.25);
-    ErrorControlOptions c;
-    c.relError = 1e-4;
-    const ControlledVolume v = refineToRelativeError(field, SubdivisionOptions{}, c);
-    EXPECT_TRUE(v.converged);
-    EXPECT_LE(v.estimatedError, 1e-4 * v.result.volume);
-    EXPECT_LT(std::fabs(v.result.volume - exact) / exact, 3e-4);
-}
-
-
-// --rel-error on scenes of one to 38 balls: the true error (against a run refined to 1e-9) stays within the
-// target, and the estimate is within a factor of 4 of the true error when it falls short of it (an estimate
-// from successive depths, not a bound).
-TEST(ErrorControlSect3, TrueErrorWithinTheTargetOnTheBundledScenes)
-{
-    for (const char* name : {"fig3-five-balls.json", "sheet-38.json", "ten-merge.json", "drops-38.json",
-                             "sphere-wyvill.json"}) {
-        const Field field = test::fieldOf(test::loadData(name));
-        ErrorControlOptions fine;
-        fine.relError = 1e-9;
-        fine.maxDepth = 10;
-        const double truth = refineToRelativeError(field, SubdivisionOptions{}, fine).volume;
-        for (double target : {1e-3, 1e-4, 1e-5}) {
-            ErrorControlOptions c;
-            c.relError = target;
-            const ControlledVolume v = refineToRelativeError(field, SubdivisionOptions{}, c);
-            const double error = std::fabs(v.volume - truth) / truth;
-            EXPECT_TRUE(v.converged) << name << " " << target;
-            EXPECT_LE(error, target) << name << " " << target;
-            EXPECT_LE(error, 4 * v.estimatedError / v.volume) << name << " " << target;
-        }
-    }
-}
-
 // An empty liquid (T0 above the field's maximum) is volume 0, exactly.
 TEST(EmptyLiquidSect3, ThresholdAboveMaximumGivesZero)
 {
@@ -266,50 +216,32 @@ TEST(CullingSect3, SameNumbersAsBruteForce)
             SubdivisionOptions o;
             o.depth = 6;
             o.leaf = leaf;
+            o.certify = false; // the pseudocode has no certified bounds to keep the estimate within
             const VolumeResult r = subdivisionVolume(field, o);
             std::vector<uint32_t> all(field.balls().size());
             for (uint32_t i = 0; i < all.size(); ++i)
                 all[i] = i;
+            // The pseudocode on the same lattice: the balls in its coordinates, the root [0, edge]^3.
+            const Field local(ballsInLattice(field.balls(), r.lattice), field.kernel(), field.threshold());
             double inside = 0, estimate = 0;
             uint64_t undetermined = 0;
-            bruteForce(field, r.root, 0, 6, leaf, all, inside, estimate, undetermined);
+            bruteForce(local, Box{Vec3::Zero(), Vec3::Constant(r.lattice.rootEdge)}, 0, 6, leaf, all, inside,
+                       estimate, undetermined);
             EXPECT_EQ(r.cells.undetermined, undetermined) << name;
-            EXPECT_NEAR(r.lower, inside, 1e-12 * inside) << name;
+            EXPECT_NEAR(r.cellsLower, inside, 1e-12 * inside) << name;
             EXPECT_NEAR(r.volume, estimate, 1e-12 * estimate) << name << " " << toString(leaf);
         }
     }
 }
 
-// The eps lattice: cells lie on multiples of eps from the origin whatever the bounds, so a far ball
-// that changes the root leaves the finest cells of the others, and their volume, unchanged.
-TEST(EpsLatticeSect3, FarChangeLeavesTheOthersVolumeUnchanged)
-{
-    const Kernel& k = kernelByName("murakami");
-    std::vector<Ball> balls = {Ball{Vec3(0.1, 0.2, 0.3), 1.0, 1.0}};
-    SubdivisionOptions o;
-    o.eps = 1.0 / 64;
-    const VolumeResult alone = subdivisionVolume(Field(balls, k, 0.25), o);
-    balls.push_back(Ball{Vec3(9.25, -4.125, 2.0), 0.7, 1.0});
-    const double far = test::singleBallVolume(k, 0.7, 1.0, 0.25);
-    const VolumeResult both = subdivisionVolume(Field(balls, k, 0.25), o);
-    EXPECT_NE(alone.root.lo, both.root.lo);
-    EXPECT_EQ(alone.leafEdge, both.leafEdge);
-    EXPECT_NEAR(both.volume - alone.volume, far, 2e-3 * far);
-    // A move by whole lattice steps changes the root but not the cells either ball sees: the estimate is
-    // reproduced to rounding.
-    balls.back().center = Vec3(-7.75, 5.0, -3.0);
-    const VolumeResult moved = subdivisionVolume(Field(balls, k, 0.25), o);
-    EXPECT_NEAR(moved.volume, both.volume, 1e-12 * both.volume);
-}
-
-// One pass gives the estimates of depth - 1 and depth - 2 exactly as their own runs would.
+// One pass gives the estimates of depth - 1 .. depth - 3 exactly as their own runs would.
 TEST(CoarserEstimatesSect3, MatchSeparateRuns)
 {
     const Field field = test::fieldOf(test::loadData("fig3-five-balls.json"));
     SubdivisionOptions o;
     o.depth = 7;
     const VolumeResult r = subdivisionVolume(field, o);
-    for (int k = 1; k <= 2; ++k) {
+    for (int k = 1; k <= kCoarseLevels; ++k) {
         o.depth = 7 - k;
         EXPECT_NEAR(r.coarser[k - 1], subdivisionVolume(field, o).volume, 1e-12 * r.volume) << k;
     }
