@@ -14,6 +14,7 @@
 
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -192,6 +193,10 @@ int run(const AnimateOptions& o)
         j["tolerance"] = options.solver.tolerance;
         j["leaf_edge"] = animation.leafEdge();
         j["lattice_rel_error"] = animation.latticeError();
+        if (std::isnan(animation.trueVolumeBound()))
+            j["true_volume_bound"] = nullptr;
+        else
+            j["true_volume_bound"] = animation.trueVolumeBound();
         j["volume_first"] = firstTotal;
         j["volume_last"] = lastTotal;
         j["drift_last"] = firstTotal > 0 ? (lastTotal - firstTotal) / firstTotal : 0.0;
@@ -219,6 +224,11 @@ int run(const AnimateOptions& o)
                   << human(options.solver.tolerance) << "\n";
         std::cout << "lattice leaf edge " << human(animation.leafEdge()) << " (frame 0's estimated relative error "
                   << human(animation.latticeError()) << ")\n";
+        if (std::isnan(animation.trueVolumeBound()))
+            std::cout << "each set's true volume: no bound (the lattice was given with --eps, so nothing estimates its error)\n";
+        else
+            std::cout << "each set's true volume stays within " << human(animation.trueVolumeBound())
+                      << " (relative) of its target\n";
         std::cout << "total volume: frame 0 " << human(firstTotal) << ", last frame " << human(lastTotal)
                   << "; drift " << human(firstTotal > 0 ? (lastTotal - firstTotal) / firstTotal : 0)
                   << " (largest " << human(maxDrift) << ")\n";
@@ -264,8 +274,8 @@ Action addAnimateCommand(CLI::App& app)
     cmd->add_option("--eps", o->eps, "leaf edge of the volume lattice (scene units); default: chosen at frame 0")
         ->check(positiveNumber());
     cmd->add_option("--lattice-rel-error", o->latticeRelError,
-                    "choose the lattice by refining frame 0 to this estimated relative error (default: 20 times the "
-                    "tolerance, 2e-3 at 1e-4); the tolerance is met in that lattice's measure")
+                    "choose the lattice by refining frame 0 to this estimated relative error (default: a sixth of the "
+                    "tolerance, so that each set's true volume stays within the tolerance)")
         ->check(positiveNumber());
     cmd->add_option("--csv", o->csvPath, "per frame and set: frame,set,balls,target,volume,rel_error,mu,evaluations,seconds");
     cmd->add_option("--params", o->paramsPath, "per frame and ball: frame,ball,x,y,z,radius,density,weight,set");

@@ -325,6 +325,13 @@ double PreservingAnimation::solverTolerance() const
     return state_->solver.tolerance();
 }
 
+double PreservingAnimation::trueVolumeBound() const
+{
+    if (state_->options.eps > 0)
+        return NAN;
+    return solverTolerance() + 3 * state_->latticeError;
+}
+
 const PreserveOptions& PreservingAnimation::options() const
 {
     return state_->options;

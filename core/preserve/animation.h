@@ -100,6 +100,11 @@ public:
     double latticeError() const;
     // The relative gap to the target the solver accepts: tau / 2.
     double solverTolerance() const;
+    // The relative distance from its target within which each set's true volume stays: the solver's gap
+    // plus three times frame 0's estimated lattice error (one lattice's error, up to 1.5 times the two-lattice
+    // estimate, at frame 0 and again at the frame). At most tau with the default lattice; NaN when eps was
+    // given, since nothing then estimates the lattice's error.
+    double trueVolumeBound() const;
     const PreserveOptions& options() const;
 
 private:

@@ -74,6 +74,7 @@ LatticeFrame latticeFrame(const std::vector<Ball>& balls, const LatticePlacement
     hi += pad;
     const double extent = (hi - lo).maxCoeff();
     if (eps > 0) {
+        const double asked = eps;
         eps = exactLatticeEdge(eps);
         // Corners at (i + shift) eps: one grid of space for every set and frame, so an unchanged set keeps its
         // cells and the measure moves continuously with the balls.
@@ -89,7 +90,7 @@ LatticeFrame latticeFrame(const std::vector<Ball>& balls, const LatticePlacement
             }
         }
         char text[64];
-        std::snprintf(text, sizeof text, "%g", eps);
+        std::snprintf(text, sizeof text, "%g", asked);
         throw BudgetError("eps " + std::string(text) + " is too small for the scene: it would need more than " +
                           std::to_string(maxDepth) + " levels");
     }

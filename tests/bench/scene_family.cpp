@@ -93,6 +93,39 @@ std::vector<Ball> hexagonalSheet()
     return uniform(c, 1.0);
 }
 
+Scene fallingSheet(int columns, int rows, const std::vector<int>& falling)
+{
+    Scene s;
+    s.name = "falling sheet";
+    s.kernel = "murakami";
+    s.threshold = 0.3;
+    for (int c = 0; c < columns; ++c)
+        for (int r = 0; r < rows; ++r)
+            s.balls.push_back({Vec3(0.9 * c, 0.9 * r, 0), 1.0, 1.0});
+    s.animation.frames = 31;
+    for (int i : falling) {
+        const Vec3 at = s.balls[size_t(i)].center;
+        s.animation.tracks.push_back({i, {{0, at}, {30, at - Vec3(0, 0, 4.5)}}});
+    }
+    return s;
+}
+
+std::vector<int> sheetColumn(int rows, int column, int count)
+{
+    std::vector<int> ids;
+    for (int r = 0; r < count; ++r)
+        ids.push_back(column * rows + r);
+    return ids;
+}
+
+std::vector<int> sheetRow(int columns, int rows, int row)
+{
+    std::vector<int> ids;
+    for (int c = 0; c < columns; ++c)
+        ids.push_back(c * rows + row);
+    return ids;
+}
+
 std::vector<Ball> transformed(std::vector<Ball> balls, double az, double ay, double ax, const Vec3& move)
 {
     const Eigen::Matrix3d q = (Eigen::AngleAxisd(az, Vec3::UnitZ()) * Eigen::AngleAxisd(ay, Vec3::UnitY()) *

@@ -27,6 +27,14 @@ std::vector<FamilyScene> sceneFamily(bool large);
 // 7, 6, 6, 4 (the row of 7 on the x axis, centred on the origin); R = 1, q = 1, T0 = 0.3.
 std::vector<Ball> hexagonalSheet();
 
+// The accuracy issue's pinch-off scene: a sheet of columns x rows Murakami balls on z = 0 at spacing 0.9,
+// R = 1, q = 1, T0 = 0.3, from which the given balls (index = column * rows + row) fall 4.5 units along -z
+// over 30 frames and pinch off.
+Scene fallingSheet(int columns, int rows, const std::vector<int>& falling);
+// Its indices: the first `count` balls of column c, and the whole row r.
+std::vector<int> sheetColumn(int rows, int column, int count);
+std::vector<int> sheetRow(int columns, int rows, int row);
+
 // The balls rotated by the rotation with these Euler angles (z, then y, then x) about the origin, then moved.
 std::vector<Ball> transformed(std::vector<Ball> balls, double az, double ay, double ax, const Vec3& move = Vec3::Zero());
 
