@@ -77,23 +77,33 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
     uint64_t evaluations = 0, ballTerms = 0;
     const LatticePlacement first = generalPlacement(kFirstLattice), second = generalPlacement(kSecondLattice);
     int depth = std::clamp(std::max(control.startDepth, resolutionDepth(field, first)), 2, control.maxDepth);
+    // Certified bounds need one lattice and no coarser levels: a bound holds on any lattice.
+    if (control.certified)
+        options.successiveDepths = false;
     for (;;) {
         options.depth = depth;
         options.placement = first;
         const VolumeResult a = subdivisionVolume(field, options);
-        options.placement = second;
-        const VolumeResult b = subdivisionVolume(field, options);
-        out.passes += 2;
-        for (const VolumeResult* r : {&a, &b}) {
+        VolumeResult b;
+        if (!control.certified) {
+            options.placement = second;
+            b = subdivisionVolume(field, options);
+        }
+        out.passes += control.certified ? 1 : 2;
+        for (const VolumeResult* r : {&a, static_cast<const VolumeResult*>(&b)}) {
             seconds += r->seconds;
             evaluations += r->evaluations;
             ballTerms += r->ballTerms;
         }
         out.result = a;
-        DepthEstimate e = estimateAtDepth(a, b, options.leaf);
+        DepthEstimate e;
         if (control.certified) {
+            e.lower = a.lower;
+            e.upper = a.upper;
             e.volume = 0.5 * (e.lower + e.upper);
             e.estimatedError = 0.5 * (e.upper - e.lower);
+        } else {
+            e = estimateAtDepth(a, b, options.leaf);
         }
         out.estimate = e;
         if (progress)
@@ -118,7 +128,7 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
             break;
         }
         const double growth = options.criterion == Criterion::Range ? 8.0 : 4.5;
-        const double predicted = double(a.cells.visited + b.cells.visited) * std::pow(growth, levels);
+        const double predicted = double(std::max(a.cells.visited, b.cells.visited)) * std::pow(growth, levels);
         if (predicted > double(options.cellBudget)) {
             out.stopReason = "depth " + std::to_string(next) + " would visit about " + number(predicted) +
                              " cells, past the cell budget of " + std::to_string(options.cellBudget);

@@ -35,7 +35,7 @@ struct Tally {
 double reference(const test::FamilyScene& s)
 {
     const oracle::OracleScene scene = oracle::oracleScene(s.kernel, s.threshold, s.reference);
-    return s.copies * oracle::referenceVolume(scene, s.name);
+    return s.copies * oracle::cachedRayVolume(scene, s.referenceTolerance, oracle::referencesFile(), s.name);
 }
 
 } // namespace
@@ -60,14 +60,17 @@ int main(int argc, char** argv)
             return std::find(names.begin(), names.end(), s.name) == names.end();
         });
     std::map<double, Tally, std::greater<>> tally;
-    std::printf("# metavol_error_estimate_bench: %zu scenes, --rel-error%s against the ray oracle (%.0e)\n\n",
-                family.size(), certified ? " --certified" : "", oracle::kReferenceTolerance);
+    std::printf("# metavol_error_estimate_bench: %zu scenes, --rel-error%s against the ray oracle (to 1e-8; "
+                "blob-1000 to 1e-6, so only its targets 1e-3 and 1e-4)\n\n",
+                family.size(), certified ? " --certified" : "");
     if (rows)
         std::printf("| scene | balls | target | depth | true error | estimated | s | |\n|---|---|---|---|---|---|---|---|\n");
     for (const test::FamilyScene& s : family) {
         const double truth = reference(s);
         const Field field(s.balls, kernelByName(s.kernel), s.threshold);
         for (double target : kTargets) {
+            if (target < 100 * s.referenceTolerance)
+                continue; // the reference could decide the comparison
             ErrorControlOptions control;
             control.relError = target;
             control.certified = certified;

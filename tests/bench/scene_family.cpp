@@ -140,7 +140,7 @@ std::vector<FamilyScene> sceneFamily(bool large)
 {
     std::vector<FamilyScene> f;
     const auto add = [&](std::string name, std::string kernel, double t0, std::vector<Ball> balls) {
-        f.push_back({std::move(name), std::move(kernel), t0, balls, balls, 1});
+        f.push_back({std::move(name), std::move(kernel), t0, balls, balls, 1, 1e-8});
     };
     const auto bundled = [&](const std::string& file, bool lastFrame) {
         const Scene s = loadData(file);
@@ -155,7 +155,6 @@ std::vector<FamilyScene> sceneFamily(bool large)
     bundled("drops-38.json", true);
     bundled("ten-merge.json", false);
     bundled("ten-merge.json", true);
-    bundled("blob-1000.json", false);
 
     const std::vector<Ball> sheet = hexagonalSheet();
     for (const char* kernel : {"murakami", "wyvill", "nishimura"})
@@ -181,10 +180,13 @@ std::vector<FamilyScene> sceneFamily(bool large)
     add("one-far-pair", "murakami", 0.5, uniform({Vec3::Zero(), Vec3(40, 0, 0)}, 1.0));
     add("small-and-large", "murakami", 0.25, {{Vec3::Zero(), 2.0, 1.0}, {Vec3(3.5, 0, 0), 0.3, 1.0}});
 
+    bundled("blob-1000.json", false);
+    f.back().referenceTolerance = 1e-6;
+
     const std::vector<Ball> five = loadData("fig3-five-balls.json").balls;
     if (large) {
-        f.push_back({"fig3-copies-2000", "murakami", 0.25, copies(five, 400, 8.0, 5), five, 400});
-        f.push_back({"fig3-copies-100000", "murakami", 0.25, copies(five, 20000, 8.0, 6), five, 20000});
+        f.push_back({"fig3-copies-2000", "murakami", 0.25, copies(five, 400, 8.0, 5), five, 400, 1e-8});
+        f.push_back({"fig3-copies-100000", "murakami", 0.25, copies(five, 20000, 8.0, 6), five, 20000, 1e-8});
     }
     return f;
 }

@@ -18,6 +18,9 @@ struct FamilyScene {
     // of one cluster is measured through the cluster alone (rotation and translation keep volume).
     std::vector<Ball> reference;
     double copies = 1;
+    // The oracle's tolerance for the reference: kReferenceTolerance, coarser where the oracle would take an
+    // hour (blob-1000); targets below a hundred times it are not compared.
+    double referenceTolerance = 1e-8;
 };
 
 // Every scene of the family, in a fixed order. large = false leaves out those over 2,000 balls.
