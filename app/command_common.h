@@ -1,4 +1,5 @@
 #pragma once
+#include "error.h"
 #include "field/field.h"
 #include "scene/scene.h"
 
@@ -46,6 +47,19 @@ Scene loadScene(const CommonOptions& o);
 
 // The field of a frame, with the keyframed centres and the file's R and q.
 Field fieldAtFrame(const Scene& scene, int frame);
+
+// Runs fn; an input or budget error from the engine, which names no file, is rethrown naming the scene.
+template <typename Fn>
+auto namingScene(const std::string& scenePath, Fn&& fn)
+{
+    try {
+        return fn();
+    } catch (const BudgetError& e) {
+        throw BudgetError(scenePath + ": " + e.what());
+    } catch (const InputError& e) {
+        throw InputError(scenePath + ": " + e.what());
+    }
+}
 
 // The bundled default scene (data/default.json), found beside the executable or in the source tree.
 std::string defaultScenePath();

@@ -110,11 +110,13 @@ Report controlledRun(const Field& field, const SubdivisionOptions& s, const Volu
     ErrorControlOptions control;
     control.relError = o.relError;
     control.certified = o.certified;
-    c = refineToRelativeError(field, s, control, [&](const VolumeResult& r, const DepthEstimate& e) {
-        if (!o.quiet && r.cells.visited > 5'000'000)
-            std::cerr << "metavol volume: depth " << r.depth << ": " << human(e.volume) << " (error "
-                      << human(e.volume != 0 ? e.estimatedError / e.volume : 0) << ", " << r.cells.visited
-                      << " cells)\n";
+    c = namingScene(o.common.scenePath, [&] {
+        return refineToRelativeError(field, s, control, [&](const VolumeResult& r, const DepthEstimate& e) {
+            if (!o.quiet && r.cells.visited > 5'000'000)
+                std::cerr << "metavol volume: depth " << r.depth << ": " << human(e.volume) << " (error "
+                          << human(e.volume != 0 ? e.estimatedError / e.volume : 0) << ", " << r.cells.visited
+                          << " cells)\n";
+        });
     });
     if (!c.converged)
         std::cerr << "metavol volume: warning: " << o.common.scenePath << ": relative error "
@@ -126,7 +128,7 @@ Report controlledRun(const Field& field, const SubdivisionOptions& s, const Volu
 Report fixedRun(const Field& field, SubdivisionOptions s, const VolumeOptions& o)
 {
     s.placement = o.lattice == "paper" ? paperPlacement() : generalPlacement(0);
-    try {
+    return namingScene(o.common.scenePath, [&] {
         const double predicted = predictVisitedCells(field, s);
         if (predicted > double(s.cellBudget))
             throw BudgetError("this subdivision would visit about " + human(predicted) + " cells, past the budget of " +
@@ -134,10 +136,7 @@ Report fixedRun(const Field& field, SubdivisionOptions s, const VolumeOptions& o
                               " (--cell-budget); use a smaller --depth, a larger --eps or --rel-error");
         const VolumeResult r = subdivisionVolume(field, s);
         return Report{r, r.volume, r.lower, r.upper, nullptr};
-    } catch (const BudgetError& e) {
-        // The engine's budget messages name no file; the contract's messages do.
-        throw BudgetError(o.common.scenePath + ": " + e.what());
-    }
+    });
 }
 
 int run(VolumeOptions& o)

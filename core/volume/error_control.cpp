@@ -1,5 +1,7 @@
 #include "volume/error_control.h"
 
+#include "error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +23,23 @@ std::string number(double v)
     char text[32];
     std::snprintf(text, sizeof text, "%.3g", v);
     return text;
+}
+
+// Why a scene whose extent and smallest ball cannot both be resolved is refused.
+std::string unresolvable(const Field& field, int levels, int maxDepth)
+{
+    Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+    double smallest = INFINITY;
+    for (const Ball& b : field.balls()) {
+        lo = lo.cwiseMin(b.center - Vec3::Constant(b.radius));
+        hi = hi.cwiseMax(b.center + Vec3::Constant(b.radius));
+        smallest = std::min(smallest, b.radius);
+    }
+    levels = std::max(levels, int(std::ceil(std::log2((hi - lo).maxCoeff() / (0.25 * smallest)))));
+    return "the scene spans " + number((hi - lo).maxCoeff()) + " but its smallest influence radius is " +
+           number(smallest) + ": cells small enough for that ball would need " + std::to_string(levels) +
+           " levels of subdivision, more than the " + std::to_string(maxDepth) +
+           " allowed; move the balls closer together or measure the far ones as a scene of their own";
 }
 
 } // namespace
@@ -76,7 +95,10 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
     double seconds = 0;
     uint64_t evaluations = 0, ballTerms = 0;
     const LatticePlacement first = generalPlacement(kFirstLattice), second = generalPlacement(kSecondLattice);
-    int depth = std::clamp(std::max(control.startDepth, resolutionDepth(field, first)), 2, control.maxDepth);
+    const int resolving = resolutionDepth(field, first);
+    if (resolving > control.maxDepth)
+        throw InputError(unresolvable(field, resolving, control.maxDepth));
+    int depth = std::clamp(std::max(control.startDepth, resolving), 2, control.maxDepth);
     // Certified bounds need one lattice and no coarser levels: a bound holds on any lattice.
     if (control.certified)
         options.successiveDepths = false;
