@@ -24,7 +24,10 @@ if [ "${RELIABILITY_SKIP_ASAN:-0}" != 1 ]; then
   # Any report is fatal; a leak is a report too.
   export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:strict_string_checks=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-  (cd build-asan && ctest --output-on-failure -j"$JOBS" -L 'core|cli')
+  # The accuracy tests against the ray oracle are left to the main run: their references are keyed by the
+  # exact bits of what the Release build computes, and the oracle itself under ASan would take an hour.
+  accuracy='Oracle|TrueVolume|ErrorControlSect3|CertifiedBoundsSect3|CertifiedControlSect3|LeafRuleSect3|TrueVolumeStays'
+  (cd build-asan && ctest --output-on-failure -j"$JOBS" -L 'core|cli' -E "$accuracy")
   echo "== reliability: sanitizer run clean ($(( $(date +%s) - start )) s so far)"
 fi
 

@@ -46,9 +46,10 @@ target_link_libraries(metavol_error_estimate_bench PRIVATE metavol_core metavol_
 target_compile_definitions(metavol_error_estimate_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # Not run by ctest: the mu solver's benchmark table (per-frame time, volume evaluations; bisection vs Illinois).
-add_executable(metavol_preserve_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/preserve_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+add_executable(metavol_preserve_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/preserve_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/scene_family.cpp)
 target_include_directories(metavol_preserve_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(metavol_preserve_bench PRIVATE metavol_core)
+target_link_libraries(metavol_preserve_bench PRIVATE metavol_core metavol_oracle)
 target_compile_definitions(metavol_preserve_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # Every seed and every crash the fuzzer ever found (tests/fuzz/corpus) replays through the fuzz target.

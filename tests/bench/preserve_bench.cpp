@@ -4,9 +4,11 @@
 //
 // Run: build/bin/metavol_preserve_bench [--threads N] [--frames-blob N]
 #include "preserve/animation.h"
+#include "bench/scene_family.h"
 #include "field/kernel.h"
+#include "oracle/reference_cache.h"
+#include "oracle/scene_oracle.h"
 #include "test_support.h"
-#include "volume/error_control.h"
 
 #include <tbb/global_control.h>
 
@@ -82,16 +84,13 @@ Drift drift(const Scene& scene, TargetRule rule)
     return d;
 }
 
-// The volume of a frame's balls refined to 1e-5 estimated relative error: a reference far finer than the lattice.
+// The true volume of a frame's balls: the independent ray oracle's (tests/oracle), to 1e-8.
 double referenceVolume(const Scene& scene, const std::vector<BallResult>& balls)
 {
     std::vector<Ball> b;
     for (const BallResult& r : balls)
         b.push_back(r.ball);
-    ErrorControlOptions c;
-    c.relError = 1e-5;
-    return refineToRelativeError(Field(b, kernelByName(scene.kernel), scene.threshold), SubdivisionOptions{}, c)
-        .result.volume;
+    return oracle::referenceVolume(oracle::oracleScene(scene.kernel, scene.threshold, b));
 }
 
 struct TrueDrift {
@@ -99,10 +98,12 @@ struct TrueDrift {
 };
 
 // The drift from frame 0 to the last frame in the lattice's measure and against the reference.
-TrueDrift trueDrift(const Scene& scene, double latticeRelError)
+TrueDrift trueDrift(const Scene& scene, double latticeRelError, PreserveMode mode)
 {
     PreserveOptions o = preserveOptionsOf(scene);
     o.latticeRelError = latticeRelError;
+    o.mode = mode;
+    o.coefficients = {4, 4, 2, 0.2};
     PreservingAnimation animation(scene, o);
     FrameResult first, last;
     double seconds = 0;
@@ -216,17 +217,23 @@ int main(int argc, char** argv)
         std::fflush(stdout);
     }
 
-    std::printf("\ndrift from frame 0 to the last frame: in the lattice's measure and against a reference refined to "
-                "1e-5 (tolerance 1e-4, Illinois, the scenes' preserve block)\n");
-    std::printf("| animation | lattice rel. error | leaf edge | ms/frame | drift (lattice) | drift (reference) |\n");
-    std::printf("|---|---|---|---|---|---|\n");
+    std::printf("\ndrift from frame 0 to the last frame: in the lattice's measure and the true one, against the ray "
+                "oracle (tolerance 1e-4, Illinois; lattice rel. error: frame 0's estimate the lattice is chosen at, "
+                "by default a sixth of the tolerance; 2e-3 was the old default)\n");
+    std::printf("| animation | mode | lattice rel. error | leaf edge | ms/frame | drift (lattice) | drift (true) |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    Scene pinch = test::fallingSheet(10, 4, test::sheetColumn(4, 0, 3));
+    pinch.preserve.tolerance = 1e-4;
     for (const auto& [name, scene] : {std::pair<std::string, Scene>{"drops-38", drops},
-                                      std::pair<std::string, Scene>{"ten-merge", test::loadData("ten-merge.json")}})
-        for (double e : {5e-3, 2e-3, 5e-4}) {
-            const TrueDrift d = trueDrift(scene, e);
-            std::printf("| %s | %.0e | %.4g | %.1f | %.2g | %.2g |\n", name.c_str(), e, d.leafEdge, d.msPerFrame,
-                        d.latticeDrift, d.referenceDrift);
-            std::fflush(stdout);
-        }
+                                      std::pair<std::string, Scene>{"ten-merge", test::loadData("ten-merge.json")},
+                                      std::pair<std::string, Scene>{"10 x 4 sheet, pinch-off", pinch}})
+        for (PreserveMode mode : {PreserveMode::Global, PreserveMode::Local})
+            for (double e : {0.0, 2e-3}) {
+                const TrueDrift d = trueDrift(scene, e, mode);
+                std::printf("| %s | %s | %s | %.4g | %.1f | %.2g | %.2g |\n", name.c_str(), toString(mode),
+                            e > 0 ? "2e-3" : "default (1.7e-5)", d.leafEdge, d.msPerFrame, d.latticeDrift,
+                            d.referenceDrift);
+                std::fflush(stdout);
+            }
     return 0;
 }
