@@ -1,4 +1,4 @@
-// metavol gui [SCENE]: the window (../shared/CLI.md).
+// metavol gui [SCENE]: the window (docs/cli.md).
 #ifdef METAVOL_WITH_GUI
 #include "command_common.h"
 #include "commands.h"

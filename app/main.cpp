@@ -1,4 +1,4 @@
-// metavol: the one executable. Subcommands as in ../shared/CLI.md; with no arguments, the window.
+// metavol: the one executable. Subcommands as in docs/cli.md; with no arguments, the window.
 #include "commands.h"
 #include "error.h"
 

@@ -1,4 +1,4 @@
-// metavol render: the 3D view offscreen, the picture the window shows (../shared/CLI.md).
+// metavol render: the 3D view offscreen, the picture the window shows (docs/cli.md).
 #ifdef METAVOL_WITH_GUI
 #include "command_common.h"
 #include "commands.h"

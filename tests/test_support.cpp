@@ -1,6 +1,8 @@
 #include "test_support.h"
 
 #include "field/kernel.h"
+#include "graph/metaball_graph.h"
+#include "graph/weights.h"
 #include "scene/scene_io.h"
 
 #include <cmath>
@@ -43,6 +45,17 @@ double singleBallVolume(const Kernel& kernel, double radius, double density, dou
         return 0;
     const double r = kernel.radiusAtLevel(threshold / density) * radius;
     return 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+
+std::vector<int> hopsFromTrackedBalls(const Scene& scene)
+{
+    std::vector<char> moving(scene.balls.size(), 0);
+    for (const Track& t : scene.animation.tracks)
+        moving[size_t(t.ball)] = 1;
+    std::vector<uint32_t> all(scene.balls.size());
+    for (uint32_t i = 0; i < all.size(); ++i)
+        all[i] = i;
+    return hopDistances(buildMetaballGraph(scene.ballsAtFrame(0)), all, moving);
 }
 
 } // namespace mv::test

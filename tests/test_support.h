@@ -29,7 +29,10 @@ Field fieldOf(const Scene& scene);
 // Least-squares slope of log(y) against log(x): the order of convergence of errors y at cell edges x.
 double convergenceOrder(const std::vector<double>& edges, const std::vector<double>& errors);
 
-// Exact volume of one ball alone: a sphere of radius s0 R with q f(s0) = T0 (NOTES.md).
+// Exact volume of one ball alone: a sphere of radius s0 R with q f(s0) = T0 (docs/method.md).
 double singleBallVolume(const Kernel& kernel, double radius, double density, double threshold);
+
+// Each ball's hop distance, on frame 0's metaball graph, from the balls the scene's tracks move (Sect. 4.2).
+std::vector<int> hopsFromTrackedBalls(const Scene& scene);
 
 } // namespace mv::test

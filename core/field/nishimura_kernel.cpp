@@ -13,7 +13,7 @@ namespace {
 
 using Interval = boost::numeric::interval<double>;
 
-// f(s) = 1 - 3 s^2 on [0, 1/3] and 3/2 (1 - s)^2 on [1/3, 1] (Eq. 4 as corrected in NOTES.md:
+// f(s) = 1 - 3 s^2 on [0, 1/3] and 3/2 (1 - s)^2 on [1/3, 1] (Eq. 4 as corrected in docs/method.md:
 // the printed 3/2 (1 - s^2) is discontinuous at s = 1/3).
 class NishimuraKernel final : public KernelWith<NishimuraKernel> {
 public:

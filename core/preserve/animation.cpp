@@ -226,7 +226,7 @@ struct PreservingAnimation::State {
             // With nothing left for the moving pieces (a target below the still pieces' volume), share it all.
             const bool split = active > 0 && r.target > still;
             const double rest = r.target - (split ? still : 0);
-            const double share = split ? active : still;
+            const double share = split ? active : still + active;
             for (size_t b : pieces[u]) {
                 const bool keeps = split && !anyMoving(blocks[b], moving);
                 blockTarget[b] = keeps ? blockVolume[b]

@@ -11,7 +11,7 @@
 
 namespace mv {
 
-// What a set must keep from one frame to the next (see the README's "target definition").
+// What a set must keep from one frame to the next (docs/method.md, "Targets").
 enum class TargetRule {
     Carried,  // the targets are carried forward: a union block's target is the sum of the previous blocks'
               // targets, split among new blocks in proportion to their measured volumes. Errors do not pile up.

@@ -5,7 +5,7 @@
 
 namespace mv {
 
-// The animation's tables as ../shared/CLI.md fixes them, for `metavol animate` and the window's Export menu.
+// The animation's tables as docs/cli.md fixes them, for `metavol animate` and the window's Export menu.
 // Numbers are the shortest text that reads back to the same double.
 
 // "frame,set,balls,target,volume,rel_error,mu,evaluations,seconds\n"

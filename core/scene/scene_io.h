@@ -19,7 +19,7 @@ constexpr uint64_t kMaxSceneBytes = 256ull << 20;
 constexpr double kMaxMagnitude = 1e100;
 constexpr double kMinPositive = 1e-100;
 
-// Reads a metavol-scene version 1 file (../shared/SCENE_FORMAT.md). Throws InputError with
+// Reads a metavol-scene version 1 file (docs/scene-format.md). Throws InputError with
 // "FILE: KEY.PATH: reason" for a file that breaks a rule.
 Scene readScene(const std::string& path);
 

@@ -61,7 +61,7 @@ int main(int argc, char** argv)
         });
     std::map<double, Tally, std::greater<>> tally;
     std::printf("# metavol_error_estimate_bench: %zu scenes, --rel-error%s against the ray oracle (to 1e-8; "
-                "blob-1000 to 1e-6, so only its targets 1e-3 and 1e-4)\n\n",
+                "the turned grids to 1e-7 and blob-1000 to 1e-6, compared only at targets 100 times that)\n\n",
                 family.size(), certified ? " --certified" : "");
     if (rows)
         std::printf("| scene | balls | target | depth | true error | estimated | s | |\n|---|---|---|---|---|---|---|---|\n");

@@ -168,8 +168,11 @@ std::vector<FamilyScene> sceneFamily(bool large)
     const std::vector<Ball> grid = cubicGrid(4, 0.9, 1.0);
     for (const char* kernel : {"murakami", "wyvill", "nishimura"})
         add(std::string("grid-4x4x4-") + kernel, kernel, 0.5, grid);
+    // A turned grid's silhouettes cross the oracle's shadow breaks everywhere: to 1e-8 it would take an hour.
     add("grid-4x4x4-tilted", "murakami", 0.5, transformed(grid, 1.1, 0.4, 0.7));
+    f.back().referenceTolerance = 1e-7;
     add("grid-4x4x4-on-lattice-1", "murakami", 0.5, alignedWith(grid, 1));
+    f.back().referenceTolerance = 1e-7;
     add("grid-porous", "murakami", 0.9, cubicGrid(3, 1.0, 1.0));
 
     add("line-x", "murakami", 0.4, line(12, 0.8, 1.0, Vec3::UnitX()));

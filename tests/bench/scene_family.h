@@ -19,7 +19,7 @@ struct FamilyScene {
     std::vector<Ball> reference;
     double copies = 1;
     // The oracle's tolerance for the reference: kReferenceTolerance, coarser where the oracle would take an
-    // hour (blob-1000); targets below a hundred times it are not compared.
+    // hour (blob-1000, turned grids); targets below a hundred times it are not compared.
     double referenceTolerance = 1e-8;
 };
 

@@ -1,4 +1,4 @@
-// metavol animate against ../shared/CLI.md (paper Sect. 2 Step 4, Sect. 5).
+// metavol animate against docs/cli.md (paper Sect. 2 Step 4, Sect. 5).
 #include "cli/cli_support.h"
 #include "test_support.h"
 

@@ -1,4 +1,4 @@
-// metavol graph against ../shared/CLI.md (paper Sect. 4.1, Fig. 3).
+// metavol graph against docs/cli.md (paper Sect. 4.1, Fig. 3).
 #include "cli/cli_support.h"
 
 #include <boost/multiprecision/cpp_int.hpp>

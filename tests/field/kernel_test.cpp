@@ -1,4 +1,4 @@
-// Sect. 2, Fig. 1: the common properties of the three kernels, and NOTES.md's exact radius.
+// Sect. 2, Fig. 1: the common properties of the three kernels, and the exact radius of docs/method.md.
 #include "field/kernel.h"
 
 #include <gtest/gtest.h>
@@ -55,7 +55,7 @@ TEST_P(KernelFig1, NaturalExtensionEnclosesTheRange)
 
 INSTANTIATE_TEST_SUITE_P(Kernels, KernelFig1, ::testing::Values("murakami", "wyvill", "nishimura"));
 
-// NOTES.md: the transcription's 3/2 (1 - s^2) would jump at s = 1/3; the corrected kernel is continuous.
+// docs/method.md: the transcription's 3/2 (1 - s^2) would jump at s = 1/3; the corrected kernel is continuous.
 TEST(NishimuraNotes, ContinuousAtOneThird)
 {
     const Kernel& k = kernelByName("nishimura");

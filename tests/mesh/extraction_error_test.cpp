@@ -1,5 +1,5 @@
 // The stated error model of the extraction (mesh/extraction_error.h) against exact volumes: one ball alone is a
-// sphere of radius s0 R (paper Sect. 2, NOTES.md).
+// sphere of radius s0 R (paper Sect. 2, docs/method.md).
 #include "test_support.h"
 
 #include "field/kernel.h"

@@ -1,5 +1,5 @@
 // Extraction (vtkSampleFunction + vtkFlyingEdges3D) and the CGAL volume against the exact volume of one ball
-// (paper Sect. 2: one ball alone is a sphere of radius s0 R; NOTES.md).
+// (paper Sect. 2: one ball alone is a sphere of radius s0 R; docs/method.md).
 #include "test_support.h"
 
 #include "error.h"

@@ -91,17 +91,11 @@ TEST(Animation, Drops38LocalGradesWithDistanceAndFarBallsKeepTheirParameters)
     EXPECT_LT(largestDrift(frames), 1e-3);
 
     // Hop distance on frame 0's graph from the balls that ever move.
-    std::vector<char> moving(scene.balls.size(), 0);
-    for (const Track& t : scene.animation.tracks)
-        moving[size_t(t.ball)] = 1;
-    std::vector<uint32_t> all(scene.balls.size());
-    for (uint32_t i = 0; i < all.size(); ++i)
-        all[i] = i;
-    const std::vector<int> hops = hopDistances(buildMetaballGraph(scene.ballsAtFrame(0)), all, moving);
+    const std::vector<int> hops = test::hopsFromTrackedBalls(scene);
     std::map<int, std::pair<double, int>> changeByClass;
     const FrameResult& last = frames.back();
     int far = 0;
-    for (size_t i = 0; i < all.size(); ++i) {
+    for (size_t i = 0; i < hops.size(); ++i) {
         const double change = std::fabs(last.balls[i].ball.density - scene.balls[i].density);
         changeByClass[hops[i]].first += change;
         ++changeByClass[hops[i]].second;
@@ -175,7 +169,7 @@ TEST(Animation, Fig3OnlyTheMovingSurfaceIsAdjusted)
     EXPECT_TRUE(solvedS1);
 }
 
-// Fig. 6a and 6b: the sets solved at the frame where V4 changes sides are the unions of NOTES.md.
+// Fig. 6a and 6b: the sets solved at the frame where V4 changes sides are the unions of docs/method.md.
 TEST(Animation, Fig6UnionsAtTheSwitchingFrame)
 {
     for (const auto& [file, expected] :

@@ -45,7 +45,7 @@ TEST(SetVolume, UnchangedSetGivesTheSameVolume)
         EXPECT_EQ(setVolume(gather(scene.ballsAtFrame(frame), {2, 4}), k, scene.threshold, o).volume, first);
 }
 
-// One ball on a fine lattice is close to its exact sphere (NOTES.md), wherever it sits on the lattice.
+// One ball on a fine lattice is close to its exact sphere (docs/method.md), wherever it sits on the lattice.
 TEST(SetVolume, OneBallIsNearTheExactSphere)
 {
     const Kernel& k = murakamiKernel();

@@ -4,8 +4,6 @@
 #include "preserve/animation.h"
 
 #include "bench/scene_family.h"
-#include "graph/metaball_graph.h"
-#include "graph/weights.h"
 #include "oracle/reference_cache.h"
 #include "oracle/scene_oracle.h"
 #include "test_support.h"
@@ -85,20 +83,14 @@ TEST(TrueVolumeSect5, TenMergeStaysWithinTheTolerance)
 void expectFarBallsUntouched(const Scene& scene)
 {
     const std::vector<FrameResult> frames = runAnimation(scene, options(PreserveMode::Local, 1e-4));
-    std::vector<char> moving(scene.balls.size(), 0);
-    for (const Track& t : scene.animation.tracks)
-        moving[size_t(t.ball)] = 1;
-    std::vector<uint32_t> all(scene.balls.size());
-    for (uint32_t i = 0; i < all.size(); ++i)
-        all[i] = i;
-    const std::vector<int> hops = hopDistances(buildMetaballGraph(scene.balls), all, moving);
+    const std::vector<int> hops = test::hopsFromTrackedBalls(scene);
     int far = 0;
-    for (size_t i = 0; i < all.size(); ++i)
-        far += hops[i] > 3;
+    for (int h : hops)
+        far += h > 3;
     ASSERT_GE(far, 8);
     EXPECT_GE(frames.back().sets.size(), 2u);
     for (const FrameResult& f : frames)
-        for (size_t i = 0; i < all.size(); ++i)
+        for (size_t i = 0; i < hops.size(); ++i)
             if (hops[i] > 3) {
                 EXPECT_EQ(f.balls[i].ball.radius, scene.balls[i].radius) << "frame " << f.frame << " ball " << i;
                 EXPECT_EQ(f.balls[i].ball.density, scene.balls[i].density) << "frame " << f.frame << " ball " << i;

@@ -1,4 +1,4 @@
-// The scene format (../shared/SCENE_FORMAT.md): reading, writing, and one test per rule.
+// The scene format (docs/scene-format.md): reading, writing, and one test per rule.
 #include "test_support.h"
 
 #include "error.h"

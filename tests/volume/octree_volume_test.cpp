@@ -22,7 +22,7 @@ Field oneBall(const std::string& kernel, double radius = 1.0, double density = 1
 
 class SingleBallSect3 : public ::testing::TestWithParam<std::string> {};
 
-// Sect. 3 with NOTES.md's exact radius: the estimate lies within the reported bounds, the bounds enclose
+// Sect. 3 with the exact radius of docs/method.md: the estimate lies within the reported bounds, the bounds enclose
 // the exact volume, and the error shrinks as the cells shrink.
 TEST_P(SingleBallSect3, MatchesExactSphereWithinBoundsAndConverges)
 {
