@@ -33,6 +33,23 @@ bool haveDisplay()
     return false;
 }
 
+// NAME or NAME:TAB, the tab's index for a panel made of tabs (matrices:2 is C in block form): shown and raised.
+QDockWidget* raisePanel(MainWindow& window, const std::string& name)
+{
+    const QStringList parts = QString::fromStdString(name).split(':');
+    QDockWidget* dock = window.findChild<QDockWidget*>(parts.front());
+    if (!dock) {
+        std::fprintf(stderr, "metavol gui: no panel named %s\n", parts.front().toStdString().c_str());
+        return nullptr;
+    }
+    if (parts.size() > 1)
+        if (auto* tabs = dock->findChild<QTabWidget*>())
+            tabs->setCurrentIndex(parts[1].toInt());
+    dock->show();
+    dock->raise();
+    return dock;
+}
+
 } // namespace
 
 int runGui(int argc, char** argv, const GuiOptions& options)
@@ -44,25 +61,37 @@ int runGui(int argc, char** argv, const GuiOptions& options)
     QApplication::setOrganizationName("MetaVol");
     QApplication::setApplicationName("metavol");
     QApplication app(argc, argv);
+    const bool batch = options.measureDragSteps > 0 || !options.screenshotPath.empty();
     MainWindow window;
+    window.setBatch(batch);
     if (!options.scenePath.empty()) {
         // A batch run must not wait on a message box; the error goes to stderr instead.
-        window.setQuietErrors(options.measureDragSteps > 0 || !options.screenshotPath.empty());
+        window.setQuietErrors(batch);
         if (!window.openScene(QString::fromStdString(options.scenePath)) && window.lastError().size()) {
-            if (options.measureDragSteps > 0 || !options.screenshotPath.empty())
+            if (batch)
                 throw InputError(window.lastError().toStdString());
         }
         window.setQuietErrors(false);
     }
     window.show();
-    if (options.measureDragSteps > 0 || !options.screenshotPath.empty()) {
+    window.fitToScreen(true); // now that the window manager's frame is known
+    // The options shape the window a person gets as much as a batch picture.
+    window.setPreserve(options.preserve);
+    if (!options.layers.empty()) {
+        const LayerSet layers = parseLayers(options.layers);
+        for (size_t i = 0; i < kLayerCount; ++i)
+            window.setLayer(Layer(i), layers.on[i]);
+    }
+    if (!batch) {
+        window.setFrame(options.frame);
+        if (options.lectureStep > 0)
+            window.setLectureStep(options.lectureStep);
+        if (!options.raiseDock.empty())
+            raisePanel(window, options.raiseDock);
+        return app.exec();
+    }
+    {
         int code = 0;
-        window.setPreserve(options.preserve);
-        if (!options.layers.empty()) {
-            const LayerSet layers = parseLayers(options.layers);
-            for (size_t i = 0; i < kLayerCount; ++i)
-                window.setLayer(Layer(i), layers.on[i]);
-        }
         QTimer::singleShot(300, &window, [&] {
             if (options.waitForSeries) {
                 QElapsedTimer waited;
@@ -76,24 +105,12 @@ int runGui(int argc, char** argv, const GuiOptions& options)
             window.setFrame(options.frame);
             if (options.lectureStep > 0)
                 window.setLectureStep(options.lectureStep);
-            QDockWidget* shown = nullptr;
-            if (!options.raiseDock.empty()) {
-                // NAME or NAME:TAB, the tab's index for a panel made of tabs (matrices:2 is C in block form).
-                const QStringList parts = QString::fromStdString(options.raiseDock).split(':');
-                shown = window.findChild<QDockWidget*>(parts.front());
-                if (!shown)
-                    std::fprintf(stderr, "metavol gui: no panel named %s\n", parts.front().toStdString().c_str());
-                else if (parts.size() > 1)
-                    if (auto* tabs = shown->findChild<QTabWidget*>())
-                        tabs->setCurrentIndex(parts[1].toInt());
-            }
+            QDockWidget* shown = options.raiseDock.empty() ? nullptr : raisePanel(window, options.raiseDock);
             if (shown && !options.screenshotPath.empty()) {
                 // A panel's screenshot: the panel alone, floated to a readable size.
                 shown->setFloating(true);
                 shown->resize(980, 620);
                 shown->show();
-                shown->raise();
-            } else if (shown) {
                 shown->raise();
             }
             for (int k = 0; k < 5; ++k) {
@@ -127,7 +144,6 @@ int runGui(int argc, char** argv, const GuiOptions& options)
         app.exec();
         return code;
     }
-    return app.exec();
 }
 
 } // namespace mv::ui

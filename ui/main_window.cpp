@@ -42,7 +42,10 @@
 
 #include <limits>
 #include <QRegularExpression>
+#include <QScrollArea>
 #include <QSettings>
+#include <QGuiApplication>
+#include <QScreen>
 #include <QToolButton>
 #include <QSlider>
 #include <QSpinBox>
@@ -160,7 +163,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     statusBar()->addPermanentWidget(progress_);
     statusBar()->addPermanentWidget(cancelButton_);
 
-    resize(1500, 950);
     readSettings();
     view_.setLayers(view_.layers());
     refresh();
@@ -196,6 +198,13 @@ void MainWindow::createActions()
     redo->setShortcut(QKeySequence::Redo);
     edit->addAction(undo);
     edit->addAction(redo);
+
+    // The first picture shows the liquid, the thing MetaVol is about; the influence spheres would hide it.
+    LayerSet first = view_.layers();
+    first[Layer::Influence] = false;
+    first[Layer::Surface] = surfaceAvailable();
+    view_.setLayers(first);
+    parameters_.surface = first[Layer::Surface];
 
     QMenu* viewMenu = viewMenu_ = menuBar()->addMenu("&View");
     QToolBar* layers = addToolBar("Layers");
@@ -291,10 +300,16 @@ void MainWindow::createDocks()
     octree_ = new OctreePanel(this);
     paramsPanel_ = new ParametersPanel(this);
     paramsPanel_->setViewParameters(parameters_);
+    // Each panel scrolls inside its dock, so that the docks' minimum sizes do not add up past a laptop's or a
+    // projector's screen (they summed to 1500 x 1062).
     auto dock = [this](QWidget* w, const QString& title, const char* name, Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name);
-        d->setWidget(w);
+        auto* scroll = new QScrollArea(d);
+        scroll->setWidget(w);
+        scroll->setWidgetResizable(true);
+        scroll->setFrameShape(QFrame::NoFrame);
+        d->setWidget(scroll);
         addDockWidget(area, d);
         return d;
     };
@@ -380,7 +395,7 @@ void MainWindow::createTimeline()
     frameBox_ = new QSpinBox(this);
     bar->addWidget(frameBox_);
     frameSlider_ = new QSlider(Qt::Horizontal, this);
-    frameSlider_->setMinimumWidth(400);
+    frameSlider_->setMinimumWidth(200);
     bar->addWidget(frameSlider_);
     connect(frameSlider_, &QSlider::valueChanged, this, &MainWindow::setFrame);
     connect(frameBox_, qOverload<int>(&QSpinBox::valueChanged), this, &MainWindow::setFrame);
@@ -395,6 +410,30 @@ void MainWindow::readSettings()
     const QByteArray state = settings.value("window/state").toByteArray();
     if (!state.isEmpty())
         restoreState(state);
+    fitToScreen(!geometry.isEmpty());
+}
+
+void MainWindow::fitToScreen(bool restored)
+{
+    const QScreen* screen = QGuiApplication::screenAt(geometry().center());
+    if (!screen)
+        screen = QGuiApplication::primaryScreen();
+    if (!screen)
+        return;
+    const QRect available = screen->availableGeometry();
+    // The frame the window manager adds: known once shown, a title bar's worth before.
+    const QSize frame = isVisible() ? frameGeometry().size() - geometry().size() : QSize(8, 32);
+    const QSize room = available.size() - frame;
+    if (!restored) {
+        resize(room);
+        move(available.topLeft());
+        return;
+    }
+    resize(std::min(width(), room.width()), std::min(height(), room.height()));
+    QRect g = frameGeometry();
+    g.moveLeft(std::clamp(g.left(), available.left(), std::max(available.left(), available.right() - g.width())));
+    g.moveTop(std::clamp(g.top(), available.top(), std::max(available.top(), available.bottom() - g.height())));
+    move(g.topLeft());
 }
 
 void MainWindow::writeSettings()
@@ -418,6 +457,8 @@ void MainWindow::updateRecentMenu()
 
 void MainWindow::addRecent(const QString& path)
 {
+    if (batch_)
+        return;
     QSettings settings;
     QStringList files = settings.value("recentFiles").toStringList();
     const QString absolute = QFileInfo(path).absoluteFilePath();
@@ -1031,7 +1072,8 @@ double MainWindow::measureDragRate(int ball, int steps)
 void MainWindow::closeEvent(QCloseEvent* event)
 {
     if (maybeSave()) {
-        writeSettings();
+        if (!batch_)
+            writeSettings();
         event->accept();
     } else {
         event->ignore();

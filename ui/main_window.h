@@ -82,6 +82,11 @@ public:
 
     // Errors go to a message box unless quiet (tests); the last one is kept either way.
     void setQuietErrors(bool quiet) { quietErrors_ = quiet; }
+    // A batch run (a screenshot, a drag measurement) reads the user's settings but never writes them: no
+    // window state, no recent files.
+    void setBatch(bool batch) { batch_ = batch; }
+    // Keeps the window within the screen's available geometry; on a first start it fills it.
+    void fitToScreen(bool restored);
     const QString& lastError() const { return lastError_; }
 
     const Scene& scene() const { return scene_; }
@@ -147,6 +152,7 @@ private:
     int selectedBall_ = -1;
     int selectedCell_ = -1;
     bool quietErrors_ = false;
+    bool batch_ = false;
     QString lastError_;
     bool dragging_ = false;
     bool renderPending_ = false;
