@@ -61,7 +61,7 @@ int main(int argc, char** argv)
         });
     std::map<double, Tally, std::greater<>> tally;
     std::printf("# metavol_error_estimate_bench: %zu scenes, --rel-error%s against the ray oracle (to 1e-8; "
-                "the turned grids to 1e-7 and blob-1000 to 1e-6, compared only at targets 100 times that)\n\n",
+                "the turned square sheets, grids and clusters to 1e-6, compared at targets 1e-3 and 1e-4)\n\n",
                 family.size(), certified ? " --certified" : "");
     if (rows)
         std::printf("| scene | balls | target | depth | true error | estimated | s | |\n|---|---|---|---|---|---|---|---|\n");
@@ -69,8 +69,8 @@ int main(int argc, char** argv)
         const double truth = reference(s);
         const Field field(s.balls, kernelByName(s.kernel), s.threshold);
         for (double target : kTargets) {
-            if (target < 100 * s.referenceTolerance)
-                continue; // the reference could decide the comparison
+            if (target < 100 * s.referenceTolerance || target < s.smallestTarget)
+                continue; // the reference could decide the comparison, or the run would take too long
             ErrorControlOptions control;
             control.relError = target;
             control.certified = certified;

@@ -31,6 +31,16 @@ std::vector<Ball> cubicGrid(int n, double spacing, double radius)
     return uniform(c, radius);
 }
 
+std::vector<Ball> squareSheet(int n, double spacing, double radius)
+{
+    std::vector<Vec3> c;
+    const double o = -0.5 * (n - 1) * spacing;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            c.emplace_back(o + i * spacing, o + j * spacing, 0.0);
+    return uniform(c, radius);
+}
+
 std::vector<Ball> line(int n, double spacing, double radius, const Vec3& direction)
 {
     std::vector<Vec3> c;
@@ -52,7 +62,9 @@ std::vector<Ball> cluster(int n, double spread, double rMin, double rMax, unsign
     return balls;
 }
 
-// The reference cluster repeated on a grid of cells `spacing` apart, each copy turned at random.
+// The reference cluster repeated on a grid of cells `spacing` apart, each copy turned at random about the
+// origin. The spacing must exceed twice the cluster's reach from the origin, so that no two copies' influence
+// spheres meet (Fig. 3's five balls reach 5.3 from ball 0: 12 apart).
 std::vector<Ball> copies(const std::vector<Ball>& reference, int count, double spacing, unsigned seed)
 {
     std::mt19937 rng(seed);
@@ -140,7 +152,7 @@ std::vector<FamilyScene> sceneFamily(bool large)
 {
     std::vector<FamilyScene> f;
     const auto add = [&](std::string name, std::string kernel, double t0, std::vector<Ball> balls) {
-        f.push_back({std::move(name), std::move(kernel), t0, balls, balls, 1, 1e-8});
+        f.push_back({std::move(name), std::move(kernel), t0, balls, balls, 1, 1e-8, 1e-6});
     };
     const auto bundled = [&](const std::string& file, bool lastFrame) {
         const Scene s = loadData(file);
@@ -165,31 +177,38 @@ std::vector<FamilyScene> sceneFamily(bool large)
     add("hex-sheet-on-lattice-1", "murakami", 0.3, alignedWith(sheet, 1));
     add("hex-sheet-on-lattice-0-wyvill", "wyvill", 0.3, alignedWith(sheet, 0));
 
-    const std::vector<Ball> grid = cubicGrid(4, 0.9, 1.0);
+    // Square lattices on the plane z = 0, and small cubic grids. (A 4 x 4 x 4 grid was tried: the oracle's
+    // quadrature did not converge on it within half an hour.)
+    const std::vector<Ball> square = squareSheet(6, 0.9, 1.0);
     for (const char* kernel : {"murakami", "wyvill", "nishimura"})
-        add(std::string("grid-4x4x4-") + kernel, kernel, 0.5, grid);
-    // A turned grid's silhouettes cross the oracle's shadow breaks everywhere: to 1e-8 it would take an hour.
-    add("grid-4x4x4-tilted", "murakami", 0.5, transformed(grid, 1.1, 0.4, 0.7));
-    f.back().referenceTolerance = 1e-7;
-    add("grid-4x4x4-on-lattice-1", "murakami", 0.5, alignedWith(grid, 1));
-    f.back().referenceTolerance = 1e-7;
+        add(std::string("square-sheet-") + kernel, kernel, 0.3, square);
+    add("square-sheet-on-lattice-1", "murakami", 0.3, alignedWith(square, 1));
+    add("square-sheet-tilted", "murakami", 0.3, transformed(square, 0.7, 0.3, 1.2));
+    add("grid-3x3x3", "murakami", 0.5, cubicGrid(3, 0.9, 1.0));
     add("grid-porous", "murakami", 0.9, cubicGrid(3, 1.0, 1.0));
+    // The turned sheets' silhouettes cross the oracle's shadow breaks everywhere, and the grids' rays meet
+    // many silhouettes: their references are to 1e-6, compared at targets 1e-3 and 1e-4 only.
+    for (auto it = f.end() - 4; it != f.end(); ++it)
+        it->referenceTolerance = 1e-6;
 
     add("line-x", "murakami", 0.4, line(12, 0.8, 1.0, Vec3::UnitX()));
     add("line-diagonal", "wyvill", 0.4, line(12, 0.8, 1.0, Vec3(1, 1, 1)));
     add("line-nishimura", "nishimura", 0.35, line(8, 0.7, 1.0, Vec3::UnitY()));
-    add("cluster-100", "murakami", 0.3, cluster(100, 3.0, 0.4, 1.0, 11));
-    add("cluster-100-nishimura", "nishimura", 0.3, cluster(100, 3.0, 0.4, 1.0, 12));
+    // Random clusters are kept small: on 100 balls (and on blob-1000) the oracle did not converge in a
+    // quarter of an hour, even to 1e-6.
+    add("cluster-20", "murakami", 0.3, cluster(20, 2.0, 0.5, 1.0, 11));
+    add("cluster-20-nishimura", "nishimura", 0.3, cluster(20, 2.0, 0.5, 1.0, 12));
+    for (auto it = f.end() - 2; it != f.end(); ++it)
+        it->referenceTolerance = 1e-6;
     add("one-far-pair", "murakami", 0.5, uniform({Vec3::Zero(), Vec3(40, 0, 0)}, 1.0));
     add("small-and-large", "murakami", 0.25, {{Vec3::Zero(), 2.0, 1.0}, {Vec3(3.5, 0, 0), 0.3, 1.0}});
 
-    bundled("blob-1000.json", false);
-    f.back().referenceTolerance = 1e-6;
 
     const std::vector<Ball> five = loadData("fig3-five-balls.json").balls;
     if (large) {
-        f.push_back({"fig3-copies-2000", "murakami", 0.25, copies(five, 400, 8.0, 5), five, 400, 1e-8});
-        f.push_back({"fig3-copies-100000", "murakami", 0.25, copies(five, 20000, 8.0, 6), five, 20000, 1e-8});
+        f.push_back({"fig3-copies-2000", "murakami", 0.25, copies(five, 400, 12.0, 5), five, 400, 1e-8, 1e-6});
+        f.push_back({"fig3-copies-100000", "murakami", 0.25, copies(five, 20000, 12.0, 6), five, 20000, 1e-8, 1e-6});
+        f.back().smallestTarget = 1e-4; // 1e-6 would take a quarter of an hour on 2 cores
     }
     return f;
 }

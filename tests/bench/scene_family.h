@@ -19,8 +19,9 @@ struct FamilyScene {
     std::vector<Ball> reference;
     double copies = 1;
     // The oracle's tolerance for the reference: kReferenceTolerance, coarser where the oracle would take an
-    // hour (blob-1000, turned grids); targets below a hundred times it are not compared.
+    // hour (turned sheets, grids, clusters); targets below a hundred times it are not compared.
     double referenceTolerance = 1e-8;
+    double smallestTarget = 1e-6; // the benchmark's targets go down to this
 };
 
 // Every scene of the family, in a fixed order. large = false leaves out those over 2,000 balls.

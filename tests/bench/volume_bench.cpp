@@ -49,8 +49,12 @@ auto fastestOf(int runs, Fn&& fn)
     return best;
 }
 
+// The ray oracle's volume to 1e-8; NaN for scenes over 100 balls, on which the oracle does not converge in
+// reasonable time (blob-1000: over a quarter of an hour even to 1e-6). Those get times and bounds only.
 double referenceVolume(const Scene& scene)
 {
+    if (scene.balls.size() > 100)
+        return NAN;
     return oracle::referenceVolume(oracle::oracleScene(scene), scene.name);
 }
 
@@ -73,7 +77,8 @@ void benchCertified(const Field& field, double reference)
         }).value;
         const DepthEstimate& e = v.estimate;
         std::printf("| %.0e | %d | %.10g | %.10g | %.2e | %s | %llu | %.4f |\n", target, v.result.depth, e.lower, e.upper,
-                    0.5 * (e.upper - e.lower) / e.lower, e.lower <= reference && reference <= e.upper ? "yes" : "NO",
+                    0.5 * (e.upper - e.lower) / e.lower,
+                    std::isnan(reference) ? "(no reference)" : e.lower <= reference && reference <= e.upper ? "yes" : "NO",
                     (unsigned long long)v.result.evaluations, v.result.seconds);
     }
 }
@@ -130,6 +135,10 @@ void benchScene(const std::string& file, double target)
         }
     }
 
+    if (std::isnan(reference)) {
+        std::printf("\n(no independent reference for this scene: the baselines are not compared)\n");
+        return;
+    }
     // The baselines must meet the same requirement: a true error at most the target (the subdivision's own
     // is usually far smaller, since its estimate is conservative).
     const double equal = std::max(achieved, target);

@@ -67,9 +67,12 @@ TEST(ErrorControlSect3, TrueErrorWithinTheTargetOnSmallScenes)
         if (s.balls.size() > 40 || s.name.rfind("drops", 0) == 0)
             continue; // the benchmark covers the larger ones (metavol_error_estimate_bench)
         const Field field(s.balls, kernelByName(s.kernel), s.threshold);
-        const double truth = oracleVolume(s.kernel, s.threshold, s.reference, s.name) * s.copies;
+        const oracle::OracleScene reference = oracle::oracleScene(s.kernel, s.threshold, s.reference);
+        const double truth =
+            s.copies * oracle::cachedRayVolume(reference, s.referenceTolerance, oracle::referencesFile(), s.name);
         for (double target : {1e-3, 1e-5})
-            expectHonest(field, truth, target, s.name);
+            if (target >= 100 * s.referenceTolerance) // else the reference could decide the comparison
+                expectHonest(field, truth, target, s.name);
     }
 }
 
