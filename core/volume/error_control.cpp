@@ -17,6 +17,8 @@ constexpr int kSecondLattice = 1;
 // much per level when a coarser level's spread stands in for the finest one's; it falls 8 to 15 times on
 // the benchmark's scenes once the cells resolve the surface.
 constexpr double kNoiseFallPerLevel = 4;
+// The finest edge that resolves a ball: its influence sphere is then at least eight cells across.
+constexpr double kResolvingEdgePerRadius = 0.25;
 
 std::string number(double v)
 {
@@ -35,7 +37,7 @@ std::string unresolvable(const Field& field, int levels, int maxDepth)
         hi = hi.cwiseMax(b.center + Vec3::Constant(b.radius));
         smallest = std::min(smallest, b.radius);
     }
-    levels = std::max(levels, int(std::ceil(std::log2((hi - lo).maxCoeff() / (0.25 * smallest)))));
+    levels = std::max(levels, int(std::ceil(std::log2((hi - lo).maxCoeff() / (kResolvingEdgePerRadius * smallest)))));
     return "the scene spans " + number((hi - lo).maxCoeff()) + " but its smallest influence radius is " +
            number(smallest) + ": cells small enough for that ball would need " + std::to_string(levels) +
            " levels of subdivision, more than the " + std::to_string(maxDepth) +
@@ -54,7 +56,7 @@ int resolutionDepth(const Field& field, const LatticePlacement& placement)
     int depth = 0;
     const LatticeFrame frame = latticeFrame(field.balls(), placement, 0, depth, kMaxDepth);
     int d = 0;
-    while (d < kMaxDepth && std::ldexp(frame.rootEdge, -d) > 0.25 * smallest)
+    while (d < kMaxDepth && std::ldexp(frame.rootEdge, -d) > kResolvingEdgePerRadius * smallest)
         ++d;
     return d;
 }

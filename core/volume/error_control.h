@@ -32,7 +32,7 @@ struct ControlledVolume {
 };
 
 // The depth at which the finest cells of this placement resolve every ball: an edge at most a quarter of
-// the smallest influence radius.
+// the smallest influence radius, so that every influence sphere is at least eight cells across.
 int resolutionDepth(const Field& field, const LatticePlacement& placement);
 
 // The estimate from two passes at one depth on two unrelated general lattices, each with its estimates at
