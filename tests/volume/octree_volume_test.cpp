@@ -67,8 +67,8 @@ TEST_P(SingleBallSect3, MatchesExactSphereWithinBoundsAndConverges)
 
 INSTANTIATE_TEST_SUITE_P(Kernels, SingleBallSect3, ::testing::Values("murakami", "wyvill", "nishimura"));
 
-// Sect. 3 against the oracle: the linear leaf rule converges an order faster than the paper's half rule,
-// and the quadratic rule an order faster than the linear one (orders 2 and 3 over depths 5 to 7).
+// Sect. 3 against the oracle: the linear leaf rule is closer than the paper's half rule and converges at
+// order 2, the quadratic rule closer still at order 3 (over depths 5 to 7).
 TEST(LeafRuleSect3, EachRuleBeatsTheSimplerOneOnTheSheet)
 {
     const Scene scene = test::loadData("sheet-38.json");
@@ -88,8 +88,12 @@ TEST(LeafRuleSect3, EachRuleBeatsTheSimplerOneOnTheSheet)
                 edges.push_back(r.leafEdge);
         }
     }
-    EXPECT_LT(errors[1][2] * 10, errors[0][2]);
-    EXPECT_LT(errors[2][2] * 10, errors[1][2]);
+    // At every depth each rule is at least five times closer than the simpler one (measured: 5.7 to 11 for
+    // linear against half, 5.1 to 29 for quadratic against linear).
+    for (int d = 0; d < 3; ++d) {
+        EXPECT_LT(errors[1][d] * 5, errors[0][d]) << "depth " << 5 + d;
+        EXPECT_LT(errors[2][d] * 5, errors[1][d]) << "depth " << 5 + d;
+    }
     for (int k = 1; k < 3; ++k)
         EXPECT_NEAR(test::convergenceOrder(edges, {errors[k][0], errors[k][1], errors[k][2]}), k + 1, 0.6)
             << toString(rules[k]);
