@@ -702,7 +702,7 @@ void MainWindow::redraw()
 void MainWindow::updateStatus()
 {
     const VolumeResult& v = snapshot_.volume;
-    QString volume = QString("V = %1 [%2, %3]").arg(human(v.volume), human(v.lower), human(v.upper));
+    QString volume = QString("V = %1 (certified %2 to %3)").arg(human(v.volume), human(v.lower), human(v.upper));
     if (snapshot_.estimatedError >= 0 && v.volume > 0)
         volume += QString(" est. rel. error %1").arg(human(snapshot_.estimatedError / v.volume));
     else

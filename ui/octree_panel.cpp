@@ -136,9 +136,12 @@ void OctreePanel::showCell(const FrameSnapshot& snapshot, int index, const CellI
     const QString state = cell.split ? "undetermined, split" : toString(cell.state);
     // A finest undetermined cell counts the leaf rule's fraction of its volume as liquid (Sect. 3).
     const QString leaf = cell.state == CellState::Undetermined && !cell.split
-                             ? QString("<br>leaf estimate (%1 rule): %2% of the cell counted as liquid")
+                             ? QString("<br>leaf estimate (%1 rule): %2% of the cell counted as liquid"
+                                       "<br>certified: between %3% and %4% of the cell is liquid")
                                    .arg(toString(snapshot.leaf))
                                    .arg(100 * cell.fraction, 0, 'f', 1)
+                                   .arg(100 * cell.certified.lo, 0, 'f', 2)
+                                   .arg(100 * cell.certified.hi, 0, 'f', 2)
                              : QString();
     cellText_->setText(
         QString("<b>cell %1</b>, level %2: %3<br>"
