@@ -15,7 +15,7 @@ template <typename Derived>
 class KernelWith : public Kernel {
 public:
     static double slope(double u) { return Derived::dg(u); }
-    // Ranges of g and dg over [uLo, uHi], uLo < 1: the ends, and both sides of every join and of 1 inside.
+    // Ranges of g and dg over [uLo, uHi], uLo < 1: the ends, and both sides of every join and of 1 in it.
     static void factorRanges(double uLo, double uHi, Range& factor, Range& slopeRange)
     {
         factor = {Derived::g(uLo), Derived::g(uLo)};
@@ -27,8 +27,10 @@ public:
         };
         constexpr double kBelowOne = 1 - 0x1p-53;
         take(uHi < 1 ? uHi : kBelowOne);
+        // A join at an end, or within rounding of it, counts as inside: the second derivative jumps there, and a
+        // u rounded up onto the join must still see the side it came from.
         for (double join : Derived::kJoins)
-            if (join > uLo && join < uHi) {
+            if (join >= uLo * (1 - 0x1p-40) && join <= uHi * (1 + 0x1p-40)) {
                 take(std::nextafter(join, 0.0));
                 take(join);
                 take(std::nextafter(join, 1.0));

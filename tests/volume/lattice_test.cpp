@@ -106,8 +106,11 @@ TEST(LatticePlacement, EpsLatticeIsOneGridOfSpace)
     const VolumeResult alone = subdivisionVolume(Field(balls, k, 0.25), o);
     balls.push_back(Ball{Vec3(9.25, -4.125, 2.0), 0.7, 1.0});
     const VolumeResult both = subdivisionVolume(Field(balls, k, 0.25), o);
-    EXPECT_NE(alone.lattice.rootLo, both.lattice.rootLo);
     EXPECT_EQ(alone.leafEdge, both.leafEdge);
+    // The two roots differ by whole cells: their corners lie on one grid.
+    const Vec3 cells = (both.lattice.rootLo - alone.lattice.rootLo) / alone.leafEdge;
+    for (int a = 0; a < 3; ++a)
+        EXPECT_NEAR(cells[a], std::round(cells[a]), 1e-9) << a;
     const double far = test::singleBallVolume(k, 0.7, 1.0, 0.25);
     EXPECT_NEAR(both.volume - alone.volume, far, 1e-4 * far);
     const Vec3 steps = o.placement.axes * Vec3(-1125, 577, -330) * both.leafEdge;
