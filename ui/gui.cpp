@@ -74,7 +74,9 @@ int runGui(int argc, char** argv, const GuiOptions& options)
         window.setQuietErrors(false);
     }
     window.show();
-    window.fitToScreen(true); // now that the window manager's frame is known
+    window.fitToScreen(true);
+    // Once more when the window manager has decorated the window and its frame is known.
+    QTimer::singleShot(500, &window, [&window] { window.fitToScreen(true); });
     // The options shape the window a person gets as much as a batch picture.
     window.setPreserve(options.preserve);
     if (!options.layers.empty()) {

@@ -421,8 +421,10 @@ void MainWindow::fitToScreen(bool restored)
     if (!screen)
         return;
     const QRect available = screen->availableGeometry();
-    // The frame the window manager adds: known once shown, a title bar's worth before.
-    const QSize frame = isVisible() ? frameGeometry().size() - geometry().size() : QSize(8, 32);
+    // The frame the window manager adds: known once it has decorated the window, a title bar's worth before.
+    QSize frame = frameGeometry().size() - geometry().size();
+    if (frame.width() <= 0 && frame.height() <= 0)
+        frame = QSize(8, 32);
     const QSize room = available.size() - frame;
     if (!restored) {
         resize(room);
