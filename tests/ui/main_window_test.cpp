@@ -19,6 +19,7 @@
 #include <QComboBox>
 #include <QLineEdit>
 #include <QMouseEvent>
+#include <QScreen>
 #include <QTableWidget>
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -91,6 +92,26 @@ TEST_F(MainWindowTest, OpensOnTheDefaultScene)
         for (int x = 0; x < image.width() && !varied; x += 7)
             varied = std::abs(qGray(image.pixel(x, y)) - qGray(corner)) > 40;
     EXPECT_TRUE(varied);
+}
+
+// The window issue: every panel fits a 1280 x 720 projector beside the view (the docks' minimum sizes summed
+// to 1500 x 1062), a first start fills the screen it has without passing it, and the first picture shows the
+// liquid, not the influence spheres.
+TEST_F(MainWindowTest, FitsA1280x720ScreenAndOpensOnTheLiquid)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("default.json")));
+    const QSize least = window->minimumSizeHint();
+    EXPECT_LE(least.width(), 1280 - 8);
+    EXPECT_LE(least.height(), 720 - 32);
+    window->fitToScreen(false);
+    QApplication::processEvents();
+    const QRect available = window->screen()->availableGeometry();
+    EXPECT_TRUE(available.contains(window->frameGeometry())) << window->frameGeometry().width() << " x "
+                                                             << window->frameGeometry().height();
+    EXPECT_GT(window->width(), available.width() / 2); // it uses the screen
+    EXPECT_FALSE(window->view().layers()[Layer::Influence]);
+    if (window->layerAction(Layer::Surface)->isEnabled())
+        EXPECT_TRUE(window->view().layers()[Layer::Surface]);
 }
 
 TEST_F(MainWindowTest, EachLayerTogglesTheViewAndThePicture)
