@@ -1,4 +1,5 @@
 #include "ui/main_window.h"
+#include "ui/screen_fit.h"
 
 #include "error.h"
 #include "field/field.h"
@@ -44,8 +45,6 @@
 #include <QRegularExpression>
 #include <QScrollArea>
 #include <QSettings>
-#include <QGuiApplication>
-#include <QScreen>
 #include <QToolButton>
 #include <QSlider>
 #include <QSpinBox>
@@ -415,27 +414,7 @@ void MainWindow::readSettings()
 
 void MainWindow::fitToScreen(bool restored)
 {
-    const QScreen* screen = QGuiApplication::screenAt(geometry().center());
-    if (!screen)
-        screen = QGuiApplication::primaryScreen();
-    if (!screen)
-        return;
-    const QRect available = screen->availableGeometry();
-    // The frame the window manager adds: known once it has decorated the window, a title bar's worth before.
-    QSize frame = frameGeometry().size() - geometry().size();
-    if (frame.width() <= 0 && frame.height() <= 0)
-        frame = QSize(8, 32);
-    const QSize room = available.size() - frame;
-    if (!restored) {
-        resize(room);
-        move(available.topLeft());
-        return;
-    }
-    resize(std::min(width(), room.width()), std::min(height(), room.height()));
-    QRect g = frameGeometry();
-    g.moveLeft(std::clamp(g.left(), available.left(), std::max(available.left(), available.right() - g.width())));
-    g.moveTop(std::clamp(g.top(), available.top(), std::max(available.top(), available.bottom() - g.height())));
-    move(g.topLeft());
+    ui::fitToScreen(*this, restored);
 }
 
 void MainWindow::writeSettings()
