@@ -21,6 +21,18 @@ struct BallView {
     const double* radiusSq;    // R^2
 };
 
+// sum q f over some balls, near a box: value, gradient and Hessian (xx, yy, zz, xy, xz, yz) at a point p,
+// and an entrywise enclosure of the Hessian over the box, from each ball's exact ranges of g and dg/du over
+// its [u_min, u_max] on the box and interval products of the offsets. magnitude[e] sums the balls' largest
+// |term| of entry e's range, which bounds the rounding of the sums.
+struct TermSums {
+    double value = 0;
+    double gradient[3] = {};
+    double hessian[6] = {};
+    Range hessianRange[6] = {};
+    double magnitude[6] = {};
+};
+
 // A metaball density function f(s), s = r / R (paper Sect. 2, Fig. 1): f(0) = 1, f(1) = 0,
 // f'(0) = f'(1) = 0, decreasing on [0, 1] and 0 for s >= 1. The hot paths take u = s^2, which
 // saves a square root per ball. Adding a kernel is one file with a subclass, listed in kernel_registry.cpp.
@@ -59,12 +71,12 @@ public:
     virtual Range naturalRangeSq(double uLo, double uHi) const = 0;
     // Exact ranges of gradientFactorSq and of gradientFactorSlopeSq over u in [uLo, uHi] (both 0 for u >= 1).
     virtual void factorRangesSq(double uLo, double uHi, Range& factor, Range& slope) const = 0;
-    // An entrywise enclosure of the Hessian of sum q f over the box [lo, hi] for the balls ids[0..n), as xx,
-    // yy, zz, xy, xz, yz, from each ball's exact ranges of g and dg/du over its [u_min, u_max] on the box and
-    // interval products of the offsets; magnitude[e] sums the balls' largest |term| of entry e, which bounds
-    // the rounding of the sums. The certified leaf bound's remainder comes from it.
-    virtual void hessianEnclosure(const double lo[3], const double hi[3], const BallView& balls, const uint32_t* ids,
-                                  size_t n, Range out[6], double magnitude[6]) const = 0;
+    // The sums over the balls ids[0..n) that the certified bounds build their Taylor model from (TermSums).
+    // With kinked non-null, a ball whose [u_min, u_max] on the box [lo, hi] holds 1 or one of the kernel's
+    // joins, where f'' jumps, is left out of the sums and its id written to kinked; the number of those is
+    // returned. p should lie in the box.
+    virtual size_t termSums(const double p[3], const double lo[3], const double hi[3], const BallView& balls,
+                            const uint32_t* ids, size_t n, TermSums& out, uint32_t* kinked) const = 0;
 
     double value(double s) const { return s >= 1 ? 0.0 : valueSq(s * s); }
     double derivative(double s) const { return s >= 1 ? 0.0 : gradientFactorSq(s * s) * s; }

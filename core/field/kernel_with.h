@@ -46,11 +46,23 @@ public:
         }
         factorRanges(uLo, uHi, factor, slopeRange);
     }
-    void hessianEnclosure(const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids, size_t n,
-                          Range out[6], double magnitude[6]) const final
+    // Whether [uLo, uHi] holds 1 or a join, within rounding: there the term's Hessian jumps.
+    static bool kinkedOn(double uLo, double uHi)
+    {
+        if (uHi >= 1 - 0x1p-40)
+            return true;
+        for (double join : Derived::kJoins)
+            if (join >= uLo * (1 - 0x1p-40) && join <= uHi * (1 + 0x1p-40))
+                return true;
+        return false;
+    }
+    size_t termSums(const double p[3], const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids,
+                    size_t n, TermSums& out, uint32_t* kinked) const final
     {
         // The Hessian of q f(|d| / R) is q / R^2 (g I + 2 / R^2 dg d d^T), d = p - c (kernel.h).
-        double eLo[6] = {}, eHi[6] = {}, mag[6] = {};
+        TermSums s;
+        double eLo[6] = {}, eHi[6] = {};
+        size_t kinks = 0;
         for (size_t k = 0; k < n; ++k) {
             const uint32_t i = ids[k];
             const double c[3] = {b.x[i], b.y[i], b.z[i]};
@@ -69,24 +81,40 @@ public:
             uHi *= inv;
             if (uLo >= 1)
                 continue; // the box misses the influence sphere: the term is 0 there
+            if (kinked && kinkedOn(uLo, uHi)) {
+                kinked[kinks++] = i;
+                continue;
+            }
+            const double q = b.density[i];
+            const double d[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
+            const double u = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * inv;
+            s.value += q * Derived::f(u);
+            const double w = q * Derived::g(u) * inv, v = 2 * q * slope(u) * inv * inv;
+            for (int a = 0; a < 3; ++a) {
+                s.gradient[a] += w * d[a];
+                s.hessian[a] += w + v * d[a] * d[a];
+            }
+            s.hessian[3] += v * d[0] * d[1];
+            s.hessian[4] += v * d[0] * d[2];
+            s.hessian[5] += v * d[1] * d[2];
             Range g, dg;
             factorRanges(uLo, uHi, g, dg);
-            const double w = b.density[i] * inv, v = 2 * b.density[i] * inv * inv;
+            const double wr = q * inv, vr = 2 * q * inv * inv;
             const auto add = [&](int e, double termLo, double termHi) {
                 eLo[e] += termLo;
                 eHi[e] += termHi;
-                mag[e] += std::max(std::fabs(termLo), std::fabs(termHi));
+                s.magnitude[e] += std::max(std::fabs(termLo), std::fabs(termHi));
             };
-            // v dg times [p_lo, p_hi]: the hull of the four products.
+            // vr dg times [p_lo, p_hi]: the hull of the four products.
             const auto scaled = [&](double pLo, double pHi, double& rLo, double& rHi) {
                 const double p1 = dg.lo * pLo, p2 = dg.lo * pHi, p3 = dg.hi * pLo, p4 = dg.hi * pHi;
-                rLo = v * std::min(std::min(p1, p2), std::min(p3, p4));
-                rHi = v * std::max(std::max(p1, p2), std::max(p3, p4));
+                rLo = vr * std::min(std::min(p1, p2), std::min(p3, p4));
+                rHi = vr * std::max(std::max(p1, p2), std::max(p3, p4));
             };
             for (int a = 0; a < 3; ++a) {
                 double sLo, sHi;
                 scaled(near2[a], far2[a], sLo, sHi);
-                add(a, w * g.lo + sLo, w * g.hi + sHi);
+                add(a, wr * g.lo + sLo, wr * g.hi + sHi);
             }
             const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
             for (int e = 0; e < 3; ++e) {
@@ -98,10 +126,10 @@ public:
                 add(3 + e, sLo, sHi);
             }
         }
-        for (int e = 0; e < 6; ++e) {
-            out[e] = {eLo[e], eHi[e]};
-            magnitude[e] = mag[e];
-        }
+        for (int e = 0; e < 6; ++e)
+            s.hessianRange[e] = {eLo[e], eHi[e]};
+        out = s;
+        return kinks;
     }
     double valueSq(double u) const final { return Derived::f(u); }
     double gradientFactorSq(double u) const final { return Derived::g(u); }

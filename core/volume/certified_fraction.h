@@ -4,16 +4,28 @@
 
 namespace mv {
 
-// A certified enclosure [lo, hi] of the fraction of the cell where F > 0 (issue 14). With F's value and
-// gradient at the centre c and an entrywise enclosure [H] of F's Hessian over the cell, Taylor's theorem in
-// integral form gives, for every x with c + x in the cell,
-//     F(c) + g . x + r_lo <= F(c + x) <= F(c) + g . x + r_hi,    r in (1/2) x^T [H] x,
-// which holds for the kernels' C^1 fields (their gradients are Lipschitz; the Hessian exists almost
-// everywhere and [H] covers both sides of an influence sphere). So {F_lin + r_lo > 0} and
-// {F_lin + r_hi > 0}, two exact plane cuts of the cell, hold {F > 0} between them, once widened by the
-// rounding bounds. Where the gradient is small the planes leave the cell and the interval widens to [0, 1].
-// value and gradient are F and grad F at the cell's centre over the same balls.
-Range certifiedFraction(const Field& field, const Box& cell, const uint32_t* ids, size_t count, double value,
-                        const Vec3& gradient, const RoundingBound& rounding);
+// How far certifiedFraction splits a cell where its interval is wide: a box is split in eight while its two
+// planes lie more than `width` of its size apart, down to 2^-levels of the cell's edge. Level 0 is the one
+// plane pair of the whole cell; each level costs up to eight more Hessian enclosures where it splits.
+struct BoxRefinement {
+    int levels = 0;
+    double width = 0.05;
+};
+
+// A certified enclosure [lo, hi] of the fraction of the cell where F > 0 (issue 14, docs/method.md
+// "Certified bounds"). F is modelled about the cell's centre c by Taylor's theorem in integral form: for
+// every x with c + x in the cell,
+//     F(c + x) = F(c) + g . x + (1/2) x^T M x + (1/2) x^T (H(xi) - M) x,
+// with M the Hessian at c and H(xi) inside an entrywise enclosure [H] of the Hessian over the cell; this
+// holds for the kernels' C^1 fields (their gradients are Lipschitz, and [H] covers both sides of every join).
+// On a box of the cell the model gives two planes that hold {F > 0} between them once widened by the
+// rounding bounds, and the exact volumes of the two plane cuts bound the box's fraction. Where the interval
+// is wide, the box is split in eight (BoxRefinement) and each sub-box gets a model of its own: the quadratic
+// term shrinks with the box's size squared, so the width falls four times per level where the surface is
+// smooth, and a ball's jump in f'' only widens the sub-boxes it crosses. Where the gradient is small the
+// interval widens to [0, 1].
+// boxes, when given, is incremented by the number of boxes modelled (1 when the cell is not split).
+Range certifiedFraction(const Field& field, const Box& cell, const uint32_t* ids, size_t count,
+                        const RoundingBound& rounding, const BoxRefinement& refinement, uint32_t* boxes = nullptr);
 
 } // namespace mv

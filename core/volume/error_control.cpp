@@ -102,8 +102,10 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
         throw InputError(unresolvable(field, resolving, control.maxDepth));
     int depth = std::clamp(std::max(control.startDepth, resolving), 2, control.maxDepth);
     // Certified bounds need one lattice and no coarser levels: a bound holds on any lattice.
-    if (control.certified)
+    if (control.certified) {
         options.successiveDepths = false;
+        options.refinement = kCertifiedRefinement;
+    }
     for (;;) {
         options.depth = depth;
         options.placement = first;

@@ -6,6 +6,11 @@
 
 namespace mv {
 
+// How --certified splits wide finest cells: boxes down to an eighth of the cell's edge, while their two
+// planes lie more than 0.05 of their size apart. Per unit of width gained that costs about half what a
+// deeper lattice does (on blob-1000 at depth 8: 239x narrower than the paper's enclosure for 8x the time).
+constexpr BoxRefinement kCertifiedRefinement{3, 0.05};
+
 struct ErrorControlOptions {
     double relError = 1e-4; // target relative error of the volume
     int startDepth = 5;     // first depth tried; raised until the finest cells resolve the smallest ball

@@ -182,28 +182,20 @@ double quadraticFraction(const SecondOrderSample& s, const Vec3& edge)
 } // namespace
 
 LeafEstimate evaluateLeaf(const Field& field, const Box& cell, const uint32_t* ids, size_t count, LeafRule rule,
-                          const RoundingBound* rounding)
+                          const RoundingBound* rounding, const BoxRefinement& refinement)
 {
     LeafEstimate out;
     const Vec3 c = cell.center();
     const Vec3 edge = cell.size();
-    double value = 0;
-    Vec3 gradient = Vec3::Zero();
     if (rule == LeafRule::Quadratic) {
-        const SecondOrderSample s = field.secondOrderOver(c, ids, count);
-        out.fraction = quadraticFraction(s, edge);
-        value = s.value;
-        gradient = s.gradient;
-    } else if (rule == LeafRule::Linear || rounding) {
+        out.fraction = quadraticFraction(field.secondOrderOver(c, ids, count), edge);
+    } else if (rule == LeafRule::Linear) {
         const FieldSample s = field.sampleOver(c, ids, count);
-        if (rule == LeafRule::Linear)
-            out.fraction = planeCutFraction(s.value, s.gradient, edge);
-        value = s.value;
-        gradient = s.gradient;
+        out.fraction = planeCutFraction(s.value, s.gradient, edge);
     }
     if (!rounding)
         return out;
-    out.certified = certifiedFraction(field, cell, ids, count, value, gradient, *rounding);
+    out.certified = certifiedFraction(field, cell, ids, count, *rounding, refinement, &out.certifiedBoxes);
     if (rule != LeafRule::Half)
         out.fraction = std::clamp(out.fraction, out.certified.lo, out.certified.hi);
     return out;

@@ -1,6 +1,7 @@
 #pragma once
 #include "enum_names.h"
 #include "field/field.h"
+#include "volume/certified_fraction.h"
 #include "volume/rounding_bound.h"
 
 namespace mv {
@@ -42,13 +43,14 @@ double planeCutFraction(double value, const Vec3& gradient, const Vec3& edge);
 struct LeafEstimate {
     double fraction = 0.5;
     Range certified{0, 1};
+    uint32_t certifiedBoxes = 0; // the boxes certifying took a Hessian enclosure over (1 unless split)
 };
 
 // ids are the balls that meet the cell (others may be listed: they add exactly 0). Linear and Quadratic
 // cost one field evaluation (value and derivatives at the centre), Half none; certifying adds an enclosure
 // of the Hessian over the cell (rounding non-null), with the value and gradient at the centre for Half too.
 LeafEstimate evaluateLeaf(const Field& field, const Box& cell, const uint32_t* ids, size_t count, LeafRule rule,
-                          const RoundingBound* rounding);
+                          const RoundingBound* rounding, const BoxRefinement& refinement = {});
 
 // The rule's fraction alone.
 double leafFraction(const Field& field, const Box& cell, const uint32_t* ids, size_t count, LeafRule rule);

@@ -24,6 +24,7 @@ struct SubdivisionOptions {
     LeafRule leaf = LeafRule::Quadratic;
     LatticePlacement placement = generalPlacement(0);
     bool certify = true;     // certified bounds for the finest undetermined cells (costs a Hessian enclosure)
+    BoxRefinement refinement;  // how far the certified bounds split a wide finest cell
     bool successiveDepths = true; // also the estimates at depth - 1 .. depth - 3 (VolumeResult::coarser)
     uint64_t cellBudget = kDefaultCellBudget; // visited cells; the job is refused or stopped past it
 };

@@ -248,11 +248,16 @@ private:
             ++sums.evaluations;
             sums.ballTerms += count;
         }
+        if (leaf.certifiedBoxes > 1) { // the split boxes' own evaluations
+            sums.evaluations += leaf.certifiedBoxes - 1;
+            sums.ballTerms += uint64_t(leaf.certifiedBoxes - 1) * count;
+        }
     }
 
     LeafEstimate leafOf(const Box& box, const uint32_t* ids, size_t count) const
     {
-        return evaluateLeaf(local_, box, ids, count, options_.leaf, options_.certify ? &rounding_ : nullptr);
+        return evaluateLeaf(local_, box, ids, count, options_.leaf, options_.certify ? &rounding_ : nullptr,
+                            options_.refinement);
     }
 
     void visit(const CellKey& key, Scratch& scratch, size_t begin, size_t end, Sums& sums)

@@ -83,12 +83,22 @@ void benchCertified(const Field& field, double reference)
     }
 }
 
-// The certified bounds against the paper's enclosure (inside cells; inside plus undetermined) at the default depth.
+// The certified bounds against the paper's enclosure (inside cells; inside plus undetermined) at the default
+// depth: as every run reports them, and with wide cells split as --certified does.
 void benchWidth(const Field& field)
 {
-    const VolumeResult r = subdivisionVolume(field, SubdivisionOptions{});
-    std::printf("\nat the default depth %d: certified width %.4g, the paper's enclosure %.4g, %.0fx narrower\n\n",
-                r.depth, r.upper - r.lower, r.cellsUpper - r.cellsLower, (r.cellsUpper - r.cellsLower) / (r.upper - r.lower));
+    for (const bool split : {false, true}) {
+        SubdivisionOptions o;
+        o.placement = generalPlacement(0);
+        if (split)
+            o.refinement = kCertifiedRefinement;
+        const VolumeResult r = subdivisionVolume(field, o);
+        std::printf("%sat the default depth %d%s: certified width %.4g, the paper's enclosure %.4g, %.0fx narrower, "
+                    "%.3f s\n%s",
+                    split ? "" : "\n", r.depth, split ? ", cells split as --certified does" : "", r.upper - r.lower,
+                    r.cellsUpper - r.cellsLower, (r.cellsUpper - r.cellsLower) / (r.upper - r.lower), r.seconds,
+                    split ? "\n" : "");
+    }
 }
 
 void benchScene(const std::string& file, double target)

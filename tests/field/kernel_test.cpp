@@ -132,9 +132,11 @@ TEST_P(KernelFig1, HessianEnclosureHoldsTheHessianOverTheBox)
     const uint32_t ids[3] = {0, 1, 2};
     for (double edge : {0.05, 0.3, 1.2}) {
         const double lo[3] = {0.05, -0.1, 0.0}, hi[3] = {0.05 + edge, -0.1 + edge, edge};
-        Range h[6];
-        double magnitude[6];
-        k.hessianEnclosure(lo, hi, balls, ids, 3, h, magnitude);
+        const double centre[3] = {lo[0] + edge / 2, lo[1] + edge / 2, lo[2] + edge / 2};
+        TermSums sums;
+        EXPECT_EQ(k.termSums(centre, lo, hi, balls, ids, 3, sums, nullptr), 0u);
+        const Range* h = sums.hessianRange;
+        const double* magnitude = sums.magnitude;
         for (int i = 0; i <= 12; ++i)
             for (int j = 0; j <= 12; ++j)
                 for (int l = 0; l <= 12; ++l) {

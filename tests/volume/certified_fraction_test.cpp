@@ -6,6 +6,7 @@
 #include "oracle/reference_cache.h"
 #include "oracle/scene_oracle.h"
 #include "volume/certified_fraction.h"
+#include "volume/error_control.h"
 #include "volume/leaf_estimate.h"
 #include "volume/octree_volume.h"
 
@@ -17,6 +18,15 @@
 namespace mv {
 namespace {
 
+// The certified width on the first general lattice without splitting.
+double unsplitWidth(const Field& field, int depth)
+{
+    SubdivisionOptions o;
+    o.depth = depth;
+    const VolumeResult r = subdivisionVolume(field, o);
+    return r.upper - r.lower;
+}
+
 class CertifiedCells : public ::testing::TestWithParam<std::string> {};
 
 // Random scenes and random cells across their surfaces: at every one of 16^3 points of a cell, F lies between
@@ -27,7 +37,7 @@ TEST_P(CertifiedCells, RandomCellsNeverLeaveTheirInterval)
     const Kernel& kernel = kernelByName(GetParam());
     std::mt19937 rng(2002);
     std::uniform_real_distribution<double> u(-1, 1), r(0.5, 1.5), q(0.6, 1.4), t0(0.1, 0.6), edge(0.01, 0.4);
-    int cells = 0;
+    int cells = 0, narrower = 0;
     for (int scene = 0; scene < 40; ++scene) {
         std::vector<Ball> balls;
         for (int i = 0; i < 6; ++i)
@@ -45,10 +55,12 @@ TEST_P(CertifiedCells, RandomCellsNeverLeaveTheirInterval)
             if (classify(whole) != CellState::Undetermined)
                 continue;
             ++cells;
-            const FieldSample centre = field.sampleOver(cell.center(), ids.data(), ids.size());
-            const Range interval =
-                certifiedFraction(field, cell, ids.data(), ids.size(), centre.value, centre.gradient, rounding);
+            // The cell's own planes, and sub-boxes down to an eighth of its edge wherever they are apart.
+            const Range own = certifiedFraction(field, cell, ids.data(), ids.size(), rounding, {});
+            const Range interval = certifiedFraction(field, cell, ids.data(), ids.size(), rounding, {3, 0.0});
             ASSERT_LE(interval.lo, interval.hi);
+            EXPECT_LE(interval.hi - interval.lo, own.hi - own.lo + 1e-9);
+            narrower += interval.hi - interval.lo < 0.5 * (own.hi - own.lo);
             constexpr int n = 16;
             int inside = 0;
             for (int i = 0; i < n; ++i)
@@ -59,11 +71,14 @@ TEST_P(CertifiedCells, RandomCellsNeverLeaveTheirInterval)
                     }
             // A plane cut of the cell and its count on an n^3 grid differ by at most ~3 n^2 points.
             const double share = double(inside) / (n * n * n), resolution = 3.0 / n;
-            EXPECT_GE(share, interval.lo - resolution) << GetParam() << " scene " << scene;
-            EXPECT_LE(share, interval.hi + resolution) << GetParam() << " scene " << scene;
+            for (const Range& r : {own, interval}) {
+                EXPECT_GE(share, r.lo - resolution) << GetParam() << " scene " << scene;
+                EXPECT_LE(share, r.hi + resolution) << GetParam() << " scene " << scene;
+            }
         }
     }
     EXPECT_GT(cells, 1000);
+    EXPECT_GT(narrower, cells / 4);
 }
 
 // The pointwise statement behind the interval, without the grid's resolution: wherever the lower plane
@@ -84,8 +99,7 @@ TEST_P(CertifiedCells, PlaneModelsHoldPointwise)
         const Box cell{lo, lo + Vec3::Constant(e)};
         if (classify(inclusion(field, cell, ids.data(), 3, Criterion::Tight)) != CellState::Undetermined)
             continue;
-        const FieldSample c = field.sampleOver(cell.center(), ids.data(), 3);
-        const Range interval = certifiedFraction(field, cell, ids.data(), 3, c.value, c.gradient, rounding);
+        const Range interval = certifiedFraction(field, cell, ids.data(), 3, rounding, {trial % 4, 0.0});
         // The interval's fractions come from plane cuts; a point inside on the grid must be inside the upper
         // plane's region, and a point under the lower plane's region must be inside.
         for (int s = 0; s < 200; ++s) {
@@ -132,9 +146,32 @@ TEST(CertifiedBoundsSect3, HoldTheOracleAtEveryDepthAndNarrowAtOrderTwo)
                     widths.push_back(r.upper - r.lower);
                 }
             }
+            // Wide cells split down to an eighth of their edge (what --certified does): the bounds still hold
+            // the oracle's volume and are never wider, and
+            // narrower where the cells are still coarse (over 1.5 times at depths 4 to 6).
+            o.placement = generalPlacement(0);
+            o.refinement = kCertifiedRefinement;
+            const VolumeResult split = subdivisionVolume(field, o);
+            EXPECT_LE(split.lower, truth) << file << " depth " << depth << " split";
+            EXPECT_GE(split.upper, truth) << file << " depth " << depth << " split";
+            const double own = unsplitWidth(field, depth);
+            EXPECT_LE(split.upper - split.lower, own * (1 + 1e-9)) << file << " depth " << depth;
+            if (depth <= 6)
+                EXPECT_LT(1.5 * (split.upper - split.lower), own) << file << " depth " << depth;
         }
         EXPECT_NEAR(test::convergenceOrder(edges, widths), 2, 0.35) << file;
     }
+}
+
+// Issue 14's goal for the bounds --certified computes: at the default depth, with wide cells split, they
+// are over fifty times narrower than the paper's enclosure on sheet-38 (100x measured).
+TEST(CertifiedBoundsSect3, SplitCellsFiftyTimesNarrowerThanThePapersOnTheSheet)
+{
+    const Field field = test::fieldOf(test::loadData("sheet-38.json"));
+    SubdivisionOptions o;
+    o.refinement = kCertifiedRefinement;
+    const VolumeResult r = subdivisionVolume(field, o);
+    EXPECT_GT((r.cellsUpper - r.cellsLower) / (r.upper - r.lower), 50);
 }
 
 // At the default depth the certified bounds on sheet-38 are over ten times narrower than the paper's
