@@ -10,7 +10,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(METAVOL_GUI "Build the Qt/VTK window and the VTK/CGAL mesh module" ON)
+option(METAVOL_GUI "Build the Qt/VTK window (metavol gui, metavol render)" ON)
+option(METAVOL_MESH "Build the VTK/CGAL mesh module (metavol mesh); needs no Qt" ON)
 option(METAVOL_TESTS "Build the tests and benchmarks" ON)
 option(METAVOL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(METAVOL_FUZZ "Build the libFuzzer target (needs clang)" OFF)
@@ -55,3 +56,28 @@ endif()
 if(METAVOL_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# Install like a desktop application: the executable, the bundled scenes where an installed metavol looks
+# for them (PREFIX/share/metavol/data), a desktop entry and its icon, and the documentation.
+
+include(GNUInstallDirs)
+install(TARGETS metavol RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/metavol/data FILES_MATCHING PATTERN "*.json" PATTERN "*.md")
+install(FILES packaging/metavol.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES packaging/metavol.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/metavol)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/metavol/docs)
+
+# cpack -G DEB (run in the build folder) makes metavol_VERSION_ARCH.deb; dpkg-shlibdeps finds the runtime
+# libraries it needs, so apt install ./metavol_*.deb pulls them in.
+set(CPACK_PACKAGE_NAME metavol)
+set(CPACK_PACKAGE_VENDOR "MetaVol")
+set(CPACK_PACKAGE_CONTACT "MetaVol maintainers <metavol@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Volume-preserving metaball liquids (Tong, Kaneda and Yamashita 2002)")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_RESOURCE_FILE_LICENSE ${CMAKE_CURRENT_SOURCE_DIR}/LICENSE)
+include(CPack)

@@ -83,25 +83,23 @@ Field fieldAtFrame(const Scene& scene, int frame)
     return Field(scene.ballsAtFrame(frame), kernelByName(scene.kernel), scene.threshold);
 }
 
-std::string defaultScenePath()
+std::string dataDirectory()
 {
     namespace fs = std::filesystem;
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
     if (!ec) {
-        for (const fs::path& candidate : {exe.parent_path() / "../share/metavol/default.json",
-                                          exe.parent_path() / "../../data/default.json"})
-            if (fs::exists(candidate, ec))
+        // Installed (PREFIX/bin/metavol beside PREFIX/share/metavol/data), then the build tree (build/bin).
+        for (const fs::path& candidate : {exe.parent_path() / "../share/metavol/data", exe.parent_path() / "../../data"})
+            if (fs::exists(candidate / "default.json", ec))
                 return fs::weakly_canonical(candidate, ec).string();
     }
-    return std::string(METAVOL_DATA_DIR) + "/default.json";
+    return METAVOL_DATA_DIR;
 }
 
-std::string human(double v)
+std::string defaultScenePath()
 {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
+    return dataDirectory() + "/default.json";
 }
 
 } // namespace mv::app

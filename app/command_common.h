@@ -1,6 +1,7 @@
 #pragma once
 #include "error.h"
 #include "field/field.h"
+#include "number_text.h"
 #include "scene/scene.h"
 
 #include <CLI/CLI.hpp>
@@ -61,10 +62,10 @@ auto namingScene(const std::string& scenePath, Fn&& fn)
     }
 }
 
-// The bundled default scene (data/default.json), found beside the executable or in the source tree.
+// The bundled scenes: share/metavol/data beside an installed executable, else the source tree's data/.
+std::string dataDirectory();
+// The bundled default scene, default.json in dataDirectory().
 std::string defaultScenePath();
 
-// Formats a number for people: %.6g.
-std::string human(double v);
 
 } // namespace mv::app

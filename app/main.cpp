@@ -40,6 +40,9 @@ int main(int argc, char** argv)
 #ifdef METAVOL_WITH_GUI
     add(addGuiCommand);
     add(addRenderCommand);
+#else
+    app.footer("This build has no window (configured with -DMETAVOL_GUI=OFF): the subcommands gui and render "
+               "are not in it.");
 #endif
 
     // CLI11 answers a mistyped subcommand with "A subcommand is required"; name it and the known ones.
@@ -50,6 +53,13 @@ int main(int argc, char** argv)
             found = found || sub->get_name() == argv[1];
             known += (known.empty() ? "" : ", ") + sub->get_name();
         }
+#ifndef METAVOL_WITH_GUI
+        if (!found && (std::string(argv[1]) == "gui" || std::string(argv[1]) == "render")) {
+            std::cerr << "metavol: '" << argv[1] << "' needs the window, which this build leaves out "
+                      << "(configured with -DMETAVOL_GUI=OFF); rebuild with -DMETAVOL_GUI=ON\n";
+            return kExitBadInput;
+        }
+#endif
         if (!found) {
             std::cerr << "metavol: unknown subcommand '" << argv[1] << "' (known: " << known << ")\n";
             std::cerr << "Run 'metavol --help' for the subcommands, 'metavol SUBCOMMAND --help' for their options.\n";

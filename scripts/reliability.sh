@@ -19,7 +19,7 @@ if [ "${RELIABILITY_SKIP_ASAN:-0}" != 1 ]; then
   if command -v clang++ >/dev/null; then cxx=clang++; cc=clang; else cxx=g++; cc=gcc; fi
   # RelWithDebInfo: optimised enough for the tests' time limits, with lines in the reports.
   CC=$cc CXX=$cxx cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DMETAVOL_SANITIZE=ON -DMETAVOL_GUI=OFF -DMETAVOL_TESTS=ON >/dev/null
+    -DMETAVOL_SANITIZE=ON -DMETAVOL_GUI=OFF -DMETAVOL_MESH=OFF -DMETAVOL_TESTS=ON >/dev/null
   cmake --build build-asan -j"$JOBS" --target metavol metavol_core_tests metavol_cli_tests metavol_fuzz_replay
   # Any report is fatal; a leak is a report too.
   export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:strict_string_checks=1}

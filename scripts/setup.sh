@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libbenchmark-dev      # tests and benchmarks
   xvfb xauth libgl1-mesa-dri         # windows under Xvfb on llvmpipe
   clang libclang-rt-14-dev           # libFuzzer and sanitizers
+  dpkg-dev file                      # cpack -G DEB: dpkg-shlibdeps finds the runtime dependencies
 )
 missing=()
 for p in "${packages[@]}"; do

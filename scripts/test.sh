@@ -14,5 +14,23 @@ cmake --build build -j2
     ctest --output-on-failure -j2
   fi
 )
+# Installed as a user gets it: cmake --install, then the .deb (cpack), each run from outside the source tree.
+prefix=$(mktemp -d)
+trap 'rm -rf "$prefix"' EXIT
+cmake --install build --prefix "$prefix" >/dev/null
+(cd / && "$prefix/bin/metavol" volume "$prefix/share/metavol/data/sheet-38.json" --quiet --json >/dev/null)
+(cd / && "$prefix/bin/metavol" gui --help | grep -q "default: $prefix/share/metavol/data/default.json")
+for f in share/applications/metavol.desktop share/icons/hicolor/scalable/apps/metavol.svg share/doc/metavol/docs/cli.md; do
+  test -s "$prefix/$f" || { echo "cmake --install left out $f" >&2; exit 1; }
+done
+(cd build && cpack -G DEB >/dev/null && dpkg-deb -f metavol_*.deb Depends | grep -q libvtk9.1)
+# The command line without Qt (-DMETAVOL_GUI=OFF): volume, graph, animate and mesh, and their tests.
+cmake -S . -B build-cli -DCMAKE_BUILD_TYPE=Release -DMETAVOL_GUI=OFF >/dev/null
+cmake --build build-cli -j2 --target metavol metavol_cli_tests metavol_mesh_tests
+if ldd build-cli/bin/metavol | grep -qi libQt; then
+  echo "build-cli/bin/metavol links Qt although it was configured without the window" >&2
+  exit 1
+fi
+(cd build-cli && ctest --output-on-failure -j2 -L 'cli|mesh')
 # Sanitizers (ASan+UBSan over the core and CLI tests) and a bounded libFuzzer run.
 bash scripts/reliability.sh

@@ -1,5 +1,7 @@
 #include "scene/scene_io.h"
 
+#include "number_text.h"
+
 #include "error.h"
 #include "field/kernel.h"
 #include "io/atomic_file.h"
@@ -20,13 +22,6 @@ namespace mv {
 using nlohmann::json;
 
 namespace {
-
-std::string human(double v)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
 
 // Reads values out of the parsed document and names the offending key on any failure.
 class Reader {
