@@ -64,8 +64,6 @@ void BallDragger::attach(const Vec3& centre, double size)
 
 void BallDragger::detach() { d_->widget->EnabledOff(); }
 
-bool BallDragger::attached() const { return d_->widget->GetEnabled() != 0; }
-
 void BallDragger::place(const Vec3& centre)
 {
     d_->placing = true;

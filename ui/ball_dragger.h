@@ -20,7 +20,6 @@ public:
     // Shows the handle at the centre; size is the handle's radius in scene units.
     void attach(const Vec3& centre, double size);
     void detach();
-    bool attached() const;
     // Follows an edit made elsewhere (the table, undo) without reporting a move.
     void place(const Vec3& centre);
 

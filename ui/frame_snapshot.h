@@ -48,6 +48,9 @@ struct FrameSnapshot {
 // Whether this build can extract isosurfaces (the mesh module is linked).
 bool surfaceAvailable();
 
+// Whether the view offers this layer in this build: the isosurface needs the mesh module.
+inline bool layerAvailable(Layer layer) { return layer != Layer::Surface || surfaceAvailable(); }
+
 // Computes a frame's snapshot of the scene; throws InputError on an unknown kernel. balls (may be null)
 // replaces the frame's keyframed balls, e.g. by the ones preservation adjusted.
 FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameters& parameters,

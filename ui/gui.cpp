@@ -1,18 +1,17 @@
 #include "ui/gui.h"
 
 #include "error.h"
+#include "ui/drag_rate.h"
+#include "ui/export_controller.h"
 #include "ui/main_window.h"
+#include "ui/screen_fit.h"
 #include "ui/series_worker.h"
-#include "preserve/animation.h"
-
-#include <QAction>
-#include <QDockWidget>
-#include <QTabWidget>
-#include <QElapsedTimer>
-#include <QThread>
 
 #include <QApplication>
+#include <QDockWidget>
+#include <QEventLoop>
 #include <QSurfaceFormat>
+#include <QTabWidget>
 #include <QTimer>
 #include <QUndoStack>
 
@@ -25,12 +24,43 @@ namespace mv::ui {
 
 namespace {
 
+// A screenshot waits this long for the preserved frames before it shows the keyframed balls.
+constexpr int kSeriesWaitMs = 60000;
+// Time for the window manager and the layout to settle before a batch run draws (a frame of a panel).
+constexpr int kSettleMs = 300;
+// Once the window manager has decorated the window its frame is known, and it is fitted again.
+constexpr int kDecoratedMs = 500;
+// A floated panel's screenshot: large enough to read.
+constexpr QSize kPanelShotSize(980, 620);
+
 bool haveDisplay()
 {
     for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"})
         if (const char* v = std::getenv(name); v && *v)
             return true;
     return false;
+}
+
+// Runs the event loop for ms: the layout and the window manager settle (no sleep: events keep coming).
+void settle(int ms)
+{
+    QEventLoop loop;
+    QTimer::singleShot(ms, &loop, &QEventLoop::quit);
+    loop.exec();
+}
+
+// The preserved frames, at most kSeriesWaitMs: a screenshot shows what a user sees once they are computed.
+void waitForSeries(MainWindow& window)
+{
+    SeriesWorker* worker = window.seriesWorker();
+    QEventLoop loop;
+    QTimer::singleShot(kSeriesWaitMs, &loop, &QEventLoop::quit);
+    QObject::connect(worker, &SeriesWorker::finished, &loop, &QEventLoop::quit);
+    QObject::connect(worker, &SeriesWorker::failed, &loop, &QEventLoop::quit);
+    QObject::connect(worker, &SeriesWorker::cancelled, &loop, &QEventLoop::quit);
+    if (!window.series() && worker->running())
+        loop.exec();
+    QApplication::processEvents(); // a result posted as the thread ended
 }
 
 // NAME or NAME:TAB, the tab's index for a panel made of tabs (matrices:2 is C in block form): shown and raised.
@@ -50,7 +80,87 @@ QDockWidget* raisePanel(MainWindow& window, const std::string& name)
     return dock;
 }
 
+bool isBatch(const GuiOptions& options) { return options.measureDragSteps > 0 || !options.screenshotPath.empty(); }
+
+// What a batch run does once the window stands: measure, screenshot, and close without asking to save.
+int runBatch(MainWindow& window, const GuiOptions& options, QDockWidget* shown)
+{
+    int code = 0;
+    if (shown && !options.screenshotPath.empty()) {
+        // A panel's screenshot: the panel alone, floated to a readable size.
+        shown->setFloating(true);
+        shown->resize(kPanelShotSize);
+        shown->show();
+        shown->raise();
+    }
+    settle(kSettleMs);
+    window.setFrame(options.frame == 0 ? 1 : 0); // a frame change re-renders every view at its size
+    window.setFrame(options.frame);
+    QApplication::processEvents();
+    if (options.measureDragSteps > 0) {
+        const double rate = measureDragRate(window, options.measureDragBall, options.measureDragSteps);
+        std::printf("drag: ball %d, %d steps, %.1f updates/s (edit, %s, snapshot, redraw); last re-solve "
+                    "%.1f ms, last snapshot %.1f ms\n",
+                    options.measureDragBall, options.measureDragSteps, rate,
+                    options.preserve ? "re-solve" : "no preservation",
+                    options.preserve ? window.lastResolveSeconds() * 1e3 : 0.0, window.snapshot().seconds * 1e3);
+        if (rate <= 0)
+            code = 2;
+    }
+    if (!options.screenshotPath.empty()) {
+        window.setQuietErrors(true);
+        const QString path = QString::fromStdString(options.screenshotPath);
+        if (!window.exports().widgetScreenshotTo(shown ? static_cast<QWidget*>(shown) : &window, path)) {
+            std::fprintf(stderr, "metavol gui: %s\n", window.lastError().toStdString().c_str());
+            code = 1;
+        }
+    }
+    window.undoStack()->setClean(); // a batch run discards its own edits without asking
+    window.close();
+    return code;
+}
+
 } // namespace
+
+QDockWidget* applyGuiOptions(MainWindow& window, const GuiOptions& options)
+{
+    window.setPreserve(options.preserve);
+    if (!options.layers.empty()) {
+        const LayerSet layers = parseLayers(options.layers);
+        for (size_t i = 0; i < kLayerCount; ++i)
+            if (layerAvailable(Layer(i)))
+                window.setLayer(Layer(i), layers.on[i]);
+    }
+    window.setFrame(options.frame);
+    if (options.lectureStep > 0)
+        window.setLectureStep(options.lectureStep);
+    return options.raiseDock.empty() ? nullptr : raisePanel(window, options.raiseDock);
+}
+
+int runWindow(const GuiOptions& options)
+{
+    const bool batch = isBatch(options);
+    MainWindow window;
+    window.setBatch(batch);
+    if (!options.scenePath.empty()) {
+        // A batch run must not wait on a message box; the error goes to stderr instead.
+        window.setQuietErrors(batch);
+        if (!window.openScene(QString::fromStdString(options.scenePath)) && batch)
+            throw InputError(window.lastError().toStdString());
+        window.setQuietErrors(false);
+    }
+    window.show();
+    fitToScreen(window, true);
+    QTimer::singleShot(kDecoratedMs, &window, [&window] { fitToScreen(window, true); });
+    if (!batch) {
+        // The options shape the window a person gets as much as a batch picture.
+        applyGuiOptions(window, options);
+        return QApplication::exec();
+    }
+    if (options.waitForSeries)
+        waitForSeries(window);
+    return runBatch(window, options, applyGuiOptions(window, options));
+}
 
 int runGui(int argc, char** argv, const GuiOptions& options)
 {
@@ -61,91 +171,7 @@ int runGui(int argc, char** argv, const GuiOptions& options)
     QApplication::setOrganizationName("MetaVol");
     QApplication::setApplicationName("metavol");
     QApplication app(argc, argv);
-    const bool batch = options.measureDragSteps > 0 || !options.screenshotPath.empty();
-    MainWindow window;
-    window.setBatch(batch);
-    if (!options.scenePath.empty()) {
-        // A batch run must not wait on a message box; the error goes to stderr instead.
-        window.setQuietErrors(batch);
-        if (!window.openScene(QString::fromStdString(options.scenePath)) && window.lastError().size()) {
-            if (batch)
-                throw InputError(window.lastError().toStdString());
-        }
-        window.setQuietErrors(false);
-    }
-    window.show();
-    window.fitToScreen(true);
-    // Once more when the window manager has decorated the window and its frame is known.
-    QTimer::singleShot(500, &window, [&window] { window.fitToScreen(true); });
-    // The options shape the window a person gets as much as a batch picture.
-    window.setPreserve(options.preserve);
-    if (!options.layers.empty()) {
-        const LayerSet layers = parseLayers(options.layers);
-        for (size_t i = 0; i < kLayerCount; ++i)
-            window.setLayer(Layer(i), layers.on[i]);
-    }
-    if (!batch) {
-        window.setFrame(options.frame);
-        if (options.lectureStep > 0)
-            window.setLectureStep(options.lectureStep);
-        if (!options.raiseDock.empty())
-            raisePanel(window, options.raiseDock);
-        return app.exec();
-    }
-    {
-        int code = 0;
-        QTimer::singleShot(300, &window, [&] {
-            if (options.waitForSeries) {
-                QElapsedTimer waited;
-                waited.start();
-                while (window.seriesWorker()->running() && waited.elapsed() < 60000) {
-                    QApplication::processEvents();
-                    QThread::msleep(20);
-                }
-                QApplication::processEvents();
-            }
-            window.setFrame(options.frame);
-            if (options.lectureStep > 0)
-                window.setLectureStep(options.lectureStep);
-            QDockWidget* shown = options.raiseDock.empty() ? nullptr : raisePanel(window, options.raiseDock);
-            if (shown && !options.screenshotPath.empty()) {
-                // A panel's screenshot: the panel alone, floated to a readable size.
-                shown->setFloating(true);
-                shown->resize(980, 620);
-                shown->show();
-                shown->raise();
-            }
-            for (int k = 0; k < 5; ++k) {
-                QApplication::processEvents();
-                QThread::msleep(30);
-            }
-            window.setFrame(options.frame == 0 ? 1 : 0); // a frame change re-renders every view at its size
-            window.setFrame(options.frame);
-            QApplication::processEvents();
-            if (options.measureDragSteps > 0) {
-                const double rate = window.measureDragRate(options.measureDragBall, options.measureDragSteps);
-                std::printf("drag: ball %d, %d steps, %.1f updates/s (edit, %s, snapshot, redraw); last re-solve "
-                            "%.1f ms, last snapshot %.1f ms\n",
-                            options.measureDragBall, options.measureDragSteps, rate,
-                            options.preserve ? "re-solve" : "no preservation", options.preserve ? window.lastResolveSeconds() * 1e3 : 0.0,
-                            window.snapshot().seconds * 1e3);
-                if (rate <= 0)
-                    code = 2;
-            }
-            if (!options.screenshotPath.empty()) {
-                window.setQuietErrors(true);
-                const QString path = QString::fromStdString(options.screenshotPath);
-                if (shown ? !window.saveWidgetScreenshot(shown, path) : !window.saveWindowScreenshot(path)) {
-                    std::fprintf(stderr, "metavol gui: %s\n", window.lastError().toStdString().c_str());
-                    code = 1;
-                }
-            }
-            window.undoStack()->setClean(); // a batch run discards its own edits without asking
-            window.close();
-        });
-        app.exec();
-        return code;
-    }
+    return runWindow(options);
 }
 
 } // namespace mv::ui

@@ -1,6 +1,8 @@
 #pragma once
 #include <string>
 
+class QDockWidget;
+
 // The window's entry points for app/: no Qt or VTK in this header.
 namespace mv::ui {
 
@@ -19,5 +21,14 @@ struct GuiOptions {
 
 // Runs the window until it is closed; returns the exit code. Throws Error when there is no display.
 int runGui(int argc, char** argv, const GuiOptions& options);
+
+// The same in the QApplication that exists (tests): opens the scene, shapes the window by the options and runs
+// it until it is closed; a batch run measures or screenshots, and closes the window itself.
+int runWindow(const GuiOptions& options);
+
+class MainWindow;
+// Preservation, layers, frame, lecture step and raised panel as the options say, for a person's window and
+// a batch run alike. Returns the raised panel's dock, or null.
+QDockWidget* applyGuiOptions(MainWindow& window, const GuiOptions& options);
 
 } // namespace mv::ui

@@ -1,18 +1,17 @@
-// Lecture mode: one frame walked through as the paper's Sect. 2 does, each step shown in the view and the
-// panels with a caption naming it, in projector-sized type.
-#include "ui/main_window.h"
+#include "ui/lecture_mode.h"
 
-#include "ui/balls_panel.h"
+#include "ui/main_window.h"
 #include "ui/matrices_panel.h"
-#include "ui/series_worker.h"
+#include "ui/scene_view.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
-#include <QMenuBar>
+#include <QMenu>
 #include <QStatusBar>
 #include <QTabWidget>
-#include <QTableWidget>
+
+#include <array>
 
 namespace mv::ui {
 
@@ -24,7 +23,7 @@ struct LectureStep {
     const char* panel;                    // the dock brought to the front
 };
 
-constexpr std::array<LectureStep, MainWindow::kLectureSteps> kSteps{{
+constexpr std::array<LectureStep, LectureMode::kSteps> kStepTable{{
     {"Step 1 (Sect. 2): move the balls along their paths", {true, true, false, false, false, true, true, false},
      "balls"},
     {"Step 2 (Sect. 4.1): classify the balls into sets: components of the metaball graph",
@@ -39,91 +38,110 @@ constexpr std::array<LectureStep, MainWindow::kLectureSteps> kSteps{{
      "volume_plot"},
 }};
 
+constexpr int kWeightsStep = 4;
+constexpr double kLectureFontPoints = 14.0;
+constexpr double kLectureCaptionScale = 1.6;
+
+QString plural(size_t n) { return n == 1 ? "" : "s"; }
+
 } // namespace
 
-QString MainWindow::setLectureStep(int step)
+LectureMode::LectureMode(MainWindow& window) : QObject(&window), window_(window) {}
+
+void LectureMode::addActions(QMenu* menu)
 {
-    step = std::clamp(step, 0, kLectureSteps);
-    if (step > 0 && lectureStep_ == 0)
-        layersBeforeLecture_ = view_.layers();
-    const bool leaving = step == 0 && lectureStep_ != 0;
-    lectureStep_ = step;
+    QAction* next = menu->addAction("&Next step", this, [this] {
+        window_.statusBar()->showMessage(window_.setLectureStep(step_ % kSteps + 1));
+    });
+    next->setShortcut(QKeySequence(Qt::Key_F6));
+    QAction* previous = menu->addAction("&Previous step", this, [this] {
+        window_.statusBar()->showMessage(window_.setLectureStep(std::max(1, step_ - 1)));
+    });
+    previous->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F6));
+    QAction* leave = menu->addAction("&Leave lecture mode", this, [this] { window_.setLectureStep(0); });
+    leave->setShortcut(QKeySequence(Qt::Key_Escape));
+}
+
+QString LectureMode::setStep(int step)
+{
+    step = std::clamp(step, 0, kSteps);
+    SceneView& view = window_.view();
+    if (step > 0 && step_ == 0)
+        layersBefore_ = view.layers();
+    const bool leaving = step == 0 && step_ != 0;
+    step_ = step;
     if (leaving) {
-        view_.setCaption("");
-        view_.setFontScale(1.0);
+        view.setCaption("");
+        view.setFontScale(1.0);
         for (size_t i = 0; i < kLayerCount; ++i)
-            setLayer(Layer(i), layersBeforeLecture_.on[i]);
+            window_.setLayer(Layer(i), layersBefore_.on[i]);
         QApplication::setFont(QFont());
-        refresh();
         return {};
     }
     if (step == 0)
         return {};
-    const LectureStep& s = kSteps[size_t(step - 1)];
-    // Projector-sized type: the caption in the view and the panels' text.
+    const LectureStep& s = kStepTable[size_t(step - 1)];
     QFont font = QApplication::font();
-    font.setPointSizeF(std::max(font.pointSizeF(), 14.0));
+    font.setPointSizeF(std::max(font.pointSizeF(), kLectureFontPoints));
     QApplication::setFont(font);
-    view_.setFontScale(1.6);
+    view.setFontScale(kLectureCaptionScale);
     for (size_t i = 0; i < kLayerCount; ++i)
-        if (layerActions_[i]->isEnabled())
-            setLayer(Layer(i), s.layers[i]);
-    if (auto* dock = findChild<QDockWidget*>(s.panel))
+        if (layerAvailable(Layer(i)))
+            window_.setLayer(Layer(i), s.layers[i]);
+    if (auto* dock = window_.findChild<QDockWidget*>(s.panel))
         dock->raise();
-    if (step == 4)
-        if (auto* tabs = matrices_->tabs())
-            tabs->setCurrentIndex(tabs->count() - 1); // the weights
-    refresh();
+    if (step == kWeightsStep)
+        if (auto* matrices = window_.findChild<MatricesPanel*>())
+            matrices->tabs()->setCurrentIndex(matrices->tabs()->count() - 1);
     return QString::fromUtf8(s.caption);
 }
 
-// Called by refresh(): what the current step changes in the frame's picture.
-void MainWindow::applyLecture()
+void LectureMode::decorate(SceneView& view, const Scene& scene, const FrameSnapshot& snapshot,
+                           const FrameResult* result) const
 {
-    if (lectureStep_ == 0)
+    if (step_ == 0)
         return;
-    QString caption = QString::fromUtf8(kSteps[size_t(lectureStep_ - 1)].caption);
-    FrameSnapshot shown = snapshot_;
-    if (lectureStep_ == 1 && frame_ > 0) {
+    QString caption = QString::fromUtf8(kStepTable[size_t(step_ - 1)].caption);
+    if (step_ == 1 && snapshot.frame > 0) {
         // The moving balls: the ones whose centre differs from the previous frame's.
-        const std::vector<Ball> previous = scene_.ballsAtFrame(frame_ - 1);
+        const std::vector<Ball> previous = scene.ballsAtFrame(snapshot.frame - 1);
         int moving = 0;
-        for (size_t i = 0; i < shown.balls.size() && i < previous.size(); ++i)
-            moving += shown.balls[i].center != previous[i].center;
+        for (size_t i = 0; i < snapshot.balls.size() && i < previous.size(); ++i)
+            moving += snapshot.balls[i].center != previous[i].center;
         caption += QString(": %1 moving").arg(moving);
     }
-    if (lectureStep_ == 3 && shownResult_) {
+    if (step_ == 3 && result) {
         // Colour by the union partition that preservation adjusts, not by this frame's components.
+        FrameSnapshot shown = snapshot;
         shown.sets.clear();
-        for (const SetResult& set : shownResult_->sets)
+        for (const SetResult& set : result->sets)
             shown.sets.push_back(set.balls);
         shown.setOf = blockIndex(shown.sets, shown.balls.size());
-        caption += QString(": %1 set%2").arg(shown.sets.size()).arg(shown.sets.size() == 1 ? "" : "s");
+        caption += QString(": %1 set%2").arg(shown.sets.size()).arg(plural(shown.sets.size()));
+        view.setSnapshot(scene, shown);
     }
-    if (lectureStep_ == 5 && shownResult_) {
+    if (step_ == 5 && result) {
         QString mus;
-        int shown = 0;
-        for (size_t k = 0; k < shownResult_->sets.size() && shown < 4; ++k) {
-            const SetResult& set = shownResult_->sets[k];
+        int listed = 0;
+        for (size_t k = 0; k < result->sets.size() && listed < 4; ++k) {
+            const SetResult& set = result->sets[k];
             if (!set.solved)
                 continue;
             mus += QString("%1set %2: mu = %3 (%4 volumes)")
-                       .arg(shown++ ? ", " : " | ")
+                       .arg(listed++ ? ", " : " | ")
                        .arg(k + 1)
                        .arg(set.mu, 0, 'g', 4)
                        .arg(set.evaluations);
         }
         caption += mus.isEmpty() ? QString(" | no set needed a solve at this frame") : mus;
     }
-    if (!shownResult_ && lectureStep_ >= 3 && lectureStep_ <= 5)
+    if (!result && step_ >= 3 && step_ <= 5)
         caption += " (preservation off or still computing)";
     // The step's name on the first line, what it does on the second: both fit a projected view.
     const int split = caption.indexOf(": ");
     if (split > 0)
         caption = caption.left(split + 1) + "\n" + caption.mid(split + 2);
-    view_.setCaption(caption.toStdString());
-    if (lectureStep_ == 3)
-        view_.setSnapshot(scene_, shown);
+    view.setCaption(caption.toStdString());
 }
 
 } // namespace mv::ui

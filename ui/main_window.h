@@ -1,42 +1,37 @@
 #pragma once
+#include "preserve/animation.h"
 #include "scene/scene.h"
+#include "ui/drag_session.h"
+#include "ui/error_report.h"
 #include "ui/frame_snapshot.h"
+#include "ui/panel_docks.h"
 #include "ui/scene_view.h"
 #include "ui/view_parameters.h"
-#include "preserve/animation.h"
 
 #include <QMainWindow>
 
-#include <array>
 #include <memory>
-#include <optional>
 
-class QAction;
-class QLabel;
-class QProgressBar;
-class QToolButton;
-class QMenu;
-class QSlider;
-class QSpinBox;
 class QTimer;
 class QUndoStack;
-class QVTKOpenGLNativeWidget;
-class vtkGenericOpenGLRenderWindow;
 
 namespace mv::ui {
 
-class BallDragger;
-class SeriesWorker;
-class VolumePlot;
-struct FrameSeries;
-class BallsPanel;
-class ComponentsPanel;
-class MatricesPanel;
 class CriteriaView;
-class OctreePanel;
-class ParametersPanel;
+class ExportController;
+class FrameStatus;
+class LectureMode;
+class RecentFiles;
+class SeriesProgress;
+class SeriesWorker;
+class Timeline;
+class WindowMenus;
+class ViewWidget;
+struct FrameSeries;
 
-// The MetaVol window: the 3D view with its layers, the panels, the timeline and the scene file.
+// The MetaVol window: the 3D view with the timeline under it, the panels in docks around it, and the scene
+// file with its undoable edits. The parts with a job of their own (exports, recent files, lecture mode, the
+// drag, the status bar) are classes of their own; this one holds the scene and the frame they show.
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
@@ -49,99 +44,70 @@ public:
     bool saveSceneAs(const QString& path);
     // Replaces the scene as an undoable edit; mergeKey >= 0 merges consecutive edits with that key.
     void editScene(const Scene& after, const QString& text, int mergeKey = -1);
-    // Moves a ball's centre at the current frame, as a drag step does (merges into one undo step per ball).
+    // Moves a ball's centre at the current frame, as a drag step does (merges into one undo step per drag).
     void moveBall(int ball, const Vec3& centre);
     void setFrame(int frame);
     void setLayer(Layer layer, bool on);
     void selectBall(int ball);
     void selectCell(int cell);
-
-    // Preservation on: frames come from the preserved series and drags are re-solved (Sect. 2).
-    void setPreserve(bool on);
-    bool preserve() const { return preserve_; }
-    // The preserved series of the current scene, or null while it is computed.
-    const FrameSeries* series() const { return series_.get(); }
-    SeriesWorker* seriesWorker() const { return worker_; }
-    VolumePlot* volumePlot() const { return plot_; }
-    MatricesPanel* matricesPanel() const { return matrices_; }
-    // Opens (or brings up) the window with the three criteria side by side.
-    CriteriaView* showCriteria();
-    // The frame result shown: the series' frame, the last drag's re-solve, or null (keyframed balls).
-    const FrameResult* shownResult() const { return shownResult_; }
-    // Wall time of the last drag step's re-solve (preserveEdit).
-    double lastResolveSeconds() const { return lastResolveSeconds_; }
     // A drag as the handle does it: beginDrag, moveBall for each mouse move, endDrag (one undo step; the
     // series is then computed again for the edited scene).
     void beginDrag();
     void endDrag();
 
-    // Lecture mode (Sect. 2, one frame): step 0 off, 1..kLectureSteps the paper's steps; returns the caption.
-    static constexpr int kLectureSteps = 6;
+    // Preservation on: frames come from the preserved series and drags are re-solved (Sect. 2).
+    void setPreserve(bool on);
+    // Opens (or brings up) the window with the three criteria side by side.
+    CriteriaView* showCriteria();
+    // Lecture mode: 0 off, 1..LectureMode::kSteps the paper's steps; returns the step's caption.
     QString setLectureStep(int step);
-    int lectureStep() const { return lectureStep_; }
+    int lectureStep() const;
 
-    // Errors go to a message box unless quiet (tests); the last one is kept either way.
-    void setQuietErrors(bool quiet) { quietErrors_ = quiet; }
+    // Errors go to a message box unless quiet (tests, batch runs); the last one is kept either way.
+    void setQuietErrors(bool quiet) { errors_.setQuiet(quiet); }
+    const QString& lastError() const { return errors_.last(); }
     // A batch run (a screenshot, a drag measurement) reads the user's settings but never writes them: no
     // window state, no recent files.
-    void setBatch(bool batch) { batch_ = batch; }
-    // Keeps the window within the screen's available geometry; on a first start it fills it.
-    void fitToScreen(bool restored);
-    const QString& lastError() const { return lastError_; }
+    void setBatch(bool batch);
 
     const Scene& scene() const { return scene_; }
-    const FrameSnapshot& snapshot() const { return snapshot_; }
-    // The Export menu's work without its dialogs; each reports an error in a message box and returns false.
-    bool exportMeshTo(const QString& path);          // the shown frame's isosurface (.vtp, .ply, .obj, .stl)
-    bool exportSeriesTo(const QString& directory);   // every preserved frame: .vtp each, metavol.pvd, volumes.csv
-    bool exportCsvTo(const QString& setsPath, const QString& ballsPath); // animate's --csv and --params tables
     const QString& scenePath() const { return path_; }
     int frame() const { return frame_; }
+    const FrameSnapshot& snapshot() const { return snapshot_; }
+    // The preserved series of the current scene, or null while it is computed.
+    const FrameSeries* series() const { return series_.get(); }
+    SeriesWorker* seriesWorker() const { return worker_; }
+    // The frame result shown: the series' frame, the last drag's re-solve, or null (keyframed balls).
+    const FrameResult* shownResult() const { return shownResult_; }
+    double lastResolveSeconds() const { return drag_.lastResolveSeconds(); }
     SceneView& view() { return view_; }
-    QAction* layerAction(Layer layer) const { return layerActions_[size_t(layer)]; }
     QUndoStack* undoStack() const { return undo_; }
-    QVTKOpenGLNativeWidget* vtkWidget() const { return vtkWidget_; }
-    BallsPanel* ballsPanel() const { return balls_; }
-    OctreePanel* octreePanel() const { return octree_; }
-    ParametersPanel* parametersPanel() const { return paramsPanel_; }
+    ExportController& exports() const { return *exports_; }
 
-    // Moves `ball` around a small circle `steps` times through the same path as a mouse drag (edit,
-    // recompute, redraw) and returns the updates per second.
-    double measureDragRate(int ball, int steps);
-    // Writes the view (only the 3D picture) or the whole window as PNG.
-    bool saveViewScreenshot(const QString& path);
-    bool saveWindowScreenshot(const QString& path);
-    bool saveWidgetScreenshot(QWidget* widget, const QString& path);
-
-protected:
-    void closeEvent(QCloseEvent* event) override;
-    bool eventFilter(QObject* watched, QEvent* event) override;
-
-private:
-    void createActions();
-    void createDocks();
-    void createTimeline();
-    void readSettings();
-    void writeSettings();
-    void updateRecentMenu();
-    void addRecent(const QString& path);
-
-    void applyScene(const Scene& scene); // the undo stack's entry point: no new command
-    void refresh();                      // recompute the snapshot, then every view follows
-    void redraw();
-    void updateStatus();
-    void updateTitle();
-    bool maybeSave();
+    // The File and View menus' work, with their dialogs.
     void open();
     bool save();
     bool saveAs();
-    void exportScreenshot();
-    void exportMesh();
-    void exportSeries();
-    void exportCsv();
-    void reportError(const QString& title, const QString& text);
+    void toggleFullScreen();
+    // Renders the view on the next event-loop turn (once, however many changes came in).
+    void redraw();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void connectView();
+    void connectPanels();
+    void connectSeries();
+
+    void applyScene(const Scene& scene); // the undo stack's entry point: no new command
+    void refresh();                      // recompute the frame, then every view follows
+    void computeFrame();
+    void showFrame();
+    void updateTitle();
+    bool maybeSave();
     void onBallEdited(int ball, int column, double value);
-    void handleClick(int x, int y, bool cellPick);
+    void startSeries();
 
     Scene scene_;
     QString path_;
@@ -151,56 +117,29 @@ private:
     SceneView view_;
     int selectedBall_ = -1;
     int selectedCell_ = -1;
-    bool quietErrors_ = false;
     bool batch_ = false;
-    QString lastError_;
-    bool dragging_ = false;
-    bool renderPending_ = false;
-    int dragSerial_ = 0; // one undo step per drag
-    QPoint pressPos_;
-
-    QVTKOpenGLNativeWidget* vtkWidget_ = nullptr;
-    vtkGenericOpenGLRenderWindow* renderWindow_ = nullptr;
-    std::unique_ptr<BallDragger> dragger_;
-    QUndoStack* undo_ = nullptr;
-    std::array<QAction*, kLayerCount> layerActions_{};
-    QAction* wireframeAction_ = nullptr;
-    QMenu* recentMenu_ = nullptr;
-    QMenu* viewMenu_ = nullptr;
-    BallsPanel* balls_ = nullptr;
-    ComponentsPanel* components_ = nullptr;
-    OctreePanel* octree_ = nullptr;
-    ParametersPanel* paramsPanel_ = nullptr;
-    QSlider* frameSlider_ = nullptr;
-    QSpinBox* frameBox_ = nullptr;
-    QAction* playAction_ = nullptr;
-    QTimer* playTimer_ = nullptr;
-    QLabel* volumeLabel_ = nullptr;
-    QLabel* setsLabel_ = nullptr;
-    QLabel* preserveLabel_ = nullptr;
-    QLabel* timeLabel_ = nullptr;
+    bool preserve_ = true;
     double lastFrameSeconds_ = 0;
 
-    bool preserve_ = true;
-    SeriesWorker* worker_ = nullptr;
-    std::shared_ptr<const FrameSeries> series_;
-    std::optional<FrameResult> edit_;   // the last drag's preserved step, shown until the series catches up
-    std::vector<Ball> dragBefore_;      // the shown balls when the drag began
-    const FrameResult* shownResult_ = nullptr;
-    QAction* preserveAction_ = nullptr;
-    QProgressBar* progress_ = nullptr;
-    QToolButton* cancelButton_ = nullptr;
-    QTimer* seriesTimer_ = nullptr;
-    VolumePlot* plot_ = nullptr;
-    MatricesPanel* matrices_ = nullptr;
+    ErrorReport errors_{*this};
+    DragSession drag_;
+    ViewWidget* viewWidget_ = nullptr;
+    Timeline* timeline_ = nullptr;
+    QUndoStack* undo_ = nullptr;
+    WindowMenus* menus_ = nullptr;
+    RecentFiles* recent_ = nullptr;
+    PanelDocks panels_;
+    std::unique_ptr<FrameStatus> status_;
+    SeriesProgress* progress_ = nullptr;
+    ExportController* exports_ = nullptr;
+    LectureMode* lecture_ = nullptr;
     CriteriaView* criteria_ = nullptr; // a window of its own, while open
-    double leafEdge_ = 0;
-    int lectureStep_ = 0;
-    LayerSet layersBeforeLecture_;
-    void applyLecture();
-    double lastResolveSeconds_ = 0;
-    int editFrame_ = -1;
-    void startSeries();
+
+    SeriesWorker* worker_ = nullptr;
+    QTimer* seriesTimer_ = nullptr;
+    std::shared_ptr<const FrameSeries> series_;
+    double leafEdge_ = 0; // the series' lattice, kept for drags while the next series is computed
+    const FrameResult* shownResult_ = nullptr;
 };
 
 } // namespace mv::ui

@@ -16,5 +16,7 @@ constexpr Rgb kOutsideColour{0.62, 0.62, 0.62};
 constexpr Rgb kEdgeColour{0.15, 0.15, 0.15};
 constexpr Rgb kCubeColour{0.25, 0.25, 0.30};
 constexpr Rgb kSelectionColour{1.0, 0.85, 0.0};
+// The liquid: a cool blue.
+constexpr Rgb kSurfaceColour{0.30, 0.58, 0.92};
 
 } // namespace mv::ui

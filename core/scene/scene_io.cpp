@@ -91,21 +91,20 @@ public:
         }
         if (!v.is_number())
             fail(path, "must be a number, not " + describe(v));
-        const double d = v.get<double>();
-        if (!std::isfinite(d))
-            fail(path, "must be finite");
-        if (std::fabs(d) > kMaxMagnitude)
-            fail(path, "must be at most " + human(kMaxMagnitude) + " in magnitude, got " + v.dump());
-        return d;
+        return checked(v, path, false);
     }
 
     double positive(const json& v, const std::string& path) const
     {
-        const double d = finite(v, path);
-        if (!(d > 0))
-            fail(path, "must be > 0, got " + v.dump());
-        if (d < kMinPositive)
-            fail(path, "must be at least " + human(kMinPositive) + ", got " + v.dump());
+        finite(v, path);
+        return checked(v, path, true);
+    }
+
+    double checked(const json& v, const std::string& path, bool positive) const
+    {
+        const double d = v.get<double>();
+        if (const std::string problem = numberProblem(d, positive); !problem.empty())
+            fail(path, problem + (std::isfinite(d) ? ", got " + v.dump() : ""));
         return d;
     }
 
@@ -451,6 +450,19 @@ Scene parseScene(const std::string& text, const std::string& sourceName)
     readAnimation(r, doc, scene);
     readPreserve(r, doc, scene);
     return scene;
+}
+
+std::string numberProblem(double value, bool positive)
+{
+    if (!std::isfinite(value))
+        return "must be finite";
+    if (std::fabs(value) > kMaxMagnitude)
+        return "must be at most " + human(kMaxMagnitude) + " in magnitude";
+    if (positive && !(value > 0))
+        return "must be > 0";
+    if (positive && value < kMinPositive)
+        return "must be at least " + human(kMinPositive);
+    return {};
 }
 
 Scene readScene(const std::string& path)

@@ -19,6 +19,10 @@ constexpr uint64_t kMaxSceneBytes = 256ull << 20;
 constexpr double kMaxMagnitude = 1e100;
 constexpr double kMinPositive = 1e-100;
 
+// Why a number breaks that rule ("must be finite", "must be > 0", ...), or empty when it holds. The reader
+// and the window's edits both ask here, so a value the window takes is one the file would take.
+std::string numberProblem(double value, bool positive);
+
 // Reads a metavol-scene version 1 file (docs/scene-format.md). Throws InputError with
 // "FILE: KEY.PATH: reason" for a file that breaks a rule.
 Scene readScene(const std::string& path);

@@ -7,8 +7,11 @@
 #include "scene/scene_io.h"
 #include "ui/balls_panel.h"
 #include "ui/criteria_view.h"
+#include "ui/lecture_mode.h"
+#include "ui/export_controller.h"
 #include "ui/main_window.h"
 #include "ui/parameters_panel.h"
+#include "ui/screen_fit.h"
 #include "ui/scene_view.h"
 #include "ui/octree_panel.h"
 #include "ui/series_worker.h"
@@ -21,10 +24,8 @@
 #include <QMouseEvent>
 #include <QScreen>
 #include <QTableWidget>
-#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QTemporaryDir>
-#include <QThread>
 #include <QUndoStack>
 
 #include <gtest/gtest.h>
@@ -59,9 +60,22 @@ protected:
     QImage viewImage()
     {
         const QString path = dir.filePath("view.png");
-        EXPECT_TRUE(window->saveViewScreenshot(path)) << window->lastError().toStdString();
+        EXPECT_TRUE(window->exports().viewScreenshotTo(path)) << window->lastError().toStdString();
         return QImage(path);
     }
+    // The window's parts as a user finds them: by their object names.
+    template <class T>
+    T* find(const QString& name)
+    {
+        T* found = window->findChild<T*>(name);
+        EXPECT_NE(found, nullptr) << name.toStdString();
+        return found;
+    }
+    QAction* layerAction(Layer layer) { return find<QAction>(QString("layer_") + layerName(layer)); }
+    BallsPanel* ballsPanel() { return find<BallsPanel>("ballsPanel"); }
+    OctreePanel* octreePanel() { return find<OctreePanel>("octreePanel"); }
+    VolumePlot* volumePlot() { return find<VolumePlot>("volume_plotPanel"); }
+    ParametersPanel* parametersPanel() { return find<ParametersPanel>("parametersPanel"); }
     std::unique_ptr<MainWindow> window;
     QTemporaryDir dir;
 };
@@ -81,7 +95,7 @@ TEST_F(MainWindowTest, OpensOnTheDefaultScene)
     EXPECT_EQ(window->snapshot().sets.size(), 1u);
     EXPECT_GT(window->snapshot().volume.volume, 0.0);
     EXPECT_LE(window->snapshot().volume.lower, window->snapshot().volume.volume);
-    EXPECT_EQ(window->ballsPanel()->table()->rowCount(), 38);
+    EXPECT_EQ(ballsPanel()->table()->rowCount(), 38);
     EXPECT_TRUE(window->windowTitle().contains("default.json"));
     // Something is drawn: the picture is not one flat colour.
     const QImage image = viewImage();
@@ -103,14 +117,14 @@ TEST_F(MainWindowTest, FitsA1280x720ScreenAndOpensOnTheLiquid)
     const QSize least = window->minimumSizeHint();
     EXPECT_LE(least.width(), 1280 - 8);
     EXPECT_LE(least.height(), 720 - 32);
-    window->fitToScreen(false);
+    fitToScreen(*window, false);
     QApplication::processEvents();
     const QRect available = window->screen()->availableGeometry();
     EXPECT_TRUE(available.contains(window->frameGeometry())) << window->frameGeometry().width() << " x "
                                                              << window->frameGeometry().height();
     EXPECT_GT(window->width(), available.width() / 2); // it uses the screen
     EXPECT_FALSE(window->view().layers()[Layer::Influence]);
-    if (window->layerAction(Layer::Surface)->isEnabled())
+    if (layerAction(Layer::Surface)->isEnabled())
         EXPECT_TRUE(window->view().layers()[Layer::Surface]);
 }
 
@@ -119,7 +133,7 @@ TEST_F(MainWindowTest, EachLayerTogglesTheViewAndThePicture)
     ASSERT_TRUE(window->openScene(test::dataFile("fig3-five-balls.json")));
     for (size_t i = 0; i < kLayerCount; ++i) {
         const Layer layer = Layer(i);
-        QAction* action = window->layerAction(layer);
+        QAction* action = layerAction(layer);
         if (!action->isEnabled())
             continue; // a build without the mesh module has no isosurface layer
         const bool before = window->view().layers()[layer];
@@ -138,7 +152,7 @@ TEST_F(MainWindowTest, UndoRestoresTheSceneExactly)
     ASSERT_TRUE(window->openScene(test::dataFile("fig3-five-balls.json")));
     const std::string original = sceneToJson(window->scene());
     // An edit through the table, as a user types it.
-    QTableWidget* table = window->ballsPanel()->table();
+    QTableWidget* table = ballsPanel()->table();
     table->item(1, BallsPanel::Radius)->setText("1.37");
     EXPECT_DOUBLE_EQ(window->scene().balls[1].radius, 1.37);
     // A drag: many moves, one undo step.
@@ -161,12 +175,12 @@ TEST_F(MainWindowTest, UndoRestoresTheSceneExactly)
 TEST_F(MainWindowTest, RefusesABadValueInTheTable)
 {
     ASSERT_TRUE(window->openScene(test::dataFile("fig3-five-balls.json")));
-    window->ballsPanel()->table()->item(0, BallsPanel::Radius)->setText("-2");
-    window->ballsPanel()->table()->item(0, BallsPanel::Density)->setText("abc");
+    ballsPanel()->table()->item(0, BallsPanel::Radius)->setText("-2");
+    ballsPanel()->table()->item(0, BallsPanel::Density)->setText("abc");
     EXPECT_DOUBLE_EQ(window->scene().balls[0].radius, 1.0);
     EXPECT_DOUBLE_EQ(window->scene().balls[0].density, 1.0);
     EXPECT_EQ(window->undoStack()->count(), 0);
-    EXPECT_EQ(window->ballsPanel()->table()->item(0, BallsPanel::Radius)->text(), "1");
+    EXPECT_EQ(ballsPanel()->table()->item(0, BallsPanel::Radius)->text(), "1");
 }
 
 TEST_F(MainWindowTest, OpenThenSaveRoundTripsTheFile)
@@ -218,15 +232,7 @@ namespace {
 // Waits for the preserved frames of the current scene (the worker thread), at most 20 s.
 bool waitForSeries(MainWindow& window)
 {
-    QElapsedTimer t;
-    t.start();
-    while (t.elapsed() < 20000) {
-        QApplication::processEvents();
-        if (window.series() && !window.seriesWorker()->running())
-            return true;
-        QThread::msleep(10);
-    }
-    return false;
+    return test::waitUntil([&] { return window.series() && !window.seriesWorker()->running(); });
 }
 
 TEST_F(MainWindowTest, DraggingABallReSolvesItsSetAndChangesTheVolumePlot)
@@ -236,7 +242,7 @@ TEST_F(MainWindowTest, DraggingABallReSolvesItsSetAndChangesTheVolumePlot)
     const int frame = std::min(5, window->scene().animation.frames - 1);
     window->setFrame(frame);
     ASSERT_NE(window->shownResult(), nullptr);
-    const auto before = window->volumePlot()->lines();
+    const auto before = volumePlot()->lines();
     ASSERT_GE(before.size(), 3u);
     EXPECT_EQ(before[0].y.size(), size_t(window->scene().animation.frames));
 
@@ -256,14 +262,9 @@ TEST_F(MainWindowTest, DraggingABallReSolvesItsSetAndChangesTheVolumePlot)
     window->endDrag();
     EXPECT_EQ(window->undoStack()->count(), 1);
 
-    QElapsedTimer t; // the series restarts after a short pause and replaces the plot
-    t.start();
-    while (t.elapsed() < 20000 && window->volumePlot()->lines().size() >= 1 &&
-           window->volumePlot()->lines()[1].y == before[1].y) {
-        QApplication::processEvents();
-        QThread::msleep(10);
-    }
-    const auto after = window->volumePlot()->lines();
+    // The series restarts after a short pause and replaces the plot.
+    test::waitUntil([&] { return volumePlot()->lines().size() >= 2 && volumePlot()->lines()[1].y != before[1].y; });
+    const auto after = volumePlot()->lines();
     ASSERT_GE(after.size(), 3u);
     EXPECT_NE(after[1].y, before[1].y) << "the reached volume did not change";
     EXPECT_NE(after[2].y, before[2].y) << "the unpreserved volume did not change";
@@ -297,7 +298,7 @@ TEST_F(MainWindowTest, CtrlClickPicksTheCellUnderTheMouseAndShowsItsLeafEstimate
             leaf = int(k);
     }
     ASSERT_GE(leaf, 0);
-    window->octreePanel()->setDepthLimit(deepest);
+    octreePanel()->setDepthLimit(deepest);
     QApplication::processEvents();
     window->view().render();
 
@@ -309,7 +310,7 @@ TEST_F(MainWindowTest, CtrlClickPicksTheCellUnderTheMouseAndShowsItsLeafEstimate
         return QPointF(d[0], d[1]);
     };
     const QPointF target = toDisplay(snapshot.octree.cells[size_t(leaf)].box.center());
-    QWidget* widget = window->vtkWidget();
+    QWidget* widget = find<QVTKOpenGLNativeWidget>("viewVtk");
     const double ratio = widget->devicePixelRatioF();
     const QPoint at(int(std::lround(target.x() / ratio)), int(std::lround(widget->height() - 1 - target.y() / ratio)));
     QMouseEvent press(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, Qt::ControlModifier);
@@ -318,7 +319,7 @@ TEST_F(MainWindowTest, CtrlClickPicksTheCellUnderTheMouseAndShowsItsLeafEstimate
     QApplication::sendEvent(widget, &release);
     QApplication::processEvents();
 
-    const QString text = window->octreePanel()->cellText();
+    const QString text = octreePanel()->cellText();
     ASSERT_TRUE(text.startsWith("<b>cell ")) << text.toStdString();
     const int picked = text.mid(8, text.indexOf("</b>") - 8).toInt();
     ASSERT_GE(picked, 0);
@@ -337,7 +338,7 @@ TEST_F(MainWindowTest, CtrlClickPicksTheCellUnderTheMouseAndShowsItsLeafEstimate
     EXPECT_LE(target.y(), y1 + slack);
 
     window->selectCell(leaf);
-    const QString leafText = window->octreePanel()->cellText();
+    const QString leafText = octreePanel()->cellText();
     EXPECT_NE(leafText.indexOf("leaf estimate (quadratic rule)"), -1) << leafText.toStdString();
 }
 
@@ -369,13 +370,13 @@ TEST_F(MainWindowTest, LectureModeWalksTheSixStepsAndLeavesTheViewAsItWas)
     window->setFrame(6);
     const LayerSet before = window->view().layers();
     const char* names[] = {"Step 1", "Step 2", "Step 3", "Step 4", "Step 5", "Step 6"};
-    for (int step = 1; step <= MainWindow::kLectureSteps; ++step) {
+    for (int step = 1; step <= LectureMode::kSteps; ++step) {
         const QString caption = window->setLectureStep(step);
         EXPECT_TRUE(caption.startsWith(names[step - 1])) << caption.toStdString();
     }
     // The last step extracts the surface (when the mesh module is built).
-    EXPECT_EQ(window->view().layers()[Layer::Surface], window->layerAction(Layer::Surface)->isEnabled());
-    EXPECT_EQ(window->snapshot().hasSurface, window->layerAction(Layer::Surface)->isEnabled());
+    EXPECT_EQ(window->view().layers()[Layer::Surface], layerAction(Layer::Surface)->isEnabled());
+    EXPECT_EQ(window->snapshot().hasSurface, layerAction(Layer::Surface)->isEnabled());
     window->setLectureStep(0);
     EXPECT_EQ(window->view().layers().on, before.on);
 }
@@ -392,10 +393,10 @@ TEST_F(MainWindowTest, ExportsTheMeshTheTimeSeriesAndTheTables)
     ASSERT_TRUE(window->openScene(test::dataFile("fig3-animation.json"))) << window->lastError().toStdString();
     ASSERT_TRUE(waitForSeries(*window));
     window->setFrame(2);
-    ASSERT_TRUE(window->exportMeshTo(dir.filePath("frame.ply"))) << window->lastError().toStdString();
+    ASSERT_TRUE(window->exports().meshTo(dir.filePath("frame.ply"))) << window->lastError().toStdString();
     EXPECT_GT(QFileInfo(dir.filePath("frame.ply")).size(), 1000);
 
-    ASSERT_TRUE(window->exportCsvTo(dir.filePath("sets.csv"), dir.filePath("balls.csv")))
+    ASSERT_TRUE(window->exports().csvTo(dir.filePath("sets.csv"), dir.filePath("balls.csv")))
         << window->lastError().toStdString();
     const std::string sets = fileText(dir.filePath("sets.csv"));
     EXPECT_EQ(sets.rfind("frame,set,balls,target,volume,rel_error,mu,evaluations,seconds\n", 0), 0u);
@@ -404,7 +405,7 @@ TEST_F(MainWindowTest, ExportsTheMeshTheTimeSeriesAndTheTables)
               1 + long(window->scene().animation.frames) * long(window->scene().balls.size()));
 
     const QString series = dir.filePath("series");
-    ASSERT_TRUE(window->exportSeriesTo(series)) << window->lastError().toStdString();
+    ASSERT_TRUE(window->exports().seriesTo(series)) << window->lastError().toStdString();
     EXPECT_TRUE(QFileInfo(series + "/metavol.pvd").exists());
     EXPECT_TRUE(QFileInfo(series + "/frame_0000.vtp").exists());
     const std::string pvd = fileText(series + "/metavol.pvd");
@@ -425,7 +426,7 @@ TEST_F(MainWindowTest, ExportsTheMeshTheTimeSeriesAndTheTables)
     }
 
     // An unwritable place is reported and writes nothing.
-    EXPECT_FALSE(window->exportCsvTo("/nonexistent-dir/sets.csv", "/nonexistent-dir/balls.csv"));
+    EXPECT_FALSE(window->exports().csvTo("/nonexistent-dir/sets.csv", "/nonexistent-dir/balls.csv"));
     EXPECT_FALSE(window->lastError().isEmpty());
 }
 
@@ -441,7 +442,7 @@ TEST_F(MainWindowTest, PreservationParametersApplyLive)
 {
     ASSERT_TRUE(window->openScene(test::dataFile("fig3-animation.json"))) << window->lastError().toStdString();
     ASSERT_TRUE(waitForSeries(*window));
-    ParametersPanel* panel = window->parametersPanel();
+    ParametersPanel* panel = parametersPanel();
 
     panel->modeBox()->setCurrentIndex(panel->modeBox()->findData(int(PreserveMode::Local)));
     panel->coefficientsEdit()->setText("4, 4, 2, 0.2");
@@ -450,15 +451,7 @@ TEST_F(MainWindowTest, PreservationParametersApplyLive)
     EXPECT_EQ(window->scene().preserve.coefficients, (std::vector<double>{4, 4, 2, 0.2}));
     // The worker's thread may end before its result reaches the window: wait for the result itself.
     auto seriesHas = [&](auto predicate) {
-        QElapsedTimer t;
-        t.start();
-        while (t.elapsed() < 20000) {
-            QApplication::processEvents();
-            if (window->series() && predicate(*window->series()))
-                return true;
-            QThread::msleep(10);
-        }
-        return false;
+        return test::waitUntil([&] { return window->series() && predicate(*window->series()); });
     };
     EXPECT_TRUE(seriesHas([](const FrameSeries& s) { return s.options.mode == PreserveMode::Local; }));
 

@@ -4,6 +4,7 @@
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTest>
 #include <QSurfaceFormat>
 
 #include <QVTKOpenGLNativeWidget.h>
@@ -35,6 +36,8 @@ void ensureApplication()
     // Never destroyed: VTK and Qt statics go down at exit in an order that a destroyed QApplication breaks.
     app = new QApplication(argc, argv);
 }
+
+bool waitUntil(const std::function<bool()>& condition, int ms) { return QTest::qWaitFor(condition, ms); }
 
 QString dataFile(const std::string& name) { return QString::fromStdString(std::string(METAVOL_DATA_DIR) + "/" + name); }
 

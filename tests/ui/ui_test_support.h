@@ -2,12 +2,17 @@
 #include <QImage>
 #include <QString>
 
+#include <functional>
 #include <string>
 
 namespace mv::test {
 
 // The one QApplication of the test run, made on first use so that listing the tests needs no display.
 void ensureApplication();
+
+// Runs the event loop until condition holds or ms pass; returns whether it held. The one wait of the UI
+// tests: no sleeps, events (the worker's results, renders) keep coming while it waits.
+bool waitUntil(const std::function<bool()>& condition, int ms = 20000);
 
 // A bundled scene's path (data/).
 QString dataFile(const std::string& name);

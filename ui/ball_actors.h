@@ -1,0 +1,32 @@
+#pragma once
+#include "ui/frame_snapshot.h"
+#include "ui/view_parameters.h"
+
+#include <vtkSmartPointer.h>
+
+class vtkActor;
+class vtkRenderer;
+
+namespace mv::ui {
+
+// The balls' layers: centres and influence spheres coloured by set, and the metaball graph's edges.
+class BallActors {
+public:
+    explicit BallActors(vtkRenderer* renderer);
+
+    void build(const FrameSnapshot& snapshot);
+    void show(const LayerSet& layers, bool influenceWireframe);
+    // The centres' radius in scene units: a fraction of the smallest ball, so that none hides another.
+    double centreRadius() const { return centreRadius_; }
+
+    vtkActor* centres() const { return centres_; }
+    vtkActor* influence() const { return influence_; }
+
+private:
+    vtkSmartPointer<vtkActor> centres_;
+    vtkSmartPointer<vtkActor> influence_;
+    vtkSmartPointer<vtkActor> edges_;
+    double centreRadius_ = 0.1;
+};
+
+} // namespace mv::ui

@@ -1,0 +1,53 @@
+#include "ui/drag_session.h"
+
+#include "preserve/edit_step.h"
+#include "ui/scene_edit_command.h"
+
+#include <chrono>
+
+namespace mv::ui {
+
+namespace {
+// While the mouse moves, a lattice four times as coarse (1/64 of the cells) and the linear leaf rule keep the
+// drag interactive; the tolerance holds in that lattice's measure. The series computed when the drag ends
+// uses the full lattice.
+constexpr double kDragLatticeFactor = 4.0;
+} // namespace
+
+void DragSession::begin(const std::vector<Ball>& shown)
+{
+    active_ = true;
+    before_ = shown;
+}
+
+void DragSession::end()
+{
+    active_ = false;
+    ++serial_;
+    before_.clear();
+}
+
+int DragSession::undoKey() const { return kMergeDragBase + (serial_ & 0xfffff); }
+
+void DragSession::resolve(const Scene& scene, int frame, PreserveOptions options, double leafEdge)
+{
+    if (!active_ || before_.size() != scene.balls.size())
+        return;
+    std::vector<Ball> after = before_;
+    const std::vector<Ball> keyed = scene.ballsAtFrame(frame);
+    for (size_t i = 0; i < after.size(); ++i)
+        after[i].center = keyed[i].center;
+    options.eps = kDragLatticeFactor * leafEdge;
+    options.measureLeaf = LeafRule::Linear;
+    const auto start = std::chrono::steady_clock::now();
+    result_ = preserveEdit(scene, before_, after, options);
+    lastResolveSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    resultFrame_ = frame;
+}
+
+const FrameResult* DragSession::resultAt(int frame) const
+{
+    return result_ && resultFrame_ == frame ? &*result_ : nullptr;
+}
+
+} // namespace mv::ui

@@ -1,0 +1,39 @@
+#pragma once
+#include "preserve/animation.h"
+#include "scene/scene.h"
+
+#include <optional>
+#include <vector>
+
+namespace mv::ui {
+
+// One drag of a ball in the window, from the press to the release: the balls it began from, the undo key
+// that merges its moves into one step, and the re-solved frame shown until the series is computed again.
+class DragSession {
+public:
+    void begin(const std::vector<Ball>& shown);
+    void end();
+    bool active() const { return active_; }
+    // Consecutive moves with the same key merge into one undo step; each drag has its own.
+    int undoKey() const;
+
+    // Sect. 2 on a hand edit: the dragged balls take the scene's centres at frame, and each set is re-solved to
+    // keep the volume it had when the drag began. The result is kept for that frame.
+    void resolve(const Scene& scene, int frame, PreserveOptions options, double leafEdge);
+    // The last re-solved frame, if it is this one.
+    const FrameResult* resultAt(int frame) const;
+    // Drops the re-solved frame (the series for the edited scene replaces it).
+    void forget() { result_.reset(); }
+    // Wall time of the last re-solve.
+    double lastResolveSeconds() const { return lastResolveSeconds_; }
+
+private:
+    bool active_ = false;
+    int serial_ = 0;
+    std::vector<Ball> before_;
+    std::optional<FrameResult> result_;
+    int resultFrame_ = -1;
+    double lastResolveSeconds_ = 0;
+};
+
+} // namespace mv::ui

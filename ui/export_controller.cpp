@@ -1,0 +1,208 @@
+#include "ui/export_controller.h"
+
+#include "field/field.h"
+#include "field/kernel.h"
+#include "io/atomic_file.h"
+#include "preserve/frame_csv.h"
+#include "ui/error_report.h"
+#include "ui/frame_snapshot.h"
+#include "ui/main_window.h"
+#include "ui/render_window_png.h"
+#include "ui/series_worker.h"
+#include "ui/view_widget.h"
+#ifdef METAVOL_WITH_MESH
+#include "mesh/frame_series_exporter.h"
+#include "mesh/isosurface.h"
+#include "mesh/mesh_io.h"
+#endif
+
+#include <QAction>
+#include <QApplication>
+#include <QBuffer>
+#include <QFileDialog>
+#include <QMenu>
+#include <QProgressDialog>
+#include <QRegularExpression>
+#include <QStatusBar>
+
+#include <vtkGenericOpenGLRenderWindow.h>
+
+namespace mv::ui {
+
+namespace {
+// The isosurface a mesh export writes: finer than the view's, the export is for other programs.
+constexpr int kExportMeshResolution = 128;
+constexpr const char* kNoMeshModule = "this build has no mesh module (VTK and CGAL)";
+constexpr const char* kStillComputing = "the animation is still being computed; try again when it is done";
+} // namespace
+
+ExportController::ExportController(MainWindow& window, ViewWidget& view, ErrorReport& errors)
+    : QObject(&window), window_(window), view_(view), errors_(errors)
+{
+}
+
+void ExportController::addActions(QMenu* menu)
+{
+    QWidget* parent = &window_;
+    QAction* shot = menu->addAction("&Screenshot of the view (PNG)...", this, [this, parent] {
+        const QString path =
+            QFileDialog::getSaveFileName(parent, "View screenshot", "metavol-view.png", "PNG images (*.png)");
+        if (!path.isEmpty())
+            viewScreenshotTo(path);
+    });
+    shot->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
+    menu->addAction("Screenshot of the &window (PNG)...", this, [this, parent] {
+        const QString path =
+            QFileDialog::getSaveFileName(parent, "Window screenshot", "metavol-window.png", "PNG images (*.png)");
+        if (!path.isEmpty())
+            widgetScreenshotTo(parent, path);
+    });
+    menu->addSeparator();
+    QAction* mesh = menu->addAction("&Mesh of this frame (.vtp, .ply, .obj, .stl)...", this, [this, parent] {
+        const QString path = QFileDialog::getSaveFileName(parent, "Export the frame's mesh", "metavol-frame.vtp",
+                                                          "Meshes (*.vtp *.ply *.obj *.stl)");
+        if (!path.isEmpty())
+            meshTo(path);
+    });
+    mesh->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M));
+    mesh->setEnabled(surfaceAvailable());
+    QAction* series = menu->addAction("&Time series for ParaView (a folder)...", this, [this, parent] {
+        const QString dir = QFileDialog::getExistingDirectory(parent, "Export the time series into a folder");
+        if (!dir.isEmpty())
+            seriesTo(dir);
+    });
+    series->setEnabled(surfaceAvailable());
+    menu->addAction("&Volumes and parameters (CSV)...", this, &ExportController::exportCsv);
+}
+
+void ExportController::exportCsv()
+{
+    const QString path = QFileDialog::getSaveFileName(&window_, "Export the volumes per frame and set",
+                                                      "metavol-sets.csv", "CSV (*.csv)");
+    if (path.isEmpty())
+        return;
+    QString balls = path;
+    balls.replace(QRegularExpression("\\.csv$"), "");
+    csvTo(path, balls + "-balls.csv");
+}
+
+bool ExportController::viewScreenshotTo(const QString& path)
+{
+    try {
+        view_.render();
+        writeRenderWindowPng(view_.renderWindow(), path.toStdString());
+    } catch (const std::exception& e) {
+        errors_.report("Cannot save the screenshot", QString::fromStdString(e.what()));
+        return false;
+    }
+    window_.statusBar()->showMessage("Wrote " + path, 4000);
+    return true;
+}
+
+bool ExportController::widgetScreenshotTo(QWidget* widget, const QString& path)
+{
+    view_.render();
+    QApplication::processEvents();
+    const QImage image = widget->grab().toImage();
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    if (!image.save(&buffer, "PNG")) {
+        errors_.report("Cannot save the screenshot", path + ": PNG encoding failed");
+        return false;
+    }
+    try {
+        writeFileAtomically(path.toStdString(), bytes.toStdString());
+    } catch (const std::exception& e) {
+        errors_.report("Cannot save the screenshot", QString::fromStdString(e.what()));
+        return false;
+    }
+    return true;
+}
+
+bool ExportController::meshTo(const QString& path)
+{
+#ifdef METAVOL_WITH_MESH
+    try {
+        const Scene& scene = window_.scene();
+        const Field field(window_.snapshot().balls, kernelByName(scene.kernel), scene.threshold);
+        IsosurfaceOptions options;
+        options.grid.resolution = kExportMeshResolution;
+        options.normals = true;
+        writeMesh(extractIsosurface(field, options).mesh, path.toStdString());
+        window_.statusBar()->showMessage(QString("mesh of frame %1 written to %2").arg(window_.frame()).arg(path),
+                                         8000);
+        return true;
+    } catch (const std::exception& e) {
+        errors_.report("Cannot export the mesh", QString::fromStdString(e.what()));
+        return false;
+    }
+#else
+    errors_.report("Cannot export the mesh", kNoMeshModule);
+    return false;
+#endif
+}
+
+bool ExportController::seriesTo(const QString& directory)
+{
+#ifdef METAVOL_WITH_MESH
+    const FrameSeries* series = window_.series();
+    if (!series || series->preserved.empty()) {
+        errors_.report("Cannot export the time series", kStillComputing);
+        return false;
+    }
+    const auto& frames = series->preserved;
+    QProgressDialog progress("Writing the time series...", "Cancel", 0, int(frames.size()), &window_);
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(300);
+    try {
+        FrameSeriesExporter exporter(directory.toStdString(), window_.scene());
+        for (size_t k = 0; k < frames.size(); ++k) {
+            progress.setValue(int(k));
+            QApplication::processEvents();
+            if (progress.wasCanceled()) {
+                window_.statusBar()->showMessage(QString("time series cancelled after %1 frame(s)").arg(k), 8000);
+                return false;
+            }
+            exporter.addPreservedFrame(frames[k], series->leafEdge, 0.0);
+        }
+        progress.setValue(int(frames.size()));
+        window_.statusBar()->showMessage(QString("%1 frames written; open %2 in ParaView")
+                                             .arg(frames.size())
+                                             .arg(QString::fromStdString(exporter.seriesPath())),
+                                         10000);
+        return true;
+    } catch (const std::exception& e) {
+        errors_.report("Cannot export the time series", QString::fromStdString(e.what()));
+        return false;
+    }
+#else
+    errors_.report("Cannot export the time series", kNoMeshModule);
+    return false;
+#endif
+}
+
+bool ExportController::csvTo(const QString& setsPath, const QString& ballsPath)
+{
+    const FrameSeries* series = window_.series();
+    if (!series || series->preserved.empty()) {
+        errors_.report("Cannot export the CSV", kStillComputing);
+        return false;
+    }
+    std::string sets = setsCsvHeader(), balls = ballsCsvHeader();
+    for (const FrameResult& f : series->preserved) {
+        appendSetRows(sets, f);
+        appendBallRows(balls, f);
+    }
+    try {
+        writeFileAtomically(setsPath.toStdString(), sets);
+        writeFileAtomically(ballsPath.toStdString(), balls);
+        window_.statusBar()->showMessage("volumes written to " + setsPath + ", parameters to " + ballsPath, 8000);
+        return true;
+    } catch (const std::exception& e) {
+        errors_.report("Cannot export the CSV", QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+} // namespace mv::ui

@@ -1,0 +1,47 @@
+#include "ui/frame_status.h"
+
+#include "ui/number_format.h"
+
+#include <QLabel>
+#include <QStatusBar>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mv::ui {
+
+FrameStatus::FrameStatus(QStatusBar* bar)
+    : volume_(new QLabel(bar)), preserve_(new QLabel(bar)), sets_(new QLabel(bar)), time_(new QLabel(bar))
+{
+    volume_->setObjectName("statusVolume");
+    for (QLabel* l : {volume_, preserve_, sets_, time_})
+        bar->addPermanentWidget(l);
+}
+
+void FrameStatus::show(const FrameSnapshot& snapshot, const FrameResult* result, double frameSeconds)
+{
+    const VolumeResult& v = snapshot.volume;
+    QString volume = QString("V = %1 (certified %2 to %3)").arg(human(v.volume), human(v.lower), human(v.upper));
+    if (snapshot.estimatedError >= 0 && v.volume > 0)
+        volume += QString(" est. rel. error %1").arg(human(snapshot.estimatedError / v.volume));
+    else
+        volume += QString(" depth %1").arg(v.depth);
+    volume_->setText(volume);
+    QString extra;
+    if (snapshot.hasSurface)
+        extra = snapshot.cgalVolume ? QString("mesh (CGAL) %1").arg(human(*snapshot.cgalVolume))
+                                    : QString("mesh not closed");
+    if (result) {
+        double worst = 0;
+        for (const SetResult& set : result->sets)
+            worst = std::max(worst, std::abs(set.relativeError()));
+        extra += QString(extra.isEmpty() ? "" : "  ") +
+                 QString("target %1, worst set error %2").arg(human(result->totalTarget), human(worst));
+    }
+    preserve_->setText(extra);
+    preserve_->setVisible(!extra.isEmpty());
+    sets_->setText(QString("%1 set%2").arg(snapshot.sets.size()).arg(snapshot.sets.size() == 1 ? "" : "s"));
+    time_->setText(QString("frame time %1 ms").arg(frameSeconds * 1e3, 0, 'f', 1));
+}
+
+} // namespace mv::ui

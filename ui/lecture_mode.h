@@ -1,0 +1,43 @@
+#pragma once
+#include "preserve/animation.h"
+#include "scene/scene.h"
+#include "ui/frame_snapshot.h"
+#include "ui/view_parameters.h"
+
+#include <QObject>
+#include <QString>
+
+class QMenu;
+
+namespace mv::ui {
+
+class MainWindow;
+class SceneView;
+
+// Lecture mode: one frame walked through as the paper's Sect. 2 does, each step shown in the view and the
+// panels with a caption naming it, in projector-sized type. Step 0 is off; steps 1..kSteps are the paper's.
+class LectureMode : public QObject {
+    Q_OBJECT
+public:
+    static constexpr int kSteps = 6;
+
+    explicit LectureMode(MainWindow& window);
+
+    // Lecture > Next step (F6), Previous step (Shift+F6), Leave (Esc).
+    void addActions(QMenu* menu);
+    // Sets the step's layers, type size and panel and returns its caption; leaving (0) restores the layers
+    // shown before. The window recomputes the frame afterwards.
+    QString setStep(int step);
+    int step() const { return step_; }
+    // What the current step changes in the frame's picture: the caption with the step's numbers, and at
+    // step 3 the sets coloured by the union partition that preservation adjusts.
+    void decorate(SceneView& view, const Scene& scene, const FrameSnapshot& snapshot,
+                  const FrameResult* result) const;
+
+private:
+    MainWindow& window_;
+    int step_ = 0;
+    LayerSet layersBefore_;
+};
+
+} // namespace mv::ui

@@ -1,0 +1,32 @@
+#pragma once
+#include <vector>
+
+class QDockWidget;
+class QMainWindow;
+
+namespace mv::ui {
+
+class BallsPanel;
+class ComponentsPanel;
+class MatricesPanel;
+class OctreePanel;
+class ParametersPanel;
+class VolumePlot;
+
+// The window's panels, each in a dock named like it (balls, components, matrices, parameters, octree,
+// volume_plot): `metavol gui --raise NAME`, lecture mode and tests find them by those names.
+struct PanelDocks {
+    BallsPanel* balls = nullptr;
+    ComponentsPanel* components = nullptr;
+    MatricesPanel* matrices = nullptr;
+    ParametersPanel* parameters = nullptr;
+    OctreePanel* octree = nullptr;
+    VolumePlot* plot = nullptr;
+    std::vector<QDockWidget*> docks; // in View menu order
+};
+
+// Makes the panels and lays their docks out around the central view: balls and sets on the right, parameters
+// and octree on the left, the volume plot at the bottom.
+PanelDocks createPanelDocks(QMainWindow& window);
+
+} // namespace mv::ui

@@ -1,0 +1,34 @@
+#include "ui/window_state.h"
+
+#include "ui/screen_fit.h"
+
+#include <QMainWindow>
+#include <QSettings>
+
+namespace mv::ui {
+
+namespace {
+constexpr const char* kGeometryKey = "window/geometry";
+constexpr const char* kStateKey = "window/state";
+} // namespace
+
+void restoreWindowState(QMainWindow& window)
+{
+    QSettings settings;
+    const QByteArray geometry = settings.value(kGeometryKey).toByteArray();
+    if (!geometry.isEmpty())
+        window.restoreGeometry(geometry);
+    const QByteArray state = settings.value(kStateKey).toByteArray();
+    if (!state.isEmpty())
+        window.restoreState(state);
+    fitToScreen(window, !geometry.isEmpty());
+}
+
+void saveWindowState(const QMainWindow& window)
+{
+    QSettings settings;
+    settings.setValue(kGeometryKey, window.saveGeometry());
+    settings.setValue(kStateKey, window.saveState());
+}
+
+} // namespace mv::ui

@@ -1,0 +1,12 @@
+#pragma once
+
+class QMainWindow;
+
+namespace mv::ui {
+
+// The window's geometry and dock layout in the user's settings. Restoring fits the window to the screen it
+// opens on, so a layout saved on a bigger screen does not push it off a smaller one.
+void restoreWindowState(QMainWindow& window);
+void saveWindowState(const QMainWindow& window);
+
+} // namespace mv::ui
