@@ -1,0 +1,117 @@
+// The timeline under the 3D view (window issue, item 2): previous, play and pause, next, the frame number,
+// a slider and the speed, visible in every mode of the window.
+#include "ui_test_support.h"
+
+#include "ui/main_window.h"
+#include "ui/timeline.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QSpinBox>
+
+#include <gtest/gtest.h>
+
+namespace mv::ui {
+namespace {
+
+TEST(Timeline, PlayingStepsThroughTheFramesAndWrapsAround)
+{
+    test::ensureApplication();
+    Timeline timeline;
+    timeline.setFrameCount(3);
+    // The window shows each frame asked for, as MainWindow::setFrame does.
+    QObject::connect(&timeline, &Timeline::frameRequested, &timeline, &Timeline::showFrame);
+    QSignalSpy asked(&timeline, &Timeline::frameRequested);
+    timeline.setPlaying(true);
+    while (asked.size() < 4)
+        ASSERT_TRUE(asked.wait(2000)) << "playing stopped after " << asked.size() << " frames";
+    timeline.setPlaying(false);
+    EXPECT_EQ(asked[0][0].toInt(), 1);
+    EXPECT_EQ(asked[1][0].toInt(), 2);
+    EXPECT_EQ(asked[2][0].toInt(), 0);
+    EXPECT_EQ(asked[3][0].toInt(), 1);
+    EXPECT_FALSE(timeline.playing());
+    EXPECT_EQ(timeline.findChild<QAction*>("timelinePlay")->text(), "Play");
+}
+
+TEST(Timeline, StepsStopAtTheEndsAndTheSpeedSetsTheRate)
+{
+    test::ensureApplication();
+    Timeline timeline;
+    timeline.setFrameCount(5);
+    QObject::connect(&timeline, &Timeline::frameRequested, &timeline, &Timeline::showFrame);
+    auto* next = timeline.findChild<QAction*>("timelineNext");
+    auto* previous = timeline.findChild<QAction*>("timelinePrevious");
+    ASSERT_TRUE(next && previous);
+    for (int k = 0; k < 7; ++k)
+        next->trigger();
+    EXPECT_EQ(timeline.findChild<QSlider*>("timelineSlider")->value(), 4);
+    EXPECT_EQ(timeline.findChild<QSpinBox*>("timelineFrame")->value(), 4);
+    for (int k = 0; k < 7; ++k)
+        previous->trigger();
+    EXPECT_EQ(timeline.findChild<QSpinBox*>("timelineFrame")->value(), 0);
+
+    auto* speed = timeline.findChild<QComboBox*>("timelineSpeed");
+    ASSERT_NE(speed, nullptr);
+    const double normal = timeline.framesPerSecond();
+    speed->setCurrentIndex(speed->findText("2x"));
+    EXPECT_DOUBLE_EQ(timeline.framesPerSecond(), 2 * normal);
+    speed->setCurrentIndex(speed->findText("0.25x"));
+    EXPECT_DOUBLE_EQ(timeline.framesPerSecond(), normal / 4);
+}
+
+// Whatever the mode, the timeline is shown inside the window: normal, lecture, full screen.
+TEST(Timeline, IsPartOfTheWindowInEveryMode)
+{
+    test::ensureApplication();
+    MainWindow window;
+    window.setQuietErrors(true);
+    ASSERT_TRUE(window.openScene(test::dataFile("fig3-animation.json")));
+    window.resize(1100, 650);
+    window.show();
+    QApplication::processEvents();
+    auto* timeline = window.findChild<Timeline*>("timeline");
+    ASSERT_NE(timeline, nullptr);
+    const auto inside = [&] {
+        const QRect r(timeline->mapTo(&window, QPoint(0, 0)), timeline->size());
+        return timeline->isVisible() && r.height() > 0 && window.rect().contains(r);
+    };
+    EXPECT_TRUE(inside()) << "normal";
+    window.setLectureStep(2);
+    QApplication::processEvents();
+    EXPECT_TRUE(inside()) << "lecture";
+    window.setLectureStep(0);
+    window.findChild<QAction*>("fullScreen")->trigger();
+    EXPECT_TRUE(test::waitUntil([&] { return window.isFullScreen(); }, 3000));
+    EXPECT_TRUE(test::waitUntil(inside, 3000)) << "full screen";
+    window.findChild<QAction*>("fullScreen")->trigger();
+    EXPECT_TRUE(test::waitUntil([&] { return !window.isFullScreen(); }, 3000));
+    // Setting a frame from the window moves the timeline with it.
+    window.setFrame(4);
+    EXPECT_EQ(timeline->findChild<QSlider*>("timelineSlider")->value(), 4);
+    timeline->findChild<QSlider*>("timelineSlider")->setValue(6);
+    EXPECT_EQ(window.frame(), 6);
+}
+
+// The standard shortcuts: Save As, Close, Full Screen.
+TEST(WindowShortcuts, SaveAsCloseAndFullScreenAreThereOnce)
+{
+    test::ensureApplication();
+    MainWindow window;
+    EXPECT_EQ(window.findChild<QAction*>("saveAs")->shortcut(), QKeySequence("Ctrl+Shift+S"));
+    EXPECT_EQ(window.findChild<QAction*>("close")->shortcut(), QKeySequence("Ctrl+W"));
+    EXPECT_EQ(window.findChild<QAction*>("fullScreen")->shortcut(), QKeySequence("F11"));
+    // No other action takes the same keys (the wireframe toggle had Ctrl+W).
+    for (const char* keys : {"Ctrl+Shift+S", "Ctrl+W", "F11", "Space"}) {
+        int holders = 0;
+        for (QAction* a : window.findChildren<QAction*>())
+            holders += a->shortcuts().contains(QKeySequence(keys));
+        EXPECT_EQ(holders, 1) << keys;
+    }
+}
+
+} // namespace
+} // namespace mv::ui
