@@ -20,11 +20,12 @@ constexpr std::array<Criterion, 3> kCriteria{Criterion::Range, Criterion::Interv
 constexpr std::array<const char*, 3> kTitles{"range (Fig. 2)", "interval (Sect. 3.1)", "tight (Sect. 3.2)"};
 } // namespace
 
-std::array<std::string, 3> fillCriteriaViews(std::array<std::unique_ptr<SceneView>, 3>& views, const Scene& scene,
+CriteriaText fillCriteriaViews(std::array<std::unique_ptr<SceneView>, 3>& views, const Scene& scene,
                                              int frame, const std::vector<Ball>& balls,
-                                             const ViewParameters& parameters, int depthLimit, bool resetCameras)
+                                             const ViewParameters& parameters, int depthLimit, bool resetCameras,
+                                             const SectionPlane& section)
 {
-    std::array<std::string, 3> captions;
+    CriteriaText text;
     LayerSet layers;
     layers.on.fill(false);
     layers[Layer::Octree] = true;
@@ -41,19 +42,39 @@ std::array<std::string, 3> fillCriteriaViews(std::array<std::unique_ptr<SceneVie
         std::snprintf(buf, sizeof buf, "%s: %llu cells visited, %llu inside, %llu undetermined", kTitles[k],
                       static_cast<unsigned long long>(c.visited), static_cast<unsigned long long>(c.inside),
                       static_cast<unsigned long long>(c.undetermined));
-        captions[k] = buf;
+        text.captions[k] = buf;
+        text.levelTables[k] = levelTable(s.levels);
         views[k]->setLayers(layers);
         views[k]->setDepthLimit(depthLimit < 0 ? 1 << 20 : depthLimit);
-        views[k]->setCaption(captions[k]);
-        views[k]->setSnapshot(scene, s);
+        views[k]->setCaption(text.captions[k]);
+        views[k]->setSideText(text.levelTables[k]);
         views[k]->renderer()->SetViewport(k / 3.0, 0, (k + 1) / 3.0, 1);
-        if (resetCameras)
+        views[k]->setSection(section);
+        views[k]->setSnapshot(scene, s);
+        if (resetCameras) {
             views[k]->resetCamera();
+            views[k]->setSection(SectionPlane{}); // oriented again for the new camera
+            views[k]->setSection(section);
+        }
     }
     // One camera for all three, so that they turn together.
     for (size_t k = 1; k < 3; ++k)
         views[k]->renderer()->SetActiveCamera(views[0]->renderer()->GetActiveCamera());
-    return captions;
+    return text;
+}
+
+std::string levelTable(const std::vector<LevelCounts>& levels)
+{
+    std::string table = "level  inside  undet.   split  outside";
+    char row[96];
+    for (size_t l = 0; l < levels.size(); ++l) {
+        const LevelCounts& c = levels[l];
+        std::snprintf(row, sizeof row, "\n%5zu %7llu %7llu %7llu %8llu", l, static_cast<unsigned long long>(c.inside),
+                      static_cast<unsigned long long>(c.undetermined), static_cast<unsigned long long>(c.split),
+                      static_cast<unsigned long long>(c.outside));
+        table += row;
+    }
+    return table;
 }
 
 CriteriaView::CriteriaView(QWidget* parent) : QWidget(parent), widget_(new QVTKOpenGLNativeWidget(this))
@@ -75,11 +96,18 @@ CriteriaView::CriteriaView(QWidget* parent) : QWidget(parent), widget_(new QVTKO
 
 CriteriaView::~CriteriaView() = default;
 
+std::array<SectionPlane, 3> CriteriaView::sections() const
+{
+    return {views_[0]->section(), views_[1]->section(), views_[2]->section()};
+}
+
 void CriteriaView::setFrame(const Scene& scene, int frame, const std::vector<Ball>& balls,
-                            const ViewParameters& parameters, int depthLimit)
+                            const ViewParameters& parameters, int depthLimit, const SectionPlane& section)
 {
     const bool first = captions_[0].empty();
-    captions_ = fillCriteriaViews(views_, scene, frame, balls, parameters, depthLimit, first);
+    const CriteriaText text = fillCriteriaViews(views_, scene, frame, balls, parameters, depthLimit, first, section);
+    captions_ = text.captions;
+    tables_ = text.levelTables;
     for (auto& v : views_)
         v->prepareRender();
     widget_->renderWindow()->Render();

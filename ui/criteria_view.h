@@ -1,5 +1,7 @@
 #pragma once
 #include "scene/scene.h"
+#include "ui/frame_snapshot.h"
+#include "ui/section_plane.h"
 #include "ui/view_parameters.h"
 
 #include <QWidget>
@@ -23,21 +25,36 @@ public:
     explicit CriteriaView(QWidget* parent = nullptr);
     ~CriteriaView() override;
 
-    // balls: the frame's balls (as the main view shows them).
+    // balls: the frame's balls (as the main view shows them); section: the main view's, the same in all three.
     void setFrame(const Scene& scene, int frame, const std::vector<Ball>& balls, const ViewParameters& parameters,
-                  int depthLimit);
+                  int depthLimit, const SectionPlane& section = {});
     // The captions, for tests: one per criterion, with its counts.
     const std::array<std::string, 3>& captions() const { return captions_; }
+    // Each view's counts per level (levelTable) and section, as drawn.
+    const std::array<std::string, 3>& levelTables() const { return tables_; }
+    std::array<SectionPlane, 3> sections() const;
 
 private:
     QVTKOpenGLNativeWidget* widget_;
     std::array<std::unique_ptr<SceneView>, 3> views_;
     std::array<std::string, 3> captions_;
+    std::array<std::string, 3> tables_;
 };
 
-// Fills the three views of a window with the criteria; shared by CriteriaView and `metavol render --criteria`.
-std::array<std::string, 3> fillCriteriaViews(std::array<std::unique_ptr<SceneView>, 3>& views, const Scene& scene,
+// What fillCriteriaViews drew: a caption with the cell counts, and the counts per level, per criterion.
+struct CriteriaText {
+    std::array<std::string, 3> captions;
+    std::array<std::string, 3> levelTables;
+};
+
+// Fills the three views of a window with the criteria, each with its counts per level at its side; shared by
+// CriteriaView and `metavol render --criteria`.
+CriteriaText fillCriteriaViews(std::array<std::unique_ptr<SceneView>, 3>& views, const Scene& scene,
                                              int frame, const std::vector<Ball>& balls,
-                                             const ViewParameters& parameters, int depthLimit, bool resetCameras);
+                                             const ViewParameters& parameters, int depthLimit, bool resetCameras,
+                                             const SectionPlane& section = {});
+
+// The counts per level as lines of columns: level, inside, undetermined (finest), split, outside.
+std::string levelTable(const std::vector<LevelCounts>& levels);
 
 } // namespace mv::ui

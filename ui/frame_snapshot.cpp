@@ -14,6 +14,14 @@
 
 namespace mv::ui {
 
+LayerSet firstLayers()
+{
+    LayerSet layers;
+    layers[Layer::Influence] = false;
+    layers[Layer::Surface] = layerAvailable(Layer::Surface);
+    return layers;
+}
+
 bool surfaceAvailable()
 {
 #ifdef METAVOL_WITH_MESH

@@ -51,6 +51,10 @@ bool surfaceAvailable();
 // Whether the view offers this layer in this build: the isosurface needs the mesh module.
 inline bool layerAvailable(Layer layer) { return layer != Layer::Surface || surfaceAvailable(); }
 
+// The layers of the window's first picture: the liquid, the thing MetaVol is about, with the centres, the
+// graph and the cube; the influence spheres would hide it.
+LayerSet firstLayers();
+
 // Computes a frame's snapshot of the scene; throws InputError on an unknown kernel. balls (may be null)
 // replaces the frame's keyframed balls, e.g. by the ones preservation adjusted.
 FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameters& parameters,

@@ -32,7 +32,6 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QUndoStack>
-#include <QVBoxLayout>
 
 #include <chrono>
 #include <cmath>
@@ -50,15 +49,8 @@ constexpr int kSeriesDelayMs = 250;
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 {
     viewWidget_ = new ViewWidget(view_, this);
-    timeline_ = new Timeline(this);
-    // The timeline belongs to the view, not to a dock or a toolbar a saved layout could hide or push away.
-    auto* central = new QWidget(this);
-    auto* column = new QVBoxLayout(central);
-    column->setContentsMargins(0, 0, 0, 0);
-    column->setSpacing(0);
-    column->addWidget(viewWidget_, 1);
-    column->addWidget(timeline_);
-    setCentralWidget(central);
+    timeline_ = viewWidget_->timeline();
+    setCentralWidget(viewWidget_);
     connectView();
 
     worker_ = new SeriesWorker(this);
@@ -67,12 +59,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     exports_ = new ExportController(*this, *viewWidget_, errors_);
     lecture_ = new LectureMode(*this);
 
-    // The first picture shows the liquid, the thing MetaVol is about; the influence spheres would hide it.
-    LayerSet first = view_.layers();
-    first[Layer::Influence] = false;
-    first[Layer::Surface] = layerAvailable(Layer::Surface);
-    view_.setLayers(first);
-    parameters_.surface = first[Layer::Surface];
+    view_.setLayers(firstLayers());
+    parameters_.surface = view_.layers()[Layer::Surface];
     menus_ = new WindowMenus(*this, *lecture_, *exports_);
     recent_ = new RecentFiles(menus_->recentMenu(), this);
     connect(recent_, &RecentFiles::openRequested, this, [this](const QString& path) {
@@ -122,6 +110,11 @@ void MainWindow::connectPanels()
     connect(panels_.balls, &BallsPanel::ballEdited, this, &MainWindow::onBallEdited);
     connect(panels_.balls, &BallsPanel::ballSelected, this, &MainWindow::selectBall);
     connect(panels_.components, &ComponentsPanel::ballSelected, this, &MainWindow::selectBall);
+    connect(panels_.octree, &OctreePanel::sectionChanged, this, [this](const SectionPlane& section) {
+        view_.setSection(section);
+        updateCriteria();
+        redraw();
+    });
     connect(panels_.octree, &OctreePanel::depthLimitChanged, this, [this](int level) {
         view_.setDepthLimit(level);
         redraw();
@@ -359,8 +352,7 @@ void MainWindow::showFrame()
     panels_.plot->setFrame(frame_);
     if (!drag_.active()) { // a table per matrix: rebuilt when the drag ends, not at every mouse move
         panels_.matrices->setFrame(snapshot_, scene_.preserve.coefficients, shownResult_);
-        if (criteria_)
-            criteria_->setFrame(scene_, frame_, snapshot_.balls, parameters_, panels_.octree->depthLimit());
+        updateCriteria();
     }
     panels_.octree->setSnapshot(snapshot_);
     view_.setDepthLimit(panels_.octree->depthLimit());
@@ -452,12 +444,19 @@ CriteriaView* MainWindow::showCriteria()
     }
     criteria_->show();
     criteria_->raise();
+    updateCriteria();
+    return criteria_;
+}
+
+void MainWindow::updateCriteria()
+{
+    if (!criteria_)
+        return;
     try {
-        criteria_->setFrame(scene_, frame_, snapshot_.balls, parameters_, panels_.octree->depthLimit());
+        criteria_->setFrame(scene_, frame_, snapshot_.balls, parameters_, panels_.octree->depthLimit(), view_.section());
     } catch (const std::exception& e) {
         errors_.report("Cannot compare the criteria", QString::fromStdString(e.what()));
     }
-    return criteria_;
 }
 
 QString MainWindow::setLectureStep(int step)

@@ -108,6 +108,7 @@ private:
     bool maybeSave();
     void onBallEdited(int ball, int column, double value);
     void startSeries();
+    void updateCriteria(); // the criteria window, while open, follows the frame and the section
 
     Scene scene_;
     QString path_;

@@ -4,12 +4,16 @@
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <array>
 
 namespace mv::ui {
@@ -31,14 +35,16 @@ constexpr int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
 struct CellSink {
     vtkNew<vtkPoints> points;
     vtkNew<vtkCellArray> cells;
+    vtkSmartPointer<vtkUnsignedCharArray> colours = colourArray("colour");
     std::vector<int> owner;
 
-    void addFaces(const Box& box, int cell)
+    void addFaces(const Box& box, int cell, const Rgb& colour)
     {
         const vtkIdType base = addCorners(box);
         for (const auto& f : kFaces) {
             const vtkIdType ids[4] = {base + f[0], base + f[1], base + f[2], base + f[3]};
             cells->InsertNextCell(4, ids);
+            pushColour(colours, colour);
             owner.push_back(cell);
         }
     }
@@ -64,6 +70,15 @@ struct CellSink {
         data->SetPoints(points);
         faces ? data->SetPolys(cells) : data->SetLines(cells);
         setPolyInput(actor, data);
+        if (faces) {
+            // Each face in its cell's shade.
+            data->GetCellData()->AddArray(colours);
+            auto* mapper = static_cast<vtkPolyDataMapper*>(actor->GetMapper());
+            mapper->SetScalarModeToUseCellFieldData();
+            mapper->SelectColorArray("colour");
+            mapper->SetColorModeToDirectScalars();
+            mapper->ScalarVisibilityOn();
+        }
         map = std::move(owner);
     }
 };
@@ -74,8 +89,14 @@ OctreeActors::OctreeActors(vtkRenderer* renderer) : inside_(makeActor()), fronti
 {
     for (vtkActor* a : actors())
         renderer->AddActor(a);
+    // Thin light edges: at the finest levels a cell is a few pixels wide, and dark edges would paint every
+    // level the same dark blue; the shade tells the level, the edges only where one cell ends.
     inside_->GetProperty()->SetEdgeVisibility(true);
-    inside_->GetProperty()->SetEdgeColor(0.08, 0.22, 0.45);
+    inside_->GetProperty()->SetEdgeColor(0.55, 0.68, 0.85);
+    inside_->GetProperty()->SetLineWidth(0.5);
+    // Mostly ambient: a face's shade is its level, and the light's angle should not darken it into another.
+    inside_->GetProperty()->SetAmbient(0.5);
+    inside_->GetProperty()->SetDiffuse(0.55);
     setColour(inside_, kInsideColour);
     frontier_->GetProperty()->SetLineWidth(1.5);
     frontier_->GetProperty()->LightingOff();
@@ -85,10 +106,17 @@ OctreeActors::OctreeActors(vtkRenderer* renderer) : inside_(makeActor()), fronti
     setColour(outside_, kOutsideColour);
 }
 
-void OctreeActors::setCells(const OctreeRecord& octree, int depthLimit)
+void OctreeActors::setCells(const OctreeRecord& octree, const Box& extent, int depthLimit)
 {
     octree_ = &octree;
+    extent_ = extent;
     depthLimit_ = depthLimit;
+    dirty_ = true;
+}
+
+void OctreeActors::setSection(const SectionPlane& section)
+{
+    section_ = section;
     dirty_ = true;
 }
 
@@ -106,21 +134,38 @@ void OctreeActors::build()
 {
     dirty_ = false;
     CellSink inside, frontier, outside;
-    const auto& cells = octree_ ? octree_->cells : std::vector<OctreeCell>{};
+    if (!octree_)
+        return;
+    const auto [coarsest, finest] = insideLevels(*octree_, depthLimit_);
+    const auto& cells = octree_->cells;
     for (size_t k = 0; k < cells.size(); ++k) {
         const OctreeCell& c = cells[k];
-        if (c.level > depthLimit_)
+        const bool frontierCell = c.state == CellState::Undetermined && (!c.split || c.level == depthLimit_);
+        Box box = c.box;
+        if (c.level > depthLimit_ || (c.state == CellState::Undetermined && !frontierCell) ||
+            !keptPart(section_, extent_, box))
             continue;
         if (c.state == CellState::Inside)
-            inside.addFaces(c.box, int(k));
+            inside.addFaces(box, int(k), insideShade(c.level, coarsest, finest));
         else if (c.state == CellState::Outside)
-            outside.addEdges(c.box, int(k));
-        else if (!c.split || c.level == depthLimit_)
-            frontier.addEdges(c.box, int(k));
+            outside.addEdges(box, int(k));
+        else
+            frontier.addEdges(box, int(k));
     }
     inside.into(inside_, true, insideCell_);
     frontier.into(frontier_, false, frontierCell_);
     outside.into(outside_, false, outsideCell_);
+}
+
+std::pair<int, int> insideLevels(const OctreeRecord& octree, int depthLimit)
+{
+    int coarsest = 1 << 20, finest = -1;
+    for (const OctreeCell& c : octree.cells)
+        if (c.state == CellState::Inside && c.level <= depthLimit) {
+            coarsest = std::min(coarsest, c.level);
+            finest = std::max(finest, c.level);
+        }
+    return finest < 0 ? std::pair{0, 0} : std::pair{coarsest, finest};
 }
 
 int OctreeActors::cellAt(const vtkActor* actor, long long id) const

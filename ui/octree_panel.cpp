@@ -2,6 +2,7 @@
 
 #include "ui/palette.h"
 
+#include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -10,6 +11,8 @@
 #include <QSlider>
 #include <QTableWidget>
 #include <QVBoxLayout>
+
+#include <cmath>
 
 namespace mv::ui {
 
@@ -41,7 +44,8 @@ QString colourHeader(const QString& text, const Rgb& c)
 OctreePanel::OctreePanel(QWidget* parent)
     : QWidget(parent), table_(new QTableWidget(this)), slider_(new QSlider(Qt::Horizontal, this)),
       sliderLabel_(new QLabel(this)), previous_(new QPushButton("< level", this)),
-      next_(new QPushButton("level >", this)), cellText_(new QLabel(this))
+      next_(new QPushButton("level >", this)), cellText_(new QLabel(this)), sectionAxis_(new QComboBox(this)),
+      sectionPosition_(new QSlider(Qt::Horizontal, this))
 {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
@@ -54,6 +58,26 @@ OctreePanel::OctreePanel(QWidget* parent)
     buttons->addWidget(previous_);
     buttons->addWidget(next_);
     layout->addLayout(buttons);
+    // A section through the octree: the cells between the camera and the plane go, so the inside shows.
+    auto* sectionRow = new QHBoxLayout;
+    sectionRow->addWidget(new QLabel("Section", this));
+    sectionAxis_->setObjectName("sectionAxis");
+    sectionAxis_->addItems({"none", "x", "y", "z"});
+    sectionAxis_->setToolTip("Cut the octree (and the surface) with a plane normal to this axis");
+    sectionPosition_->setObjectName("sectionPosition");
+    sectionPosition_->setRange(0, 100);
+    sectionPosition_->setValue(50);
+    sectionPosition_->setEnabled(false);
+    sectionPosition_->setToolTip("Where the plane crosses the octree's cube");
+    sectionRow->addWidget(sectionAxis_);
+    sectionRow->addWidget(sectionPosition_, 1);
+    layout->addLayout(sectionRow);
+    const auto emitSection = [this] {
+        sectionPosition_->setEnabled(sectionAxis_->currentIndex() > 0);
+        emit sectionChanged(section());
+    };
+    connect(sectionAxis_, qOverload<int>(&QComboBox::currentIndexChanged), this, emitSection);
+    connect(sectionPosition_, &QSlider::valueChanged, this, emitSection);
     layout->addWidget(table_, 1);
     cellText_->setTextFormat(Qt::RichText);
     cellText_->setWordWrap(true);
@@ -167,5 +191,19 @@ void OctreePanel::clearCell() { cellText_->setText("<i>Ctrl+click a cell in the 
 void OctreePanel::setDepthLimit(int level) { slider_->setValue(level); }
 
 int OctreePanel::depthLimit() const { return slider_->value(); }
+
+void OctreePanel::setSection(const SectionPlane& section)
+{
+    sectionAxis_->setCurrentIndex(section.enabled() ? section.axis + 1 : 0);
+    sectionPosition_->setValue(int(std::lround(section.position * 100)));
+}
+
+SectionPlane OctreePanel::section() const
+{
+    SectionPlane s;
+    s.axis = sectionAxis_->currentIndex() - 1;
+    s.position = sectionPosition_->value() / 100.0;
+    return s;
+}
 
 } // namespace mv::ui

@@ -1,9 +1,11 @@
 #pragma once
 #include "ui/frame_snapshot.h"
+#include "ui/section_plane.h"
 #include "volume/cell_inspection.h"
 
 #include <QWidget>
 
+class QComboBox;
 class QLabel;
 class QSlider;
 class QTableWidget;
@@ -24,6 +26,9 @@ public:
     void clearCell();
     void setDepthLimit(int level);
     int depthLimit() const;
+    // The section plane chosen: an axis (or none) and a position slider.
+    void setSection(const SectionPlane& section);
+    SectionPlane section() const;
     QTableWidget* table() const { return table_; }
     QSlider* depthSlider() const { return slider_; }
     // The picked cell's description as shown (rich text).
@@ -31,6 +36,7 @@ public:
 
 signals:
     void depthLimitChanged(int level);
+    void sectionChanged(const mv::ui::SectionPlane& section);
 
 private:
     QTableWidget* table_;
@@ -39,6 +45,8 @@ private:
     QPushButton* previous_;
     QPushButton* next_;
     QLabel* cellText_;
+    QComboBox* sectionAxis_;
+    QSlider* sectionPosition_;
 };
 
 } // namespace mv::ui

@@ -1,5 +1,7 @@
 #include "ui/palette.h"
 
+#include <algorithm>
+
 namespace mv::ui {
 
 Rgb setColour(size_t set)
@@ -11,6 +13,16 @@ Rgb setColour(size_t set)
         {0.612, 0.459, 0.373}, {0.729, 0.690, 0.675},
     }};
     return kColours[set % kColours.size()];
+}
+
+Rgb insideShade(int level, int coarsest, int finest)
+{
+    constexpr double kLightest = 0.6; // of the way to white at the coarsest level: still readable as legend text
+    const double t = finest > coarsest ? double(finest - level) / (finest - coarsest) : 0.0;
+    Rgb c = kInsideColour;
+    for (double& v : c)
+        v += kLightest * std::clamp(t, 0.0, 1.0) * (1.0 - v);
+    return c;
 }
 
 } // namespace mv::ui

@@ -16,6 +16,9 @@ constexpr Rgb kOutsideColour{0.62, 0.62, 0.62};
 constexpr Rgb kEdgeColour{0.15, 0.15, 0.15};
 constexpr Rgb kCubeColour{0.25, 0.25, 0.30};
 constexpr Rgb kSelectionColour{1.0, 0.85, 0.0};
+// An inside cell of this level among inside cells from coarsest to finest: lighter as it is coarser, so that
+// the big cells of the interior stand apart from the fine ones at the surface.
+Rgb insideShade(int level, int coarsest, int finest);
 // The liquid: a cool blue.
 constexpr Rgb kSurfaceColour{0.30, 0.58, 0.92};
 

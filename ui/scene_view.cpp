@@ -10,10 +10,12 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellPicker.h>
+#include <vtkClipPolyData.h>
 #include <vtkFloatArray.h>
 #include <vtkNew.h>
 #include <vtkMapper.h>
 #include <vtkOutlineSource.h>
+#include <vtkPlane.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -111,6 +113,8 @@ struct SceneView::Internals {
     int selectedBallIndex = -1;
     int selectedCellIndex = -1;
     bool influenceWireframe = false;
+    SectionPlane section;
+    Box extent; // the balls' influence spheres: where a section can cut the liquid
     std::string userCaption;
 
     Internals()
@@ -138,8 +142,34 @@ struct SceneView::Internals {
 
     void buildSurface()
     {
-        setPolyInput(surface, surfaceMesh(snapshot));
+        vtkSmartPointer<vtkPolyData> mesh = surfaceMesh(snapshot);
+        if (section.enabled() && !extent.empty()) {
+            // The liquid is cut where the cells are, so the section shows the surface's rim around them.
+            vtkNew<vtkPlane> plane;
+            double origin[3] = {0, 0, 0}, normal[3] = {0, 0, 0};
+            origin[section.axis] = section.coordinate(extent);
+            normal[section.axis] = section.keepHigh ? 1 : -1;
+            plane->SetOrigin(origin);
+            plane->SetNormal(normal);
+            vtkNew<vtkClipPolyData> clip;
+            clip->SetInputData(mesh);
+            clip->SetClipFunction(plane);
+            clip->Update();
+            mesh = clip->GetOutput();
+        }
+        setPolyInput(surface, mesh);
         surface->GetMapper()->ScalarVisibilityOff();
+        // A cut surface is open: its inner side shows through the cut, and culled it would leave a thin rim.
+        surface->GetProperty()->SetBackfaceCulling(!section.enabled());
+    }
+
+    // The half hidden is the camera's, so that the cut faces face the viewer.
+    void orientSection()
+    {
+        if (!section.enabled() || extent.empty())
+            return;
+        const double* eye = renderer->GetActiveCamera()->GetPosition();
+        section.keepHigh = eye[section.axis] < section.coordinate(extent);
     }
 
     void buildSelection()
@@ -173,7 +203,7 @@ struct SceneView::Internals {
         octree.show(layers);
         cube->SetVisibility(layers[Layer::Cube]);
         surface->SetVisibility(layers[Layer::Surface] && snapshot.hasSurface);
-        overlays.buildLegend(snapshot, layers);
+        overlays.buildLegend(snapshot, layers, insideLevels(snapshot.octree, depthLimit));
     }
 };
 
@@ -185,10 +215,13 @@ void SceneView::setSnapshot(const Scene& scene, const FrameSnapshot& snapshot)
 {
     d_->scene = scene;
     d_->snapshot = snapshot;
+    d_->extent = influenceBounds(snapshot.balls);
     if (d_->selectedCellIndex >= int(snapshot.octree.cells.size()))
         d_->selectedCellIndex = -1;
     d_->balls.build(d_->snapshot);
-    d_->octree.setCells(d_->snapshot.octree, d_->depthLimit);
+    d_->orientSection();
+    d_->octree.setCells(d_->snapshot.octree, d_->extent, d_->depthLimit);
+    d_->octree.setSection(d_->section);
     setPolyInput(d_->cube, outline(d_->snapshot.octreeRoot));
     d_->buildSurface();
     d_->buildSelection();
@@ -209,8 +242,8 @@ void SceneView::setDepthLimit(int level)
     if (level == d_->depthLimit)
         return;
     d_->depthLimit = level;
-    d_->octree.setCells(d_->snapshot.octree, level);
-    d_->octree.show(d_->layers);
+    d_->octree.setCells(d_->snapshot.octree, d_->extent, level);
+    d_->applyVisibility();
 }
 
 int SceneView::depthLimit() const { return d_->depthLimit; }
@@ -220,6 +253,19 @@ void SceneView::setInfluenceWireframe(bool wireframe)
     d_->influenceWireframe = wireframe;
     d_->applyVisibility();
 }
+
+void SceneView::setSection(const SectionPlane& section)
+{
+    if (section.axis == d_->section.axis && section.position == d_->section.position)
+        return; // the criteria's views get the main view's section at every frame
+    d_->section = section;
+    d_->orientSection();
+    d_->octree.setSection(d_->section);
+    d_->buildSurface();
+    d_->applyVisibility();
+}
+
+const SectionPlane& SceneView::section() const { return d_->section; }
 
 void SceneView::setSelectedBall(int ball)
 {
@@ -240,6 +286,8 @@ void SceneView::setCaption(const std::string& caption)
 }
 
 void SceneView::setFontScale(double scale) { d_->overlays.setFontScale(scale); }
+
+void SceneView::setSideText(const std::string& text) { d_->overlays.setSideText(text); }
 
 void SceneView::resetCamera()
 {

@@ -1,6 +1,7 @@
 #pragma once
 #include "scene/scene.h"
 #include "ui/frame_snapshot.h"
+#include "ui/section_plane.h"
 #include "ui/view_parameters.h"
 
 #include <functional>
@@ -30,6 +31,9 @@ public:
     void setDepthLimit(int level);
     int depthLimit() const;
     void setInfluenceWireframe(bool wireframe);
+    // Cuts the octree's layers and the isosurface; the half hidden is the one the camera is in now.
+    void setSection(const SectionPlane& section);
+    const SectionPlane& section() const;
     // -1 for none.
     void setSelectedBall(int ball);
     // Index into the snapshot's octree cells, -1 for none.
@@ -37,6 +41,8 @@ public:
     // One line at the top of the view; empty for the scene's name and frame.
     void setCaption(const std::string& caption);
     void setFontScale(double scale);
+    // Lines at the view's right edge (the criteria's counts per level); empty for none.
+    void setSideText(const std::string& text);
 
     void resetCamera();
     vtkRenderer* renderer() const;

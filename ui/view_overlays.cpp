@@ -29,7 +29,7 @@ struct Entry {
     Rgb colour;
 };
 
-std::vector<Entry> legendEntries(const FrameSnapshot& snapshot, const LayerSet& layers)
+std::vector<Entry> legendEntries(const FrameSnapshot& snapshot, const LayerSet& layers, std::pair<int, int> levels)
 {
     std::vector<Entry> entries;
     const size_t listed = std::min(snapshot.sets.size(), kMaxListedSets);
@@ -45,7 +45,14 @@ std::vector<Entry> legendEntries(const FrameSnapshot& snapshot, const LayerSet& 
     if (layers[Layer::Edges])
         entries.push_back({"edge: spheres overlap", kEdgeColour});
     if (layers[Layer::Octree]) {
-        entries.push_back({"inside cell", kInsideColour});
+        const auto [coarsest, finest] = levels;
+        if (coarsest < finest) {
+            entries.push_back({"inside, level " + std::to_string(coarsest) + " (coarse)",
+                               insideShade(coarsest, coarsest, finest)});
+            entries.push_back({"inside, level " + std::to_string(finest) + " (fine)", insideShade(finest, coarsest, finest)});
+        } else {
+            entries.push_back({"inside cell", kInsideColour});
+        }
         entries.push_back({"undetermined cell", kUndeterminedColour});
     }
     if (layers[Layer::OutsideCells])
@@ -76,6 +83,7 @@ struct ViewOverlays::Internals {
     vtkRenderer* renderer;
     vtkNew<vtkLegendBoxActor> legend;
     vtkNew<vtkTextActor> caption;
+    vtkNew<vtkTextActor> side;
     vtkSmartPointer<vtkPolyData> symbol = swatch();
 };
 
@@ -84,6 +92,17 @@ ViewOverlays::ViewOverlays(vtkRenderer* renderer) : d_(std::make_unique<Internal
     d_->renderer = renderer;
     renderer->AddActor2D(d_->legend);
     renderer->AddActor2D(d_->caption);
+    renderer->AddActor2D(d_->side);
+    vtkTextProperty* side = d_->side->GetTextProperty();
+    side->SetColor(0.1, 0.1, 0.15);
+    side->SetFontFamilyToCourier(); // the counts line up in columns
+    side->SetJustificationToRight();
+    side->SetVerticalJustificationToTop();
+    // Over the cube's lines and the cells, the counts stay readable.
+    side->SetBackgroundColor(1, 1, 1);
+    side->SetBackgroundOpacity(0.8);
+    d_->side->PickableOff();
+    d_->side->VisibilityOff();
     vtkLegendBoxActor* legend = d_->legend;
     legend->SetBorder(true);
     legend->SetBox(true);
@@ -102,9 +121,9 @@ ViewOverlays::ViewOverlays(vtkRenderer* renderer) : d_(std::make_unique<Internal
 
 ViewOverlays::~ViewOverlays() = default;
 
-void ViewOverlays::buildLegend(const FrameSnapshot& snapshot, const LayerSet& layers)
+void ViewOverlays::buildLegend(const FrameSnapshot& snapshot, const LayerSet& layers, std::pair<int, int> insideLevels)
 {
-    const std::vector<Entry> entries = legendEntries(snapshot, layers);
+    const std::vector<Entry> entries = legendEntries(snapshot, layers, insideLevels);
     d_->legend->SetNumberOfEntries(int(entries.size()));
     for (size_t i = 0; i < entries.size(); ++i) {
         double c[3] = {entries[i].colour[0], entries[i].colour[1], entries[i].colour[2]};
@@ -114,6 +133,12 @@ void ViewOverlays::buildLegend(const FrameSnapshot& snapshot, const LayerSet& la
 }
 
 void ViewOverlays::setCaption(const std::string& text) { d_->caption->SetInput(text.c_str()); }
+
+void ViewOverlays::setSideText(const std::string& text)
+{
+    d_->side->SetInput(text.c_str());
+    d_->side->SetVisibility(!text.empty());
+}
 
 void ViewOverlays::place()
 {
@@ -137,6 +162,9 @@ void ViewOverlays::place()
     const std::string text = caption->GetInput() ? caption->GetInput() : "";
     const int lines = 1 + int(std::count(text.begin(), text.end(), '\n'));
     caption->GetPositionCoordinate()->SetValue(12 * scale, height - (10 + 22 * lines) * scale);
+    d_->side->GetTextProperty()->SetFontSize(int(std::lround(15 * scale)));
+    d_->side->GetPositionCoordinate()->SetCoordinateSystemToViewport();
+    d_->side->GetPositionCoordinate()->SetValue(width - 10 * scale, height - (14 + 22 * lines) * scale);
 }
 
 } // namespace mv::ui

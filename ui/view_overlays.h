@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 
 class vtkRenderer;
 
@@ -19,7 +20,10 @@ public:
     ViewOverlays(const ViewOverlays&) = delete;
     ViewOverlays& operator=(const ViewOverlays&) = delete;
 
-    void buildLegend(const FrameSnapshot& snapshot, const LayerSet& layers);
+    // insideLevels: the coarsest and finest levels of the inside cells drawn (their shades).
+    void buildLegend(const FrameSnapshot& snapshot, const LayerSet& layers, std::pair<int, int> insideLevels);
+    // Text at the right edge (the criteria's counts per level); empty for none.
+    void setSideText(const std::string& text);
     void setCaption(const std::string& text);
     // Type larger than the view's size alone asks for (lecture mode, a third of a window).
     void setFontScale(double scale) { fontScale_ = scale; }

@@ -2,6 +2,7 @@
 
 #include "ui/ball_dragger.h"
 #include "ui/scene_view.h"
+#include "ui/timeline.h"
 
 #include <QMouseEvent>
 #include <QTimer>
@@ -24,13 +25,15 @@ constexpr int kClickSlop = 4;
 } // namespace
 
 ViewWidget::ViewWidget(SceneView& view, QWidget* parent)
-    : QWidget(parent), view_(view), vtk_(new QVTKOpenGLNativeWidget(this))
+    : QWidget(parent), view_(view), vtk_(new QVTKOpenGLNativeWidget(this)), timeline_(new Timeline(this))
 {
     setObjectName("view");
     vtk_->setObjectName("viewVtk");
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(vtk_);
+    layout->setSpacing(0);
+    layout->addWidget(vtk_, 1);
+    layout->addWidget(timeline_);
     vtkNew<vtkGenericOpenGLRenderWindow> window;
     vtk_->setRenderWindow(window);
     renderWindow_ = window;

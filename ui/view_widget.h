@@ -12,9 +12,12 @@ namespace mv::ui {
 
 class BallDragger;
 class SceneView;
+class Timeline;
 
-// The 3D view as a widget: the VTK render window that shows a SceneView, the handle that drags the selected
-// ball, and clicks turned into picks. It knows nothing of the scene's edits; it reports what the mouse did.
+// The 3D view as a widget: the VTK render window that shows a SceneView with the timeline under it, the
+// handle that drags the selected ball, and clicks turned into picks. The timeline belongs to the view, not to
+// a dock or a toolbar that a saved layout could hide or push off the screen. It knows nothing of the scene's
+// edits; it reports what the mouse did.
 class ViewWidget : public QWidget {
     Q_OBJECT
 public:
@@ -26,6 +29,7 @@ public:
     // Renders now (a screenshot needs the picture at once).
     void render();
     vtkGenericOpenGLRenderWindow* renderWindow() const { return renderWindow_; }
+    Timeline* timeline() const { return timeline_; }
 
     // The drag handle on the selected ball's centre; size is its radius in scene units.
     void attachHandle(const Vec3& centre, double size);
@@ -49,6 +53,7 @@ private:
 
     SceneView& view_;
     QVTKOpenGLNativeWidget* vtk_;
+    Timeline* timeline_;
     vtkGenericOpenGLRenderWindow* renderWindow_;
     std::unique_ptr<BallDragger> dragger_;
     QPoint pressPos_;
