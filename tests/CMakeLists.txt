@@ -96,4 +96,11 @@ if(TARGET metavol_ui)
   target_compile_definitions(metavol_ui_tests PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     METAVOL_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/ui/baselines")
   gtest_discover_tests(metavol_ui_tests PROPERTIES LABELS ui TIMEOUT 60 DISCOVERY_TIMEOUT 60)
+  # The window on a projector's and a large screen, decorated by a window manager (openbox).
+  foreach(size 1280x720 1920x1080)
+    add_test(NAME ui_on_screen_${size}
+      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/ui/on_screen.sh ${size} $<TARGET_FILE:metavol_ui_tests>
+              --gtest_filter=OnScreen.*:Timeline.IsPartOfTheWindowInEveryMode)
+    set_tests_properties(ui_on_screen_${size} PROPERTIES LABELS ui TIMEOUT 120)
+  endforeach()
 endif()

@@ -10,6 +10,7 @@
 #include <QMenu>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QToolBar>
 
 #include <array>
 
@@ -40,7 +41,9 @@ constexpr std::array<LectureStep, LectureMode::kSteps> kStepTable{{
 
 constexpr int kWeightsStep = 4;
 constexpr double kLectureFontPoints = 14.0;
-constexpr double kLectureCaptionScale = 1.6;
+constexpr double kLectureCaptionScale = 1.9;
+// The step's panel beside the view: the view keeps over 60 % of the window.
+constexpr double kPanelShare = 0.28;
 
 QString plural(size_t n) { return n == 1 ? "" : "s"; }
 
@@ -69,6 +72,7 @@ QString LectureMode::setStep(int step)
     if (step > 0 && step_ == 0)
         layersBefore_ = view.layers();
     const bool leaving = step == 0 && step_ != 0;
+    const bool entering = step > 0 && step_ == 0;
     step_ = step;
     if (leaving) {
         view.setCaption("");
@@ -76,10 +80,13 @@ QString LectureMode::setStep(int step)
         for (size_t i = 0; i < kLayerCount; ++i)
             window_.setLayer(Layer(i), layersBefore_.on[i]);
         QApplication::setFont(QFont());
+        leaveLayout();
         return {};
     }
     if (step == 0)
         return {};
+    if (entering)
+        enterLayout();
     const LectureStep& s = kStepTable[size_t(step - 1)];
     QFont font = QApplication::font();
     font.setPointSizeF(std::max(font.pointSizeF(), kLectureFontPoints));
@@ -88,12 +95,40 @@ QString LectureMode::setStep(int step)
     for (size_t i = 0; i < kLayerCount; ++i)
         if (layerAvailable(Layer(i)))
             window_.setLayer(Layer(i), s.layers[i]);
-    if (auto* dock = window_.findChild<QDockWidget*>(s.panel))
-        dock->raise();
+    showOnly(s.panel);
     if (step == kWeightsStep)
         if (auto* matrices = window_.findChild<MatricesPanel*>())
             matrices->tabs()->setCurrentIndex(matrices->tabs()->count() - 1);
     return QString::fromUtf8(s.caption);
+}
+
+void LectureMode::enterLayout()
+{
+    layoutBefore_ = window_.saveState();
+    for (QToolBar* bar : window_.findChildren<QToolBar*>())
+        bar->hide(); // the step sets the layers
+    window_.statusBar()->hide(); // the caption says what the step shows
+}
+
+void LectureMode::leaveLayout()
+{
+    window_.restoreState(layoutBefore_);
+    window_.statusBar()->show();
+}
+
+void LectureMode::showOnly(const char* panel)
+{
+    QDockWidget* shown = window_.findChild<QDockWidget*>(panel);
+    for (QDockWidget* dock : window_.findChildren<QDockWidget*>())
+        if (dock != shown)
+            dock->hide();
+    if (!shown)
+        return;
+    shown->setFloating(false);
+    window_.addDockWidget(Qt::RightDockWidgetArea, shown);
+    shown->show();
+    shown->raise();
+    window_.resizeDocks({shown}, {int(kPanelShare * window_.width())}, Qt::Horizontal);
 }
 
 void LectureMode::decorate(SceneView& view, const Scene& scene, const FrameSnapshot& snapshot,
@@ -121,26 +156,26 @@ void LectureMode::decorate(SceneView& view, const Scene& scene, const FrameSnaps
         view.setSnapshot(scene, shown);
     }
     if (step_ == 5 && result) {
-        QString mus;
-        int listed = 0;
-        for (size_t k = 0; k < result->sets.size() && listed < 4; ++k) {
+        // Two sets' mu at most: a third line would push the caption into the picture.
+        QStringList mus;
+        int solved = 0;
+        for (size_t k = 0; k < result->sets.size(); ++k) {
             const SetResult& set = result->sets[k];
-            if (!set.solved)
-                continue;
-            mus += QString("%1set %2: mu = %3 (%4 volumes)")
-                       .arg(listed++ ? ", " : " | ")
-                       .arg(k + 1)
-                       .arg(set.mu, 0, 'g', 4)
-                       .arg(set.evaluations);
+            if (set.solved && solved++ < 2)
+                mus << QString("set %1: mu = %2 (%3 volumes)").arg(k + 1).arg(set.mu, 0, 'g', 4).arg(set.evaluations);
         }
-        caption += mus.isEmpty() ? QString(" | no set needed a solve at this frame") : mus;
+        if (solved > 2)
+            mus << QString("%1 more").arg(solved - 2);
+        caption += mus.isEmpty() ? QString(" | no set needed a solve at this frame") : " | " + mus.join(", ");
     }
     if (!result && step_ >= 3 && step_ <= 5)
         caption += " (preservation off or still computing)";
-    // The step's name on the first line, what it does on the second: both fit a projected view.
+    // The step's name on the first line, what it does on the second, its numbers on the third: each fits a
+    // projected view.
     const int split = caption.indexOf(": ");
     if (split > 0)
         caption = caption.left(split + 1) + "\n" + caption.mid(split + 2);
+    caption.replace(" | ", "\n");
     view.setCaption(caption.toStdString());
 }
 

@@ -4,6 +4,7 @@
 #include "ui/frame_snapshot.h"
 #include "ui/view_parameters.h"
 
+#include <QByteArray>
 #include <QObject>
 #include <QString>
 
@@ -14,8 +15,11 @@ namespace mv::ui {
 class MainWindow;
 class SceneView;
 
-// Lecture mode: one frame walked through as the paper's Sect. 2 does, each step shown in the view and the
-// panels with a caption naming it, in projector-sized type. Step 0 is off; steps 1..kSteps are the paper's.
+// Lecture mode: one frame walked through as the paper's Sect. 2 does, each step shown in the view with a
+// caption naming it, in projector-sized type. Made for a projector (1280 x 720 or 1920 x 1080): the 3D view
+// takes most of the window, one panel sits beside it (the one the step is about), the timeline stays under
+// the view; the toolbar, the status bar and the other panels come back on leaving. Step 0 is off; steps
+// 1..kSteps are the paper's.
 class LectureMode : public QObject {
     Q_OBJECT
 public:
@@ -35,9 +39,14 @@ public:
                   const FrameResult* result) const;
 
 private:
+    void enterLayout();
+    void leaveLayout();
+    void showOnly(const char* panel);
+
     MainWindow& window_;
     int step_ = 0;
     LayerSet layersBefore_;
+    QByteArray layoutBefore_; // the docks and toolbars as they stood, restored on leaving
 };
 
 } // namespace mv::ui

@@ -147,15 +147,18 @@ void ViewOverlays::place()
     const int* size = renderer->GetRenderWindow() ? renderer->GetSize() : nullptr;
     const int height = size && size[1] > 0 ? size[1] : 800;
     const int width = size && size[0] > 0 ? size[0] : 1000;
-    const double scale = fontScale_ * std::clamp(std::min(height / 800.0, width / 1100.0), 0.45, 1.0);
+    const double fit = std::clamp(std::min(height / 800.0, width / 1100.0), 0.45, 1.5);
+    const double scale = fontScale_ * fit;
+    // The legend grows by half as much as the caption: on a projector it must stay readable, not take the view.
+    const double legendScale = (1 + (fontScale_ - 1) / 2) * fit;
     vtkLegendBoxActor* legend = d_->legend;
     const int rows = std::max(1, legend->GetNumberOfEntries());
     // A fixed pixel height per entry keeps the legend's text the same size in every window.
-    const double entryPixels = 22.0 * scale;
+    const double entryPixels = 22.0 * legendScale;
     legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
     legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
     legend->SetPosition(0.01, 0.02);
-    legend->SetPosition2(std::min(0.5, 230.0 * scale / width), std::min(0.9, rows * entryPixels / height));
+    legend->SetPosition2(std::min(0.5, 230.0 * legendScale / width), std::min(0.9, rows * entryPixels / height));
     vtkTextActor* caption = d_->caption;
     caption->GetTextProperty()->SetFontSize(int(std::lround(18 * scale)));
     caption->GetPositionCoordinate()->SetCoordinateSystemToViewport();

@@ -1,0 +1,115 @@
+// The window on the screen it has (window issue, items 1, 3 and 9): its frame and the timeline inside the
+// screen in normal and lecture mode, and in lecture mode the 3D view over 60 % of the window with one panel
+// beside it. ctest runs these on 1280 x 720 and 1920 x 1080 virtual screens with openbox decorating the
+// window (tests/ui/on_screen.sh sets METAVOL_TEST_WM), and once more on the screen the other UI tests use.
+#include "ui_test_support.h"
+
+#include "ui/main_window.h"
+#include "ui/screen_fit.h"
+#include "ui/timeline.h"
+
+#include <QApplication>
+#include <QDockWidget>
+#include <QScreen>
+#include <QSettings>
+#include <QStatusBar>
+
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <set>
+
+namespace mv::ui {
+namespace {
+
+std::string text(const QRect& r)
+{
+    return std::to_string(r.width()) + "x" + std::to_string(r.height()) + "+" + std::to_string(r.x()) + "+" +
+           std::to_string(r.y());
+}
+
+class OnScreen : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        test::ensureApplication();
+        QSettings().clear(); // a first start: the window fills the screen
+        window = std::make_unique<MainWindow>();
+        window->setQuietErrors(true);
+        ASSERT_TRUE(window->openScene(test::dataFile("fig3-animation.json")));
+        window->show();
+        if (qEnvironmentVariableIsSet("METAVOL_TEST_WM")) {
+            // The window manager's frame is known once it has decorated the window; gui.cpp fits again then.
+            ASSERT_TRUE(test::waitUntil([&] { return window->frameGeometry() != window->geometry(); }, 10000))
+                << "no window manager decorated the window";
+        }
+        fitToScreen(*window, true);
+        QApplication::processEvents();
+    }
+    void TearDown() override
+    {
+        window->setLectureStep(0);
+        window->close();
+    }
+
+    // The frame and the timeline lie inside the screen's available area.
+    bool onScreen(const char* mode)
+    {
+        const QRect screen = window->screen()->availableGeometry();
+        const auto* timeline = window->findChild<Timeline*>("timeline");
+        const QRect line(timeline->mapToGlobal(QPoint(0, 0)), timeline->size());
+        const bool ok = screen.contains(window->frameGeometry()) && timeline->isVisible() && screen.contains(line);
+        EXPECT_TRUE(ok) << mode << ": screen " << text(screen) << ", frame " << text(window->frameGeometry())
+                        << ", timeline " << text(line);
+        return ok;
+    }
+    // The 3D picture's share of the window's client area.
+    double viewShare() const
+    {
+        const auto* vtk = window->findChild<QVTKOpenGLNativeWidget*>("viewVtk");
+        return double(vtk->width()) * vtk->height() / (double(window->width()) * window->height());
+    }
+    std::set<std::string> shownDocks() const
+    {
+        std::set<std::string> shown;
+        for (QDockWidget* d : window->findChildren<QDockWidget*>())
+            if (d->isVisible())
+                shown.insert(d->objectName().toStdString());
+        return shown;
+    }
+
+    std::unique_ptr<MainWindow> window;
+};
+
+TEST_F(OnScreen, NormalModeFitsAndUsesTheScreen)
+{
+    onScreen("normal");
+    const QRect screen = window->screen()->availableGeometry();
+    EXPECT_GT(window->frameGeometry().width(), 0.9 * screen.width()); // a first start fills the screen
+    EXPECT_GT(window->frameGeometry().height(), 0.9 * screen.height());
+    EXPECT_GE(shownDocks().size(), 5u);
+}
+
+TEST_F(OnScreen, LectureModeGivesTheViewMostOfTheWindowWithTheStepsPanelBesideIt)
+{
+    const std::set<std::string> before = shownDocks();
+    // The panel each step is about.
+    const char* panels[] = {"balls", "components", "components", "matrices", "volume_plot", "volume_plot"};
+    for (int step = 1; step <= 6; ++step) {
+        window->setLectureStep(step);
+        const std::set<std::string> only{panels[step - 1]};
+        EXPECT_TRUE(test::waitUntil([&] { return shownDocks() == only && viewShare() >= 0.6; }, 3000))
+            << "step " << step << ": view " << viewShare() * 100 << " % of the window, " << shownDocks().size()
+            << " panels";
+        EXPECT_TRUE(onScreen(("lecture step " + std::to_string(step)).c_str()));
+    }
+    window->setLectureStep(0);
+    EXPECT_TRUE(test::waitUntil([&] { return shownDocks() == before; }, 3000)) << "the panels did not come back";
+    EXPECT_TRUE(window->statusBar()->isVisible());
+    onScreen("after lecture");
+}
+
+} // namespace
+} // namespace mv::ui
