@@ -1,5 +1,6 @@
 // metavol animate: the scene's animation with volume preservation (paper Sect. 2 Steps 2 to 4, Sect. 4).
 #include "command_common.h"
+#include "graph/duty_coefficients.h"
 #include "commands.h"
 
 #include "error.h"
@@ -30,10 +31,10 @@ struct AnimateOptions {
     CommonOptions common;
     std::string mode;
     std::string coefficients;
-    std::string weights = "walks";
-    std::string control = "rq";
-    std::string solver = "illinois";
-    std::string target = "carried";
+    std::string weights = toString(PreserveOptions{}.localWeights);
+    std::string control = toString(SolverOptions{}.control);
+    std::string solver = toString(SolverOptions{}.method);
+    std::string target = toString(PreserveOptions{}.target);
     double tolerance = 0;
     int frames = 0;
     double eps = 0;
@@ -45,49 +46,38 @@ struct AnimateOptions {
     bool quiet = false;
 };
 
-const std::map<std::string, PreserveMode> kModes = {
-    {"none", PreserveMode::None}, {"global", PreserveMode::Global}, {"local", PreserveMode::Local}};
-const std::map<std::string, WeightScheme> kWeights = {{"walks", WeightScheme::Walks}, {"hops", WeightScheme::Hops}};
-const std::map<std::string, Control> kControls = {{"rq", Control::RQ}, {"q", Control::Q}, {"r", Control::R}};
-const std::map<std::string, SolverMethod> kSolvers = {{"bisection", SolverMethod::Bisection},
-                                                      {"illinois", SolverMethod::Illinois}};
-const std::map<std::string, TargetRule> kTargets = {{"carried", TargetRule::Carried},
-                                                    {"measured", TargetRule::Measured}};
+// An option's value, checked against the enum's spellings when it was parsed.
+template <typename E>
+E parsed(const std::string& text)
+{
+    return fromString<E>(text).value();
+}
 
 std::vector<double> parseCoefficients(const std::string& text)
 {
-    std::vector<double> c;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-        double v = 0;
-        const char* first = item.data();
-        const char* last = item.data() + item.size();
-        while (first < last && *first == ' ')
-            ++first;
-        const auto r = std::from_chars(first, last, v);
-        if (r.ec != std::errc() || r.ptr != last || !std::isfinite(v) || v < 0)
-            throw InputError("--coefficients: \"" + item + "\" is not a finite number >= 0 (give c0,c1,...)");
-        c.push_back(v);
-    }
-    if (c.empty() || !(c[0] > 0))
-        throw InputError("--coefficients: c_0 must be > 0, got \"" + text + "\"");
-    return c;
+    std::string bad;
+    const auto c = parseCoefficientList(text, &bad);
+    if (!c)
+        throw InputError("--coefficients: \"" + bad + "\" is not a number (give c0,c1,...)");
+    if (const auto problem = coefficientProblem(*c))
+        throw InputError("--coefficients \"" + text + "\": c_" + std::to_string(problem->index) + " " +
+                         problem->reason);
+    return *c;
 }
 
 PreserveOptions optionsFrom(const AnimateOptions& o, const Scene& scene)
 {
     PreserveOptions p = preserveOptionsOf(scene);
     if (!o.mode.empty())
-        p.mode = kModes.at(o.mode);
+        p.mode = parsed<PreserveMode>(o.mode);
     if (!o.coefficients.empty())
         p.coefficients = parseCoefficients(o.coefficients);
     if (o.tolerance > 0)
         p.solver.tolerance = o.tolerance;
-    p.localWeights = kWeights.at(o.weights);
-    p.solver.control = kControls.at(o.control);
-    p.solver.method = kSolvers.at(o.solver);
-    p.target = kTargets.at(o.target);
+    p.localWeights = parsed<WeightScheme>(o.weights);
+    p.solver.control = parsed<Control>(o.control);
+    p.solver.method = parsed<SolverMethod>(o.solver);
+    p.target = parsed<TargetRule>(o.target);
     p.frames = o.frames;
     p.eps = o.eps;
     if (o.latticeRelError > 0)
@@ -248,15 +238,15 @@ Action addAnimateCommand(CLI::App& app)
     CLI::App* cmd = app.add_subcommand("animate", "run the scene's animation with volume preservation (Sect. 2, 4)");
     addSceneArgument(*cmd, o->common);
     cmd->add_option("--mode", o->mode, "none, global (equal weights, Fig. 7) or local (Sect. 4.2); default: the scene's")
-        ->check(CLI::IsMember({"none", "global", "local"}));
+        ->check(CLI::IsMember(enumNames<PreserveMode>()));
     cmd->add_option("--coefficients", o->coefficients, "c0,c1,... for local mode (the rest are 0); default: the scene's");
     cmd->add_option("--weights", o->weights,
                     "local duties: walks (the paper's walk counts, G = sum c_s A^s) or hops (c indexed by the BFS "
                     "distance from the moving balls)")
-        ->check(CLI::IsMember({"walks", "hops"}))
+        ->check(CLI::IsMember({toString(WeightScheme::Walks), toString(WeightScheme::Hops)}))
         ->capture_default_str();
     cmd->add_option("--control", o->control, "parameters mu scales: rq (the paper), q (Murta and Miller) or r")
-        ->check(CLI::IsMember({"rq", "q", "r"}))
+        ->check(CLI::IsMember(enumNames<Control>()))
         ->capture_default_str();
     cmd->add_option("--tolerance", o->tolerance, "relative volume error per set and frame; default: the scene's")
         ->check(positiveNumber());
@@ -264,12 +254,12 @@ Action addAnimateCommand(CLI::App& app)
         ->check(positiveNumber());
     cmd->add_option("--solver", o->solver,
                     "mu search: illinois (model first step, secant, Illinois regula falsi) or bisection (the paper)")
-        ->check(CLI::IsMember({"illinois", "bisection"}))
+        ->check(CLI::IsMember(enumNames<SolverMethod>()))
         ->capture_default_str();
     cmd->add_option("--target", o->target,
                     "set targets: carried (sums of the previous targets, split by measured volumes) or measured "
                     "(the paper's V(t-1) with the t-1 parameters)")
-        ->check(CLI::IsMember({"carried", "measured"}))
+        ->check(CLI::IsMember(enumNames<TargetRule>()))
         ->capture_default_str();
     cmd->add_option("--eps", o->eps, "leaf edge of the volume lattice (scene units); default: chosen at frame 0")
         ->check(positiveNumber());

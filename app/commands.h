@@ -14,7 +14,6 @@ Action addAnimateCommand(CLI::App& app);
 Action addMeshCommand(CLI::App& app);
 Action addGuiCommand(CLI::App& app);
 Action addRenderCommand(CLI::App& app);
-Action addBenchCommand(CLI::App& app);
 
 // The action for a bare `metavol`: the window on the default scene, or a summary without a GUI build.
 int runDefault(int argc, char** argv);

@@ -14,6 +14,10 @@ namespace mv::app {
 
 namespace {
 
+// --lattice: the turned and shifted lattice error control uses, or the paper's axis-aligned one.
+constexpr const char* kGeneralLattice = "general";
+constexpr const char* kPaperLattice = "paper";
+
 struct VolumeOptions {
     CommonOptions common;
     double eps = 0;
@@ -22,7 +26,7 @@ struct VolumeOptions {
     bool certified = false;
     std::string criterion = toString(Criterion::Tight);
     std::string leaf = toString(LeafRule::Quadratic);
-    std::string lattice = "general";
+    std::string lattice = kGeneralLattice;
     uint64_t cellBudget = kDefaultCellBudget;
     bool quiet = false;
 };
@@ -54,7 +58,7 @@ nlohmann::json resultJson(const Report& r, const VolumeOptions& o)
     j["leaf_edge"] = v.leafEdge;
     j["criterion"] = o.criterion;
     j["leaf"] = o.leaf;
-    j["lattice"] = r.controlled ? "general" : o.lattice;
+    j["lattice"] = r.controlled ? kGeneralLattice : o.lattice;
     if (const ControlledVolume* c = r.controlled) {
         j["rel_error_target"] = o.relError;
         j["estimated_error"] = c->estimate.estimatedError;
@@ -127,7 +131,7 @@ Report controlledRun(const Field& field, const SubdivisionOptions& s, const Volu
 
 Report fixedRun(const Field& field, SubdivisionOptions s, const VolumeOptions& o)
 {
-    s.placement = o.lattice == "paper" ? paperPlacement() : generalPlacement(0);
+    s.placement = o.lattice == kPaperLattice ? paperPlacement() : generalPlacement(0);
     return namingScene(o.common.scenePath, [&] {
         const double predicted = predictVisitedCells(field, s);
         if (predicted > double(s.cellBudget))
@@ -205,7 +209,7 @@ Action addVolumeCommand(CLI::App& app)
     cmd->add_option("--lattice", o->lattice,
                     "with --depth or --eps: general (a tilted lattice, as error control uses) or paper (axis "
                     "aligned, the bounding cube of the influence spheres, as the paper draws it)")
-        ->check(CLI::IsMember({"general", "paper"}))
+        ->check(CLI::IsMember({kGeneralLattice, kPaperLattice}))
         ->capture_default_str();
     cmd->add_option("--cell-budget", o->cellBudget, "refuse or stop a job that would visit more cells than this")
         ->check(positiveNumber())

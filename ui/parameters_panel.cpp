@@ -1,5 +1,8 @@
 #include "ui/parameters_panel.h"
 
+#include "field/kernel.h"
+#include "graph/duty_coefficients.h"
+
 #include "preserve/frame_csv.h"
 
 #include <QComboBox>
@@ -21,7 +24,8 @@ ParametersPanel::ParametersPanel(QWidget* parent)
       weights_(new QComboBox(this)), control_(new QComboBox(this)), meshResolution_(new QSpinBox(this))
 {
     auto* form = new QFormLayout(this);
-    kernel_->addItems({"murakami", "wyvill", "nishimura"});
+    for (const std::string& name : kernelNameList())
+        kernel_->addItem(QString::fromStdString(name));
     kernel_->setToolTip("f(s), Sect. 2: murakami (1 - s^2)^2 is the paper's");
     threshold_->setRange(1e-4, 100);
     threshold_->setDecimals(4);
@@ -113,16 +117,9 @@ void ParametersPanel::emitPreserve()
     PreserveSettings p = preserve_;
     p.mode = PreserveMode(mode_->currentData().toInt());
     p.tolerance = tolerance_->value();
-    // The same rules as the scene file's preserve.coefficients: finite, >= 0, c_0 > 0.
-    std::vector<double> c;
-    bool valid = true;
-    for (const QString& item : coefficients_->text().split(',', Qt::SkipEmptyParts)) {
-        bool ok = false;
-        const double v = item.trimmed().toDouble(&ok);
-        valid = valid && ok && std::isfinite(v) && v >= 0;
-        c.push_back(v);
-    }
-    valid = valid && !c.empty() && c[0] > 0;
+    const auto parsed = parseCoefficientList(coefficients_->text().toStdString());
+    const bool valid = parsed && !coefficientProblem(*parsed);
+    const std::vector<double> c = parsed ? *parsed : std::vector<double>{};
     coefficients_->setStyleSheet(valid ? "" : "background: #f6d0d0");
     coefficients_->setToolTip(valid ? "c_0, c_1, ... for local mode (Sect. 4.2), e.g. 4, 4, 2, 0.2"
                                     : "not used: give finite numbers >= 0 separated by commas, with c_0 > 0");

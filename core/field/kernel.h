@@ -2,6 +2,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace mv {
 
@@ -91,6 +92,8 @@ public:
 const Kernel* findKernel(const std::string& name);
 // The kernel with this name; throws InputError when there is none.
 const Kernel& kernelByName(const std::string& name);
+// Every kernel's name, in the registry's order: for menus and option checks.
+std::vector<std::string> kernelNameList();
 // "murakami, wyvill, nishimura": for messages and --help.
 std::string kernelNames();
 

@@ -42,11 +42,19 @@ const Kernel& kernelByName(const std::string& name)
     throw InputError("unknown kernel \"" + name + "\" (known: " + kernelNames() + ")");
 }
 
+std::vector<std::string> kernelNameList()
+{
+    std::vector<std::string> names;
+    for (auto get : kKernels)
+        names.emplace_back(get()->name());
+    return names;
+}
+
 std::string kernelNames()
 {
     std::string names;
-    for (auto get : kKernels)
-        names += (names.empty() ? "" : ", ") + std::string(get()->name());
+    for (const std::string& name : kernelNameList())
+        names += (names.empty() ? "" : ", ") + name;
     return names;
 }
 

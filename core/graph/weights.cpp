@@ -115,16 +115,6 @@ std::vector<double> walkDuties(const LocalGraph& g, const std::vector<char>& m, 
 
 } // namespace
 
-const char* toString(WeightScheme scheme)
-{
-    switch (scheme) {
-    case WeightScheme::Equal: return "equal";
-    case WeightScheme::Walks: return "walks";
-    case WeightScheme::Hops: return "hops";
-    }
-    return "walks";
-}
-
 std::vector<int> hopDistances(const MetaballGraph& graph, const std::vector<uint32_t>& block,
                               const std::vector<char>& moving)
 {

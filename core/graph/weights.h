@@ -1,4 +1,5 @@
 #pragma once
+#include "enum_names.h"
 #include "graph/metaball_graph.h"
 
 #include <vector>
@@ -12,7 +13,11 @@ enum class WeightScheme {
     Hops,  // d_j = c_h, h = the BFS distance from j to the nearest moving ball: the prose's 4 : 4 : 2 : 1 exactly
 };
 
-const char* toString(WeightScheme scheme);
+template <>
+struct EnumNames<WeightScheme> {
+    static constexpr std::array names = {std::pair{WeightScheme::Walks, "walks"}, std::pair{WeightScheme::Hops, "hops"},
+                                         std::pair{WeightScheme::Equal, "equal"}};
+};
 
 struct WeightOptions {
     WeightScheme scheme = WeightScheme::Walks;

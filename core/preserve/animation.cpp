@@ -1,5 +1,7 @@
 #include "preserve/animation.h"
 
+#include "graph/duty_coefficients.h"
+
 #include "error.h"
 #include "field/field.h"
 #include "field/kernel.h"
@@ -52,11 +54,6 @@ std::vector<Ball> withSolved(std::vector<Ball> balls, const std::vector<SolvedSe
 
 } // namespace
 
-const char* toString(TargetRule rule)
-{
-    return rule == TargetRule::Carried ? "carried" : "measured";
-}
-
 PreserveOptions preserveOptionsOf(const Scene& scene)
 {
     PreserveOptions o;
@@ -83,11 +80,9 @@ struct PreservingAnimation::State {
         frames = options.frames > 0 ? options.frames : std::max(1, scene.animation.frames);
         if (!(options.solver.tolerance > 0))
             throw InputError("the tolerance must be > 0, got " + std::to_string(options.solver.tolerance));
-        if (options.mode == PreserveMode::Local && (options.coefficients.empty() || !(options.coefficients[0] > 0)))
-            throw InputError("local mode needs coefficients with c_0 > 0");
-        for (double c : options.coefficients)
-            if (!(c >= 0) || !std::isfinite(c))
-                throw InputError("the coefficients must be finite and >= 0");
+        if (options.mode == PreserveMode::Local)
+            if (const auto problem = coefficientProblem(options.coefficients))
+                throw InputError("local mode's coefficient c_" + std::to_string(problem->index) + ": " + problem->reason);
     }
 
     // Frame 0: the lattice, the partition, and every set's measured volume as its target.

@@ -18,7 +18,11 @@ enum class TargetRule {
     Measured, // the paper's V(t-1): the volume the previous blocks reached with their t-1 parameters
 };
 
-const char* toString(TargetRule rule);
+template <>
+struct EnumNames<TargetRule> {
+    static constexpr std::array names = {std::pair{TargetRule::Carried, "carried"},
+                                         std::pair{TargetRule::Measured, "measured"}};
+};
 
 struct PreserveOptions {
     PreserveMode mode = PreserveMode::Global;

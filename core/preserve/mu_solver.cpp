@@ -145,25 +145,6 @@ SolveResult illinois(Search& s, Point zero, double muLo, double muHi, double fir
 
 } // namespace
 
-const char* toString(Control control)
-{
-    switch (control) {
-    case Control::RQ: return "rq";
-    case Control::Q: return "q";
-    case Control::R: return "r";
-    }
-    return "rq";
-}
-
-const char* toString(SolverMethod method)
-{
-    switch (method) {
-    case SolverMethod::Bisection: return "bisection";
-    case SolverMethod::Illinois: return "illinois";
-    }
-    return "illinois";
-}
-
 std::vector<Ball> scaledBalls(const std::vector<Ball>& balls, const std::vector<double>& weights, double mu,
                               Control control)
 {

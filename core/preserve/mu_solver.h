@@ -18,8 +18,17 @@ enum class SolverMethod {
     Illinois,  // a model-based first step, secant steps until a bracket, then Illinois regula falsi in it
 };
 
-const char* toString(Control control);
-const char* toString(SolverMethod method);
+template <>
+struct EnumNames<Control> {
+    static constexpr std::array names = {std::pair{Control::RQ, "rq"}, std::pair{Control::Q, "q"},
+                                         std::pair{Control::R, "r"}};
+};
+
+template <>
+struct EnumNames<SolverMethod> {
+    static constexpr std::array names = {std::pair{SolverMethod::Illinois, "illinois"},
+                                         std::pair{SolverMethod::Bisection, "bisection"}};
+};
 
 struct SolverOptions {
     SolverMethod method = SolverMethod::Illinois;

@@ -33,14 +33,4 @@ std::vector<Ball> Scene::ballsAtFrame(int frame) const
     return result;
 }
 
-const char* toString(PreserveMode mode)
-{
-    switch (mode) {
-    case PreserveMode::None: return "none";
-    case PreserveMode::Global: return "global";
-    case PreserveMode::Local: return "local";
-    }
-    return "global";
-}
-
 } // namespace mv

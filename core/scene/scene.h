@@ -1,4 +1,5 @@
 #pragma once
+#include "enum_names.h"
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -32,6 +33,12 @@ struct Animation {
 
 enum class PreserveMode { None, Global, Local };
 
+template <>
+struct EnumNames<PreserveMode> {
+    static constexpr std::array names = {std::pair{PreserveMode::None, "none"}, std::pair{PreserveMode::Global, "global"},
+                                         std::pair{PreserveMode::Local, "local"}};
+};
+
 struct PreserveSettings {
     PreserveMode mode = PreserveMode::Global;
     std::vector<double> coefficients{4, 4, 2, 1}; // c_0, c_1, ... for local mode; the rest are 0
@@ -51,6 +58,5 @@ struct Scene {
     std::vector<Ball> ballsAtFrame(int frame) const;
 };
 
-const char* toString(PreserveMode mode);
 
 } // namespace mv
