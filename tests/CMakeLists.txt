@@ -11,6 +11,11 @@ add_executable(metavol_oracle_tool ${CMAKE_CURRENT_SOURCE_DIR}/oracle/oracle_mai
 set_target_properties(metavol_oracle_tool PROPERTIES OUTPUT_NAME metavol_oracle)
 target_link_libraries(metavol_oracle_tool PRIVATE metavol_oracle)
 
+# Baselines the benchmarks compare the subdivision against; not part of the product.
+add_library(metavol_baselines STATIC ${CMAKE_CURRENT_SOURCE_DIR}/bench/baselines/uniform_sampling.cpp)
+target_include_directories(metavol_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(metavol_baselines PUBLIC metavol_core TBB::tbb PRIVATE metavol_warnings)
+
 # Core tests: they mirror core/ and name the paper's section or figure each one checks.
 file(GLOB METAVOL_CORE_TESTS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
@@ -22,7 +27,7 @@ file(GLOB METAVOL_CORE_TESTS CONFIGURE_DEPENDS
 add_executable(metavol_core_tests ${METAVOL_CORE_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/scene_family.cpp)
 target_include_directories(metavol_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(metavol_core_tests PRIVATE metavol_core metavol_oracle GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(metavol_core_tests PRIVATE metavol_core metavol_baselines metavol_oracle GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(metavol_core_tests PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(metavol_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
@@ -65,10 +70,16 @@ target_compile_definitions(metavol_soak PRIVATE METAVOL_DATA_DIR="${PROJECT_SOUR
 
 # Mesh tests (VTK extraction, the CGAL cross-check, the writers) and the mesh benchmark: only with the mesh module.
 if(TARGET metavol_mesh)
+  find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel ImagingHybrid FiltersCore)
+  add_library(metavol_vtk_baseline STATIC ${CMAKE_CURRENT_SOURCE_DIR}/bench/baselines/vtk_pipeline_volume.cpp)
+  target_include_directories(metavol_vtk_baseline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(metavol_vtk_baseline PUBLIC metavol_mesh PRIVATE ${VTK_LIBRARIES} metavol_warnings)
+  vtk_module_autoinit(TARGETS metavol_vtk_baseline MODULES ${VTK_LIBRARIES})
+
   file(GLOB METAVOL_MESH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp)
   add_executable(metavol_mesh_tests ${METAVOL_MESH_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
   target_include_directories(metavol_mesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(metavol_mesh_tests PRIVATE metavol_mesh GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(metavol_mesh_tests PRIVATE metavol_mesh metavol_vtk_baseline GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(metavol_mesh_tests PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   gtest_discover_tests(metavol_mesh_tests PROPERTIES LABELS mesh DISCOVERY_TIMEOUT 60)
 
@@ -76,7 +87,7 @@ if(TARGET metavol_mesh)
   # Issue 2's table: the subdivision against uniform sampling and the VTK pipeline at equal error.
   add_executable(metavol_volume_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/volume_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
   target_include_directories(metavol_volume_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(metavol_volume_bench PRIVATE metavol_mesh metavol_oracle)
+  target_link_libraries(metavol_volume_bench PRIVATE metavol_mesh metavol_vtk_baseline metavol_baselines metavol_oracle)
   target_compile_definitions(metavol_volume_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data" METAVOL_WITH_MESH=1)
   add_executable(metavol_mesh_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/mesh_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
   target_include_directories(metavol_mesh_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,9 +11,9 @@
 #include "field/kernel.h"
 #include "volume/error_control.h"
 #include "volume/octree_volume.h"
-#include "volume/uniform_sampling.h"
+#include "bench/baselines/uniform_sampling.h"
 #ifdef METAVOL_WITH_MESH
-#include "mesh/vtk_pipeline_volume.h"
+#include "bench/baselines/vtk_pipeline_volume.h"
 #endif
 
 #include <tbb/global_control.h>

@@ -7,7 +7,7 @@
 #include "mesh/cgal_mesh_check.h"
 #include "mesh/isosurface.h"
 #include "mesh/mass_properties.h"
-#include "mesh/vtk_pipeline_volume.h"
+#include "bench/baselines/vtk_pipeline_volume.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

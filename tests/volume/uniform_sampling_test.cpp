@@ -3,7 +3,7 @@
 
 #include "error.h"
 #include "field/kernel.h"
-#include "volume/uniform_sampling.h"
+#include "bench/baselines/uniform_sampling.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>

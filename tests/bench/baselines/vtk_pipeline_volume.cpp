@@ -1,4 +1,4 @@
-#include "mesh/vtk_pipeline_volume.h"
+#include "bench/baselines/vtk_pipeline_volume.h"
 
 #include "mesh/internal/field_implicit_function.h"
 #include "mesh/sample_grid.h"

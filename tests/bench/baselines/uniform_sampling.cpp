@@ -1,4 +1,4 @@
-#include "volume/uniform_sampling.h"
+#include "bench/baselines/uniform_sampling.h"
 
 #include "error.h"
 
