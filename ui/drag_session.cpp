@@ -7,13 +7,6 @@
 
 namespace mv::ui {
 
-namespace {
-// While the mouse moves, a lattice four times as coarse (1/64 of the cells) and the linear leaf rule keep the
-// drag interactive; the tolerance holds in that lattice's measure. The series computed when the drag ends
-// uses the full lattice.
-constexpr double kDragLatticeFactor = 4.0;
-} // namespace
-
 void DragSession::begin(const std::vector<Ball>& shown)
 {
     active_ = true;
@@ -37,10 +30,8 @@ void DragSession::resolve(const Scene& scene, int frame, PreserveOptions options
     const std::vector<Ball> keyed = scene.ballsAtFrame(frame);
     for (size_t i = 0; i < after.size(); ++i)
         after[i].center = keyed[i].center;
-    options.eps = kDragLatticeFactor * leafEdge;
-    options.measureLeaf = LeafRule::Linear;
     const auto start = std::chrono::steady_clock::now();
-    result_ = preserveEdit(scene, before_, after, options);
+    result_ = preserveEdit(scene, before_, after, previewOptions(std::move(options), leafEdge));
     lastResolveSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     resultFrame_ = frame;
 }

@@ -25,4 +25,12 @@ FrameResult preserveEdit(const Scene& scene, const std::vector<Ball>& before, co
     return animation.next();
 }
 
+PreserveOptions previewOptions(PreserveOptions options, double leafEdge)
+{
+    constexpr double kPreviewLatticeFactor = 4.0;
+    options.eps = kPreviewLatticeFactor * leafEdge;
+    options.measureLeaf = LeafRule::Linear;
+    return options;
+}
+
 } // namespace mv

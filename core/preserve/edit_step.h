@@ -13,4 +13,9 @@ namespace mv {
 FrameResult preserveEdit(const Scene& scene, const std::vector<Ball>& before, const std::vector<Ball>& after,
                          PreserveOptions options);
 
+// The cheaper measure a live preview of an edit uses while the mouse moves: a lattice four times as coarse
+// as the animation's (leafEdge: its leaf edge; 1/64 of the cells) and the linear leaf rule. The tolerance
+// holds in that lattice's measure; the series computed when the edit ends uses the full lattice.
+PreserveOptions previewOptions(PreserveOptions options, double leafEdge);
+
 } // namespace mv
