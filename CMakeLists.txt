@@ -21,6 +21,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_library(metavol_warnings INTERFACE)
 target_compile_options(metavol_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+# GCC 12 warns -Wrestrict inside libstdc++'s own std::string concatenation (GCC bug 105329), not our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(metavol_warnings INTERFACE -Wno-restrict)
+endif()
 if(METAVOL_STRICT_WARNINGS)
   target_compile_options(metavol_warnings INTERFACE -Werror)
 endif()

@@ -94,7 +94,7 @@ const Kernel* findKernel(const std::string& name);
 const Kernel& kernelByName(const std::string& name);
 // Every kernel's name, in the registry's order: for menus and option checks.
 std::vector<std::string> kernelNameList();
-// "murakami, wyvill, nishimura": for messages and --help.
+// "murakami, wyvill, nishimura, blender": for messages and --help.
 std::string kernelNames();
 
 } // namespace mv

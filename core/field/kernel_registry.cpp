@@ -9,10 +9,11 @@ namespace mv {
 namespace {
 
 // The one list of kernels; a new kernel adds its accessor here.
-const std::array<const Kernel* (*)(), 3> kKernels = {
+const std::array<const Kernel* (*)(), 4> kKernels = {
     [] { return &murakamiKernel(); },
     [] { return &wyvillKernel(); },
     [] { return &nishimuraKernel(); },
+    [] { return &blenderKernel(); },
 };
 
 } // namespace

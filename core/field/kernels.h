@@ -7,5 +7,6 @@ namespace mv {
 const Kernel& murakamiKernel();
 const Kernel& wyvillKernel();
 const Kernel& nishimuraKernel();
+const Kernel& blenderKernel();
 
 } // namespace mv

@@ -52,7 +52,7 @@ void SpatialIndex::forEachInBox(const Box& box, Fn&& fn) const
     for (int k = lo[2]; k <= hi[2]; ++k)
         for (int j = lo[1]; j <= hi[1]; ++j)
             for (int i = lo[0]; i <= hi[0]; ++i)
-                for (uint32_t b : binLists_[size_t((k * dims_[1] + j) * dims_[0] + i)])
+                for (uint32_t b : binLists_[(size_t(k) * size_t(dims_[1]) + size_t(j)) * size_t(dims_[0]) + size_t(i)])
                     if (stamp_[b] != epoch_) {
                         stamp_[b] = epoch_;
                         fn(b);

@@ -36,13 +36,6 @@ Range centredForm(const Range h[6], const Vec3& half)
     return sum;
 }
 
-Eigen::Matrix3d symmetric(const double h[6])
-{
-    Eigen::Matrix3d m;
-    m << h[0], h[3], h[4], h[3], h[1], h[5], h[4], h[5], h[2];
-    return m;
-}
-
 // The sum over entries of |H_e| times the products of half the form multiplies it by: a bound on every
 // form above over boxes inside [-half, half], which bounds their rounding.
 double formSize(const double magnitude[6], const Vec3& half)

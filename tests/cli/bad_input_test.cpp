@@ -149,7 +149,7 @@ std::vector<BadInput> cases()
         {"Version2", [] { return edited(R"("version": 1)", R"("version": 2)"); }, kVolume, 2,
          "metavol: {scene}: version: unsupported version 2 (this program reads version 1)\n"},
         {"UnknownKernel", [] { return edited(R"("murakami")", R"("gauss")"); }, kVolume, 2,
-         "metavol: {scene}: kernel: unknown kernel \"gauss\" (known: murakami, wyvill, nishimura)\n"},
+         "metavol: {scene}: kernel: unknown kernel \"gauss\" (known: murakami, wyvill, nishimura, blender)\n"},
 
         // NaN and infinity: JSON has neither, so they arrive as overflowing numbers, bare words or strings.
         {"RadiusOverflow", [] { return edited(R"([0, 0, 0], "radius": 1.0)", R"([0, 0, 0], "radius": 1e999)"); },

@@ -28,7 +28,7 @@ double bruteForce(const std::vector<Ball>& balls, const Kernel& k, double t0, co
 TEST(FieldEq1, SpatialIndexGivesTheBruteForceValue)
 {
     std::mt19937 rng(3);
-    for (const char* name : {"murakami", "wyvill", "nishimura"}) {
+    for (const char* name : {"murakami", "wyvill", "nishimura", "blender"}) {
         const Kernel& k = kernelByName(name);
         const auto balls = randomBalls(rng, 300, 6.0);
         const Field field(balls, k, 0.3);
@@ -43,7 +43,7 @@ TEST(FieldEq1, SpatialIndexGivesTheBruteForceValue)
 TEST(FieldEq1, GradientMatchesCentralDifferences)
 {
     std::mt19937 rng(5);
-    for (const char* name : {"murakami", "wyvill", "nishimura"}) {
+    for (const char* name : {"murakami", "wyvill", "nishimura", "blender"}) {
         const Field field(randomBalls(rng, 40, 2.0), kernelByName(name), 0.3);
         std::uniform_real_distribution<double> p(-2.5, 2.5);
         for (int i = 0; i < 300; ++i) {
@@ -65,7 +65,7 @@ TEST(FieldEq1, GradientMatchesCentralDifferences)
 TEST(FieldEq1, HessianMatchesCentralDifferencesOfTheGradient)
 {
     std::mt19937 rng(9);
-    for (const char* name : {"murakami", "wyvill", "nishimura"}) {
+    for (const char* name : {"murakami", "wyvill", "nishimura", "blender"}) {
         const Field field(randomBalls(rng, 40, 2.0), kernelByName(name), 0.3);
         std::vector<uint32_t> all(field.balls().size());
         for (uint32_t i = 0; i < all.size(); ++i)

@@ -53,7 +53,7 @@ TEST_P(KernelFig1, NaturalExtensionEnclosesTheRange)
         }
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernels, KernelFig1, ::testing::Values("murakami", "wyvill", "nishimura"));
+INSTANTIATE_TEST_SUITE_P(Kernels, KernelFig1, ::testing::Values("murakami", "wyvill", "nishimura", "blender"));
 
 // docs/method.md: the transcription's 3/2 (1 - s^2) would jump at s = 1/3; the corrected kernel is continuous.
 TEST(NishimuraNotes, ContinuousAtOneThird)
@@ -66,7 +66,7 @@ TEST(NishimuraNotes, ContinuousAtOneThird)
 TEST(KernelRegistry, UnknownNameIsRefused)
 {
     EXPECT_EQ(findKernel("blinn"), nullptr);
-    EXPECT_EQ(kernelNames(), "murakami, wyvill, nishimura");
+    EXPECT_EQ(kernelNames(), "murakami, wyvill, nishimura, blender");
 }
 
 // The slope d g / du each kernel gives for the Hessian agrees with a difference of g.

@@ -130,7 +130,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"kernel required", R"({"format": "metavol-scene", "version": 1, "threshold": 1, "balls": []})",
                 "kernel: missing required key"},
         BadCase{"kernel known", R"({"format": "metavol-scene", "version": 1, "kernel": "blinn", "threshold": 1, "balls": []})",
-                "kernel: unknown kernel \"blinn\" (known: murakami, wyvill, nishimura)"},
+                "kernel: unknown kernel \"blinn\" (known: murakami, wyvill, nishimura, blender)"},
         BadCase{"threshold > 0", R"({"format": "metavol-scene", "version": 1, "kernel": "murakami", "threshold": 0, "balls": []})",
                 "threshold: must be > 0, got 0"},
         BadCase{"center three numbers", withBall(R"({"center": [0, 0], "radius": 1, "density": 1})"),

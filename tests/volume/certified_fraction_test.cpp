@@ -115,7 +115,7 @@ TEST_P(CertifiedCells, PlaneModelsHoldPointwise)
     EXPECT_GT(checked, 10000);
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernels, CertifiedCells, ::testing::Values("murakami", "wyvill", "nishimura"));
+INSTANTIATE_TEST_SUITE_P(Kernels, CertifiedCells, ::testing::Values("murakami", "wyvill", "nishimura", "blender"));
 
 // Sect. 3 with issue 14's bounds: on scenes of every kernel, at every depth from 4 to 8, the certified
 // bounds hold the oracle's volume, sit inside the paper's enclosure, hold the estimate, and narrow by about

@@ -22,7 +22,7 @@ TEST(InclusionSect32, DenseSamplesNeverLeaveTheEnclosure)
 {
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> pos(-2, 2), rad(0.4, 1.5), den(0.2, 2), size(0.01, 1.5);
-    for (const char* name : {"murakami", "wyvill", "nishimura"}) {
+    for (const char* name : {"murakami", "wyvill", "nishimura", "blender"}) {
         for (int scene = 0; scene < 10; ++scene) {
             std::vector<Ball> balls;
             for (int i = 0; i < 12; ++i)

@@ -65,7 +65,7 @@ TEST_P(SingleBallSect3, MatchesExactSphereWithinBoundsAndConverges)
     EXPECT_LT(quadraticError, 1e-7);
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernels, SingleBallSect3, ::testing::Values("murakami", "wyvill", "nishimura"));
+INSTANTIATE_TEST_SUITE_P(Kernels, SingleBallSect3, ::testing::Values("murakami", "wyvill", "nishimura", "blender"));
 
 // Sect. 3 against the oracle: the linear leaf rule is closer than the paper's half rule and converges at
 // order 2, the quadratic rule closer still at order 3 (over depths 5 to 7).
