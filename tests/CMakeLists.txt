@@ -96,6 +96,10 @@ if(TARGET metavol_ui)
   target_compile_definitions(metavol_ui_tests PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     METAVOL_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/ui/baselines")
   gtest_discover_tests(metavol_ui_tests PROPERTIES LABELS ui TIMEOUT 60 DISCOVERY_TIMEOUT 60)
+  # Not run by ctest: the window's first picture, drag and playback rates on drops-38 and blob-1000.
+  add_executable(metavol_window_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/window_bench.cpp)
+  target_link_libraries(metavol_window_bench PRIVATE metavol_ui Qt5::Widgets VTK::GUISupportQt)
+  target_compile_definitions(metavol_window_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   # The window on a projector's and a large screen, decorated by a window manager (openbox).
   foreach(size 1280x720 1920x1080)
     add_test(NAME ui_on_screen_${size}

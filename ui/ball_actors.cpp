@@ -5,7 +5,7 @@
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
-#include <vtkGlyph3D.h>
+#include <vtkGlyph3DMapper.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -22,35 +22,46 @@ namespace mv::ui {
 namespace {
 
 constexpr double kCentreFraction = 0.09; // of the smallest radius
-constexpr double kInfluenceOpacity = 0.18;
+constexpr double kInfluenceOpacity = 0.35;
 constexpr double kWireframeOpacity = 0.35;
+// Past this many balls the spheres are drawn coarser: a thousand translucent spheres at full resolution
+// cost most of a frame on a software renderer, and at that count each is a few pixels wide anyway.
+constexpr size_t kManyBalls = 300;
 
-vtkSmartPointer<vtkPolyData> sphereGlyphs(vtkPolyData* points, double radius, int theta, int phi, bool scaled)
+// Instanced spheres, one per point of the mapper's input, coloured by the points' colours; the GPU
+// (or llvmpipe) repeats one sphere instead of the CPU building a mesh of all of them at every frame.
+vtkSmartPointer<vtkActor> glyphActor(vtkSphereSource* sphere, bool scaled)
 {
-    vtkNew<vtkSphereSource> sphere;
-    sphere->SetRadius(radius);
+    vtkNew<vtkGlyph3DMapper> mapper;
+    mapper->SetSourceConnection(sphere->GetOutputPort());
+    if (scaled) {
+        mapper->SetScaleArray("radius");
+        mapper->SetScaleModeToScaleByMagnitude();
+        mapper->SetScaleFactor(1.0);
+    } else {
+        mapper->ScalingOff();
+    }
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray("colour");
+    mapper->ScalarVisibilityOn();
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    return actor;
+}
+
+void setResolution(vtkSphereSource* sphere, int theta, int phi)
+{
     sphere->SetThetaResolution(theta);
     sphere->SetPhiResolution(phi);
-    vtkNew<vtkGlyph3D> glyphs;
-    glyphs->SetSourceConnection(sphere->GetOutputPort());
-    glyphs->SetInputData(points);
-    if (scaled) {
-        glyphs->SetScaleModeToScaleByScalar();
-        glyphs->SetScaleFactor(1.0);
-        glyphs->SetColorModeToColorByScalar();
-    } else {
-        glyphs->ScalingOff();
-    }
-    glyphs->GeneratePointIdsOn();
-    glyphs->Update();
-    return glyphs->GetOutput();
 }
 
 } // namespace
 
 BallActors::BallActors(vtkRenderer* renderer)
-    : centres_(makeActor()), influence_(makeActor()), edges_(makeActor())
+    : centreSphere_(vtkSmartPointer<vtkSphereSource>::New()), unitSphere_(vtkSmartPointer<vtkSphereSource>::New()),
+      centres_(glyphActor(centreSphere_, false)), influence_(glyphActor(unitSphere_, true)), edges_(makeActor())
 {
+    unitSphere_->SetRadius(1.0);
     for (vtkActor* a : {centres_.Get(), influence_.Get(), edges_.Get()})
         renderer->AddActor(a);
     edges_->GetProperty()->SetLineWidth(2.5);
@@ -71,6 +82,10 @@ void BallActors::build(const FrameSnapshot& snapshot)
     for (const Ball& b : balls)
         minR = std::min(minR, b.radius);
     centreRadius_ = kCentreFraction * minR;
+    centreSphere_->SetRadius(centreRadius_);
+    const bool many = balls.size() > kManyBalls;
+    setResolution(centreSphere_, many ? 8 : 16, many ? 6 : 12);
+    setResolution(unitSphere_, many ? 12 : 24, many ? 8 : 16);
 
     vtkNew<vtkPoints> points;
     vtkNew<vtkDoubleArray> radius;
@@ -84,13 +99,9 @@ void BallActors::build(const FrameSnapshot& snapshot)
     vtkNew<vtkPolyData> centres;
     centres->SetPoints(points);
     centres->GetPointData()->AddArray(colours);
-    setPolyInputColoured(centres_, sphereGlyphs(centres, centreRadius_, 16, 12, false));
-
-    vtkNew<vtkPolyData> influence;
-    influence->SetPoints(points);
-    influence->GetPointData()->SetScalars(radius);
-    influence->GetPointData()->AddArray(colours);
-    setPolyInputColoured(influence_, sphereGlyphs(influence, 1.0, 24, 16, true));
+    centres->GetPointData()->AddArray(radius);
+    static_cast<vtkGlyph3DMapper*>(centres_->GetMapper())->SetInputData(centres);
+    static_cast<vtkGlyph3DMapper*>(influence_->GetMapper())->SetInputData(centres);
 
     vtkNew<vtkCellArray> lines;
     for (const auto& [i, j] : snapshot.graph.edges) {

@@ -6,10 +6,12 @@
 
 class vtkActor;
 class vtkRenderer;
+class vtkSphereSource;
 
 namespace mv::ui {
 
-// The balls' layers: centres and influence spheres coloured by set, and the metaball graph's edges.
+// The balls' layers: centres and influence spheres coloured by set (instanced glyphs), and the metaball
+// graph's edges.
 class BallActors {
 public:
     explicit BallActors(vtkRenderer* renderer);
@@ -19,10 +21,9 @@ public:
     // The centres' radius in scene units: a fraction of the smallest ball, so that none hides another.
     double centreRadius() const { return centreRadius_; }
 
-    vtkActor* centres() const { return centres_; }
-    vtkActor* influence() const { return influence_; }
-
 private:
+    vtkSmartPointer<vtkSphereSource> centreSphere_;
+    vtkSmartPointer<vtkSphereSource> unitSphere_;
     vtkSmartPointer<vtkActor> centres_;
     vtkSmartPointer<vtkActor> influence_;
     vtkSmartPointer<vtkActor> edges_;

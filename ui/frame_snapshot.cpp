@@ -44,7 +44,9 @@ FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameter
 
     const Field field(s.balls, kernelByName(scene.kernel), scene.threshold);
     SubdivisionOptions recorded = parameters.subdivision;
-    if (parameters.relError <= 0)
+    if (!parameters.recordOctree)
+        recorded.depth = 0; // the root cube alone: the cube layer and the camera still need it
+    else if (parameters.relError <= 0)
         recorded.depth = std::min(recorded.depth, parameters.maxRecordedDepth);
     else
         recorded.depth = std::min(6, parameters.maxRecordedDepth);
@@ -94,8 +96,8 @@ FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameter
         options.grid.resolution = std::max(8, parameters.meshResolution);
         options.normals = true;
         Isosurface iso = extractIsosurface(field, options);
-        const CgalMeshCheck check = cgalMeshCheck(iso.mesh);
-        s.cgalVolume = check.volume;
+        if (parameters.checkMesh)
+            s.cgalVolume = cgalMeshCheck(iso.mesh).volume;
         s.surfacePoints = std::move(iso.mesh.points);
         s.surfaceTriangles = std::move(iso.mesh.triangles);
         s.surfaceNormals = std::move(iso.mesh.normals);

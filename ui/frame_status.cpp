@@ -11,24 +11,29 @@
 namespace mv::ui {
 
 FrameStatus::FrameStatus(QStatusBar* bar)
-    : volume_(new QLabel(bar)), preserve_(new QLabel(bar)), sets_(new QLabel(bar)), time_(new QLabel(bar))
+    : volume_(new QLabel(bar)), preserve_(new QLabel(bar)), sets_(new QLabel(bar)), time_(new QLabel(bar)),
+      preview_(new QLabel("<b>preview</b> while it moves: linear leaf rule, coarse surface; full frame when it stops", bar))
 {
     volume_->setObjectName("statusVolume");
-    for (QLabel* l : {volume_, preserve_, sets_, time_})
+    preview_->setObjectName("statusPreview");
+    preview_->hide();
+    for (QLabel* l : {preview_, volume_, preserve_, sets_, time_})
         bar->addPermanentWidget(l);
 }
 
-void FrameStatus::show(const FrameSnapshot& snapshot, const FrameResult* result, double frameSeconds)
+void FrameStatus::show(const FrameSnapshot& snapshot, const FrameResult* result, double frameSeconds, bool preview)
 {
     const VolumeResult& v = snapshot.volume;
-    QString volume = QString("V = %1 (certified %2 to %3)").arg(human(v.volume), human(v.lower), human(v.upper));
+    QString volume = QString("V = %1 (%2 %3 to %4)")
+                         .arg(human(v.volume), v.certified ? "certified" : "bounds", human(v.lower), human(v.upper));
     if (snapshot.estimatedError >= 0 && v.volume > 0)
         volume += QString(" est. rel. error %1").arg(human(snapshot.estimatedError / v.volume));
     else
         volume += QString(" depth %1").arg(v.depth);
     volume_->setText(volume);
     QString extra;
-    if (snapshot.hasSurface)
+    preview_->setVisible(preview);
+    if (snapshot.hasSurface && !preview)
         extra = snapshot.cgalVolume ? QString("mesh (CGAL) %1").arg(human(*snapshot.cgalVolume))
                                     : QString("mesh not closed");
     if (result) {

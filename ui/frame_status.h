@@ -13,14 +13,16 @@ class FrameStatus {
 public:
     explicit FrameStatus(QStatusBar* bar);
 
-    // result: the preserved frame shown, or null (keyframed balls).
-    void show(const FrameSnapshot& snapshot, const FrameResult* result, double frameSeconds);
+    // result: the preserved frame shown, or null (keyframed balls); preview: the cheaper picture of a drag or
+    // of playback (previewParameters), which the status bar names.
+    void show(const FrameSnapshot& snapshot, const FrameResult* result, double frameSeconds, bool preview);
 
 private:
     QLabel* volume_;
     QLabel* preserve_;
     QLabel* sets_;
     QLabel* time_;
+    QLabel* preview_;
 };
 
 } // namespace mv::ui

@@ -34,7 +34,6 @@
 #include <QUndoStack>
 
 #include <chrono>
-#include <cmath>
 
 namespace mv::ui {
 
@@ -90,6 +89,10 @@ MainWindow::~MainWindow()
 void MainWindow::connectView()
 {
     connect(timeline_, &Timeline::frameRequested, this, &MainWindow::setFrame);
+    connect(timeline_, &Timeline::playingChanged, this, [this](bool playing) {
+        if (!playing)
+            refresh(); // the full frame after playback's preview
+    });
     connect(viewWidget_, &ViewWidget::ballPicked, this, &MainWindow::selectBall);
     connect(viewWidget_, &ViewWidget::cellPicked, this, &MainWindow::selectCell);
     connect(viewWidget_, &ViewWidget::handleMoved, this, [this](const Vec3& p) {
@@ -120,20 +123,15 @@ void MainWindow::connectPanels()
         redraw();
     });
     ParametersPanel* parameters = panels_.parameters;
-    connect(parameters, &ParametersPanel::kernelEdited, this, [this](const QString& k) {
-        Scene after = scene_;
-        after.kernel = k.toStdString();
-        editScene(after, "Kernel " + k);
+    const auto edited = [this](auto change) { Scene after = scene_; change(after); return after; };
+    connect(parameters, &ParametersPanel::kernelEdited, this, [this, edited](const QString& k) {
+        editScene(edited([&](Scene& s) { s.kernel = k.toStdString(); }), "Kernel " + k);
     });
-    connect(parameters, &ParametersPanel::thresholdEdited, this, [this](double t) {
-        Scene after = scene_;
-        after.threshold = t;
-        editScene(after, "T0 " + human(t), kMergeThreshold);
+    connect(parameters, &ParametersPanel::thresholdEdited, this, [this, edited](double t) {
+        editScene(edited([&](Scene& s) { s.threshold = t; }), "T0 " + human(t), kMergeThreshold);
     });
-    connect(parameters, &ParametersPanel::preserveEdited, this, [this](const PreserveSettings& p) {
-        Scene after = scene_;
-        after.preserve = p;
-        editScene(after, QString("Preservation: ") + toString(p.mode));
+    connect(parameters, &ParametersPanel::preserveEdited, this, [this, edited](const PreserveSettings& p) {
+        editScene(edited([&](Scene& s) { s.preserve = p; }), QString("Preservation: ") + toString(p.mode));
     });
     connect(parameters, &ParametersPanel::viewParametersChanged, this, [this](const ViewParameters& p) {
         const bool series = p.weights != parameters_.weights || p.control != parameters_.control;
@@ -180,12 +178,8 @@ bool MainWindow::openScene(const QString& path)
     scene_ = std::move(loaded);
     path_ = path;
     frame_ = 0;
-    selectedBall_ = -1;
-    selectedCell_ = -1;
-    viewWidget_->detachHandle();
-    view_.setSelectedBall(-1);
-    view_.setSelectedCell(-1);
-    panels_.octree->clearCell();
+    selectBall(-1);
+    selectCell(-1);
     undo_->clear();
     series_.reset();
     drag_.forget();
@@ -320,7 +314,7 @@ void MainWindow::refresh()
     }
     showFrame();
     lastFrameSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    status_->show(snapshot_, shownResult_, lastFrameSeconds_);
+    status_->show(snapshot_, shownResult_, lastFrameSeconds_, previewing());
 }
 
 void MainWindow::computeFrame()
@@ -336,7 +330,9 @@ void MainWindow::computeFrame()
     if (shownResult_)
         for (const BallResult& b : shownResult_->balls)
             adjusted.push_back(b.ball);
-    snapshot_ = computeSnapshot(scene_, frame_, parameters_, shownResult_ ? &adjusted : nullptr);
+    const ViewParameters& p = parameters_;
+    snapshot_ = computeSnapshot(scene_, frame_, previewing() ? previewParameters(p, view_.layers().octree()) : p,
+                                shownResult_ ? &adjusted : nullptr);
 }
 
 void MainWindow::showFrame()
@@ -350,11 +346,11 @@ void MainWindow::showFrame()
     panels_.balls->setSnapshot(snapshot_, weights);
     panels_.components->setSnapshot(snapshot_);
     panels_.plot->setFrame(frame_);
-    if (!drag_.active()) { // a table per matrix: rebuilt when the drag ends, not at every mouse move
+    if (!previewing()) { // a table per matrix: rebuilt when the drag or playback stops, not at every step
         panels_.matrices->setFrame(snapshot_, scene_.preserve.coefficients, shownResult_);
         updateCriteria();
+        panels_.octree->setSnapshot(snapshot_); // the preview may not record the cells
     }
-    panels_.octree->setSnapshot(snapshot_);
     view_.setDepthLimit(panels_.octree->depthLimit());
     if (selectedBall_ >= int(snapshot_.balls.size()))
         selectedBall_ = -1;
@@ -476,11 +472,14 @@ void MainWindow::startSeries()
     worker_->start(scene_, preserveOptionsFor(scene_, parameters_));
 }
 
+bool MainWindow::previewing() const { return drag_.active() || timeline_->playing(); }
+
 void MainWindow::beginDrag() { drag_.begin(snapshot_.balls); }
 
 void MainWindow::endDrag()
 {
     drag_.end();
+    refresh(); // the full frame after the drag's preview
     seriesTimer_->start();
 }
 

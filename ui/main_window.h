@@ -108,6 +108,7 @@ private:
     bool maybeSave();
     void onBallEdited(int ball, int column, double value);
     void startSeries();
+    bool previewing() const; // a drag or playback: the cheaper picture (previewParameters)
     void updateCriteria(); // the criteria window, while open, follows the frame and the section
 
     Scene scene_;

@@ -122,8 +122,7 @@ void OctreeActors::setSection(const SectionPlane& section)
 
 void OctreeActors::show(const LayerSet& layers)
 {
-    const bool shown = layers[Layer::Octree] || layers[Layer::OutsideCells];
-    if (shown && dirty_)
+    if (layers.octree() && dirty_)
         build();
     inside_->SetVisibility(layers[Layer::Octree]);
     frontier_->SetVisibility(layers[Layer::Octree]);

@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace mv::ui {
 
@@ -77,6 +78,18 @@ vtkSmartPointer<vtkPolyData> surfaceMesh(const FrameSnapshot& s)
         mesh->GetPointData()->SetNormals(normals);
     }
     return mesh;
+}
+
+// The distance along the ray (origin, unit dir) to where it enters the sphere, or infinity.
+double rayHit(const Vec3& origin, const Vec3& dir, const Vec3& centre, double radius)
+{
+    const Vec3 m = origin - centre;
+    const double b = m.dot(dir), c = m.squaredNorm() - radius * radius;
+    const double disc = b * b - c;
+    if (disc < 0)
+        return std::numeric_limits<double>::infinity();
+    const double t = -b - std::sqrt(disc);
+    return t >= 0 ? t : (-b + std::sqrt(disc) >= 0 ? 0.0 : std::numeric_limits<double>::infinity());
 }
 
 // Water: glossy, slightly see-through so the centres stay visible.
@@ -329,23 +342,27 @@ void SceneView::render()
 
 int SceneView::pickBall(int x, int y) const
 {
-    vtkCellPicker* picker = d_->picker;
-    picker->InitializePickList();
-    picker->AddPickList(d_->balls.centres());
-    picker->AddPickList(d_->balls.influence());
-    picker->PickFromListOn();
-    if (!picker->Pick(x, y, 0, d_->renderer))
-        return -1;
-    const Vec3 p(picker->GetPickPosition());
-    const bool onCentre = picker->GetActor() == d_->balls.centres();
-    const auto& balls = d_->snapshot.balls;
+    // The balls are instanced glyphs, which a cell picker cannot see into: the mouse's ray against the
+    // spheres drawn, the nearest hit first.
+    vtkRenderer* r = d_->renderer;
+    const auto world = [r](double x, double y, double depth) -> Vec3 {
+        r->SetDisplayPoint(x, y, depth);
+        r->DisplayToWorld();
+        const double* p = r->GetWorldPoint();
+        return Vec3(p[0], p[1], p[2]) / (p[3] != 0 ? p[3] : 1.0);
+    };
+    const Vec3 from = world(x, y, 0), to = world(x, y, 1);
+    const Vec3 dir = (to - from).normalized();
+    const bool centres = d_->layers[Layer::Centres], influence = d_->layers[Layer::Influence];
     int best = -1;
-    double bestGap = 1e300;
+    double nearest = std::numeric_limits<double>::infinity();
+    const auto& balls = d_->snapshot.balls;
     for (size_t i = 0; i < balls.size(); ++i) {
-        const double r = (p - balls[i].center).norm();
-        const double gap = onCentre ? r : std::abs(r - balls[i].radius);
-        if (gap < bestGap) {
-            bestGap = gap;
+        // A centre is small: it takes clicks a little around it.
+        const double t = std::min(centres ? rayHit(from, dir, balls[i].center, 1.5 * d_->balls.centreRadius()) : nearest,
+                                  influence ? rayHit(from, dir, balls[i].center, balls[i].radius) : nearest);
+        if (t < nearest) {
+            nearest = t;
             best = int(i);
         }
     }

@@ -50,6 +50,7 @@ Timeline::Timeline(QWidget* parent)
     connect(play_, &QAction::toggled, this, [this](bool on) {
         updatePlayButton(on);
         on ? clock_->start() : clock_->stop();
+        emit playingChanged(on);
     });
     auto* next = new QAction(style()->standardIcon(QStyle::SP_MediaSeekForward), "Next frame", this);
     next->setObjectName("timelineNext");

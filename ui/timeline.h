@@ -27,6 +27,7 @@ public:
 
 signals:
     void frameRequested(int frame);
+    void playingChanged(bool playing);
 
 private:
     void step(int delta);

@@ -2,6 +2,7 @@
 
 #include "error.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace mv::ui {
@@ -22,6 +23,18 @@ constexpr std::array<LayerInfo, kLayerCount> kLayers{{
     {"surface", "Isosurface"},
 }};
 } // namespace
+
+ViewParameters previewParameters(ViewParameters p, bool octreeShown)
+{
+    constexpr int kPreviewMeshFactor = 2;
+    constexpr int kLeastMesh = 16;
+    p.subdivision.certify = false;
+    p.subdivision.leaf = LeafRule::Linear;
+    p.meshResolution = std::max(kLeastMesh, p.meshResolution / kPreviewMeshFactor);
+    p.checkMesh = false;
+    p.recordOctree = octreeShown;
+    return p;
+}
 
 const char* layerName(Layer layer) { return kLayers[size_t(layer)].name; }
 const char* layerTitle(Layer layer) { return kLayers[size_t(layer)].title; }

@@ -23,9 +23,16 @@ struct ViewParameters {
     size_t maxRecordedCells = 2'000'000;
     bool surface = false;           // extract the isosurface (the window asks while its layer is on)
     int meshResolution = 64;        // isosurface grid cells along the longest axis
+    bool checkMesh = true;          // CGAL's volume of the mesh, for the status bar
+    bool recordOctree = true;       // the octree's cells for its layers and panel; false: the root cell only
     WeightScheme weights = WeightScheme::Walks; // local mode's duties (Sect. 4.2): walk counts or hop classes
     Control control = Control::RQ;  // what mu scales: R and q (the paper), q alone (Murta and Miller) or R alone
 };
+
+// A cheaper picture while the mouse drags a ball: the volume without certified bounds and with the linear
+// leaf rule, a surface half as fine without CGAL's check, and the octree's cells only while a layer shows
+// them. The window says so while it lasts, and draws the full frame when the drag ends.
+ViewParameters previewParameters(ViewParameters parameters, bool octreeShown);
 
 // The scene's preserve block with the window's choices of weights and control on top.
 PreserveOptions preserveOptionsFor(const Scene& scene, const ViewParameters& parameters);
@@ -43,6 +50,8 @@ std::optional<Layer> layerFromName(const std::string& name);
 struct LayerSet {
     std::array<bool, kLayerCount> on{true, true, true, false, false, true, true, false};
     bool operator[](Layer l) const { return on[size_t(l)]; }
+    // Either octree layer: its cells must be recorded and may be picked.
+    bool octree() const { return on[size_t(Layer::Octree)] || on[size_t(Layer::OutsideCells)]; }
     bool& operator[](Layer l) { return on[size_t(l)]; }
 };
 

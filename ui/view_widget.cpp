@@ -84,7 +84,7 @@ void ViewWidget::pick(const QPoint& at, bool cellPick)
     const double ratio = vtk_->devicePixelRatioF();
     const int px = int(std::lround(at.x() * ratio));
     const int py = int(std::lround((vtk_->height() - 1 - at.y()) * ratio));
-    const bool octreeShown = view_.layers()[Layer::Octree] || view_.layers()[Layer::OutsideCells];
+    const bool octreeShown = view_.layers().octree();
     if (cellPick && octreeShown) {
         emit cellPicked(view_.pickCell(px, py));
         return;

@@ -1,0 +1,133 @@
+// Not run by ctest: how interactive the window is on drops-38 and blob-1000 (window issue, item 7). Under
+// xvfb-run, per scene: the time from opening the file to the first picture, the drag rate (a ball moved
+// through the mouse's path: edit, re-solve, preview snapshot, render) and the playback rate once the
+// preserved series is computed (the Play button at its fastest speed: each frame's preview and render). The machine's load average is printed
+// beside, since a busy 2-core machine halves every rate.
+//   xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/metavol_window_bench [--steps N] [SCENE.json ...]
+#include "ui/drag_rate.h"
+#include "ui/main_window.h"
+#include "ui/series_worker.h"
+#include "ui/timeline.h"
+
+#include <QApplication>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QFile>
+#include <QFileInfo>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <QUndoStack>
+
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr int kSeriesWaitMs = 600000;
+
+struct Row {
+    std::string scene;
+    size_t balls = 0;
+    double firstPicture = 0; // s
+    double drag = 0;         // updates/s
+    double playback = -1;    // frames/s; -1: the scene has one frame, nothing to play
+};
+
+QString loadAverage()
+{
+    QFile f("/proc/loadavg");
+    return f.open(QIODevice::ReadOnly) ? QString::fromLatin1(f.readAll()).section(' ', 0, 0) : QString("?");
+}
+
+void waitForSeries(mv::ui::MainWindow& window)
+{
+    QEventLoop loop;
+    QTimer::singleShot(kSeriesWaitMs, &loop, &QEventLoop::quit);
+    QObject::connect(window.seriesWorker(), &mv::ui::SeriesWorker::finished, &loop, &QEventLoop::quit);
+    if (!window.series())
+        loop.exec();
+    QApplication::processEvents();
+}
+
+Row measure(const QString& path, int steps)
+{
+    Row row;
+    row.scene = QFileInfo(path).baseName().toStdString();
+    mv::ui::MainWindow window;
+    window.setBatch(true);
+    window.setQuietErrors(true);
+    window.resize(1500, 950);
+    window.show();
+    QElapsedTimer clock;
+    clock.start();
+    if (!window.openScene(path)) {
+        std::fprintf(stderr, "window_bench: %s\n", window.lastError().toStdString().c_str());
+        return row;
+    }
+    window.view().render();
+    row.firstPicture = clock.nsecsElapsed() * 1e-9;
+    row.balls = window.snapshot().balls.size();
+    waitForSeries(window);
+    row.drag = mv::ui::measureDragRate(window, 5, steps);
+    waitForSeries(window); // the drag's edit starts the series again
+    // Playback as the Play button does it, at the fastest speed: the rate is what a frame costs.
+    auto* timeline = window.findChild<mv::ui::Timeline*>("timeline");
+    auto* speed = timeline->findChild<QComboBox*>("timelineSpeed");
+    speed->setCurrentIndex(speed->count() - 1);
+    window.setFrame(0);
+    const int frames = window.scene().animation.frames - 1;
+    if (frames < 1) {
+        window.undoStack()->setClean();
+        return row;
+    }
+    int shown = 0;
+    QEventLoop playing;
+    QObject::connect(timeline, &mv::ui::Timeline::frameRequested, &playing, [&] {
+        if (++shown == frames)
+            playing.quit();
+    });
+    clock.restart();
+    timeline->setPlaying(true);
+    playing.exec();
+    row.playback = frames / (clock.nsecsElapsed() * 1e-9);
+    timeline->setPlaying(false);
+    window.undoStack()->setClean();
+    window.close();
+    return row;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+    QApplication::setOrganizationName("MetaVolBench");
+    QApplication::setApplicationName("metavol_window_bench");
+    QApplication app(argc, argv);
+    int steps = 30;
+    std::vector<QString> scenes;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--steps" && i + 1 < argc)
+            steps = std::stoi(argv[++i]);
+        else
+            scenes.push_back(QString::fromLocal8Bit(argv[i]));
+    }
+    if (scenes.empty())
+        scenes = {METAVOL_DATA_DIR "/drops-38.json", METAVOL_DATA_DIR "/blob-1000.json"};
+    std::printf("%-12s %6s %14s %18s %20s %6s\n", "scene", "balls", "first picture", "drag (updates/s)",
+                "playback (frames/s)", "load");
+    for (const QString& s : scenes) {
+        const QString before = loadAverage();
+        const Row r = measure(s, steps);
+        const std::string playback = r.playback < 0 ? "(one frame)" : QString::number(r.playback, 'f', 1).toStdString();
+        std::printf("%-12s %6zu %12.2f s %18.1f %20s %6s\n", r.scene.c_str(), r.balls, r.firstPicture, r.drag,
+                    playback.c_str(), (before + "-" + loadAverage()).toStdString().c_str());
+        std::fflush(stdout);
+    }
+    return 0;
+}
