@@ -4,7 +4,9 @@
 #include "commands.h"
 
 #include "error.h"
+#include "preserve/animation.h"
 #include "ui/offscreen_render.h"
+#include "ui/video_export.h"
 
 #include <iostream>
 #include <regex>
@@ -18,11 +20,31 @@ struct RenderOptions {
     std::string size = "1200x800";
     std::string layers;
     std::string out;
+    std::string video;
     int depth = -1;
     int depthLimit = -1;
     bool wireframe = false;
     bool criteria = false;
 };
+
+// The preserved animation, every frame as the window draws it, as an Ogg Theora video.
+int renderVideo(const Scene& scene, const ui::RenderRequest& picture, const std::string& path)
+{
+    PreservingAnimation animation(scene, preserveOptionsOf(scene));
+    std::vector<FrameResult> frames;
+    for (int k = 0; k < animation.frames(); ++k)
+        frames.push_back(animation.next());
+    ui::VideoRequest request;
+    request.width = picture.width;
+    request.height = picture.height;
+    request.layers = picture.layers;
+    request.depthLimit = picture.depthLimit;
+    request.parameters = picture.parameters;
+    ui::writeVideo(scene, frames, request, path);
+    std::cout << "wrote " << frames.size() << " frames (" << request.framesPerSecond << " per second) to " << path
+              << "\n";
+    return 0;
+}
 
 int run(RenderOptions& o)
 {
@@ -37,8 +59,12 @@ int run(RenderOptions& o)
         throw InputError("--size " + o.size + ": width and height must be between 16 and 8192");
     if (!o.layers.empty())
         request.layers = ui::parseLayers(o.layers);
-    if (o.out.size() < 4 || o.out.substr(o.out.size() - 4) != ".png")
+    if (o.out.empty() == o.video.empty())
+        throw InputError("render: give one of --out FILE.png and --video FILE.ogv");
+    if (!o.out.empty() && (o.out.size() < 4 || o.out.substr(o.out.size() - 4) != ".png"))
         throw InputError("--out " + o.out + ": the file must end in .png");
+    if (!o.video.empty() && (o.video.size() < 4 || o.video.substr(o.video.size() - 4) != ".ogv"))
+        throw InputError("--video " + o.video + ": the file must end in .ogv (Ogg Theora)");
     if (o.depth >= 0)
         request.parameters.subdivision.depth = o.depth;
     request.depthLimit = o.depthLimit;
@@ -46,6 +72,8 @@ int run(RenderOptions& o)
     request.criteria = o.criteria;
     request.frame = o.common.frame;
     const Scene scene = loadScene(o.common);
+    if (!o.video.empty())
+        return renderVideo(scene, request, o.video);
     ui::renderScenePng(scene, request, o.out);
     return 0;
 }
@@ -55,8 +83,8 @@ int run(RenderOptions& o)
 Action addRenderCommand(CLI::App& app)
 {
     auto o = std::make_shared<RenderOptions>();
-    CLI::App* cmd = app.add_subcommand("render", "render the 3D view offscreen to a PNG (needs an X display, e.g. "
-                                                 "xvfb-run -a)");
+    CLI::App* cmd = app.add_subcommand("render", "render the 3D view offscreen to a PNG or the animation to a video "
+                                                 "(needs an X display, e.g. xvfb-run -a)");
     addSceneArgument(*cmd, o->common);
     addFrameOption(*cmd, o->common);
     cmd->add_option("--size", o->size, "image size in pixels, WxH")->capture_default_str();
@@ -72,7 +100,10 @@ Action addRenderCommand(CLI::App& app)
                   "the octree under range (Fig. 2), interval (Sect. 3.1) and tight (Sect. 3.2) side by side, with "
                   "their cell counts");
     cmd->add_flag("--wireframe", o->wireframe, "influence spheres as wireframe instead of translucent");
-    cmd->add_option("--out", o->out, "PNG file to write")->required();
+    cmd->add_option("--out", o->out, "PNG file to write (one frame)");
+    cmd->add_option("--video", o->video,
+                    "Ogg Theora video (.ogv) to write instead: every frame of the preserved animation, 24 per "
+                    "second, with --size and --layers");
     return [o] { return run(*o); };
 }
 

@@ -7,7 +7,7 @@ find_package(VTK REQUIRED COMPONENTS
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
   RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D
   InteractionStyle InteractionWidgets
-  IOImage GUISupportQt)
+  IOImage IOOggTheora GUISupportQt)
 
 file(GLOB METAVOL_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(metavol_ui STATIC ${METAVOL_UI_SOURCES})

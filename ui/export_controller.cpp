@@ -9,6 +9,7 @@
 #include "ui/main_window.h"
 #include "ui/render_window_png.h"
 #include "ui/series_worker.h"
+#include "ui/video_export.h"
 #include "ui/view_widget.h"
 #ifdef METAVOL_WITH_MESH
 #include "mesh/frame_series_exporter.h"
@@ -73,6 +74,13 @@ void ExportController::addActions(QMenu* menu)
     });
     series->setEnabled(surfaceAvailable());
     menu->addAction("&Volumes and parameters (CSV)...", this, &ExportController::exportCsv);
+    QAction* video = menu->addAction("&Video of the animation (.ogv)...", this, [this, parent] {
+        const QString path = QFileDialog::getSaveFileName(parent, "Export the animation as a video", "metavol.ogv",
+                                                          "Ogg Theora video (*.ogv)");
+        if (!path.isEmpty())
+            videoTo(path);
+    });
+    video->setObjectName("exportVideo");
 }
 
 void ExportController::exportCsv()
@@ -180,6 +188,43 @@ bool ExportController::seriesTo(const QString& directory)
     errors_.report("Cannot export the time series", kNoMeshModule);
     return false;
 #endif
+}
+
+bool ExportController::videoTo(const QString& path)
+{
+    constexpr int kVideoHeight = 720;
+    const FrameSeries* series = window_.series();
+    if (!series || series->preserved.empty()) {
+        errors_.report("Cannot export the video", kStillComputing);
+        return false;
+    }
+    VideoRequest request;
+    const QSize shown = view_.size();
+    request.height = kVideoHeight;
+    request.width = shown.height() > 0 ? kVideoHeight * shown.width() / shown.height() : request.width;
+    request.layers = window_.view().layers();
+    request.depthLimit = window_.view().depthLimit();
+    request.camera = window_.view().cameraPose();
+    request.parameters = window_.viewParameters();
+    const int frames = int(series->preserved.size());
+    QProgressDialog progress("Writing the video...", "Cancel", 0, frames, &window_);
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(300);
+    try {
+        const bool done = writeVideo(window_.scene(), series->preserved, request, path.toStdString(), [&](int k, int) {
+            progress.setValue(k);
+            QApplication::processEvents();
+            return !progress.wasCanceled();
+        });
+        progress.setValue(frames);
+        window_.statusBar()->showMessage(done ? QString("%1 frames written to %2").arg(frames).arg(path)
+                                              : QString("video cancelled; %1 left as it was").arg(path),
+                                         10000);
+        return done;
+    } catch (const std::exception& e) {
+        errors_.report("Cannot export the video", QString::fromStdString(e.what()));
+        return false;
+    }
 }
 
 bool ExportController::csvTo(const QString& setsPath, const QString& ballsPath)

@@ -81,6 +81,7 @@ public:
     const FrameResult* shownResult() const { return shownResult_; }
     double lastResolveSeconds() const { return drag_.lastResolveSeconds(); }
     SceneView& view() { return view_; }
+    const ViewParameters& viewParameters() const { return parameters_; }
     QUndoStack* undoStack() const { return undo_; }
     ExportController& exports() const { return *exports_; }
 

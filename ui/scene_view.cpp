@@ -325,6 +325,22 @@ void SceneView::resetCamera()
     d_->renderer->ResetCameraClippingRange();
 }
 
+CameraPose SceneView::cameraPose() const
+{
+    vtkCamera* c = d_->renderer->GetActiveCamera();
+    return {Vec3(c->GetPosition()), Vec3(c->GetFocalPoint()), Vec3(c->GetViewUp()), c->GetViewAngle()};
+}
+
+void SceneView::setCameraPose(const CameraPose& pose)
+{
+    vtkCamera* c = d_->renderer->GetActiveCamera();
+    c->SetPosition(pose.position.data());
+    c->SetFocalPoint(pose.focalPoint.data());
+    c->SetViewUp(pose.viewUp.data());
+    c->SetViewAngle(pose.viewAngle);
+    d_->renderer->ResetCameraClippingRange();
+}
+
 vtkRenderer* SceneView::renderer() const { return d_->renderer; }
 
 void SceneView::prepareRender()

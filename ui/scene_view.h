@@ -13,6 +13,15 @@ class vtkRenderWindow;
 
 namespace mv::ui {
 
+// Where the view's camera stands and looks, in scene units; a plain copy, so another view (a video's) can
+// take it.
+struct CameraPose {
+    Vec3 position;
+    Vec3 focalPoint;
+    Vec3 viewUp;
+    double viewAngle = 30; // degrees
+};
+
 // The 3D view's content: one renderer holding an actor per layer, built from a FrameSnapshot. The window
 // and `metavol render` both draw through it, so they show the same picture. VTK stays behind the pimpl.
 class SceneView {
@@ -45,6 +54,8 @@ public:
     void setSideText(const std::string& text);
 
     void resetCamera();
+    CameraPose cameraPose() const;
+    void setCameraPose(const CameraPose& pose);
     vtkRenderer* renderer() const;
     // Renders into the window the renderer was added to.
     void render();
