@@ -39,7 +39,7 @@ CriteriaText fillCriteriaViews(std::array<std::unique_ptr<SceneView>, 3>& views,
         const FrameSnapshot s = computeSnapshot(scene, frame, p, &balls);
         const CellCounts& c = s.octree.result.cells;
         char buf[200];
-        std::snprintf(buf, sizeof buf, "%s: %llu cells visited, %llu inside, %llu undetermined", kTitles[k],
+        std::snprintf(buf, sizeof buf, "%s: %llu cells visited,\n%llu inside, %llu undetermined", kTitles[k],
                       static_cast<unsigned long long>(c.visited), static_cast<unsigned long long>(c.inside),
                       static_cast<unsigned long long>(c.undetermined));
         text.captions[k] = buf;

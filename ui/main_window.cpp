@@ -74,7 +74,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     progress_ = new SeriesProgress(worker_, statusBar());
     connectSeries();
 
-    restoreWindowState(*this);
+    if (!restoreWindowState(*this))
+        sizePanelDocks(*this);
     refresh();
     view_.resetCamera();
     updateTitle();

@@ -29,4 +29,8 @@ struct PanelDocks {
 // and octree on the left, the volume plot at the bottom.
 PanelDocks createPanelDocks(QMainWindow& window);
 
+// A first start's layout for the window's size: the panels share about half of the width and a sixth of
+// the height, so the 3D view gets the most room on a laptop or a projector as on a large screen.
+void sizePanelDocks(QMainWindow& window);
+
 } // namespace mv::ui

@@ -12,16 +12,15 @@ constexpr const char* kGeometryKey = "window/geometry";
 constexpr const char* kStateKey = "window/state";
 } // namespace
 
-void restoreWindowState(QMainWindow& window)
+bool restoreWindowState(QMainWindow& window)
 {
     QSettings settings;
     const QByteArray geometry = settings.value(kGeometryKey).toByteArray();
     if (!geometry.isEmpty())
         window.restoreGeometry(geometry);
     const QByteArray state = settings.value(kStateKey).toByteArray();
-    if (!state.isEmpty())
-        window.restoreState(state);
     fitToScreen(window, !geometry.isEmpty());
+    return !state.isEmpty() && window.restoreState(state);
 }
 
 void saveWindowState(const QMainWindow& window)

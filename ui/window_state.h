@@ -6,7 +6,8 @@ namespace mv::ui {
 
 // The window's geometry and dock layout in the user's settings. Restoring fits the window to the screen it
 // opens on, so a layout saved on a bigger screen does not push it off a smaller one.
-void restoreWindowState(QMainWindow& window);
+// Returns whether a saved dock layout was restored (false on a first start).
+bool restoreWindowState(QMainWindow& window);
 void saveWindowState(const QMainWindow& window);
 
 } // namespace mv::ui
