@@ -1,5 +1,6 @@
 #include "ui/octree_panel.h"
 
+#include "ui/number_format.h"
 #include "ui/palette.h"
 
 #include <QComboBox>
@@ -31,8 +32,6 @@ void setCount(QTableWidget* table, int row, int column, uint64_t v)
     item->setFlags(item->flags() & ~Qt::ItemIsEditable);
     table->setItem(row, column, item);
 }
-
-QString number(double v) { return QString::number(v, 'g', 6); }
 
 QString colourHeader(const QString& text, const Rgb& c)
 {
@@ -176,9 +175,9 @@ void OctreePanel::showCell(const FrameSnapshot& snapshot, int index, const CellI
             .arg(index)
             .arg(cell.level)
             .arg(colourHeader(state, colour))
-            .arg(number(cell.box.lo.x()), number(cell.box.hi.x()), number(cell.box.lo.y()), number(cell.box.hi.y()),
-                 number(cell.box.lo.z()), number(cell.box.hi.z()))
-            .arg(number(cell.enclosure.lo), number(cell.enclosure.hi), number(c.sampled.lo), number(c.sampled.hi))
+            .arg(human(cell.box.lo.x()), human(cell.box.hi.x()), human(cell.box.lo.y()), human(cell.box.hi.y()),
+                 human(cell.box.lo.z()), human(cell.box.hi.z()))
+            .arg(human(cell.enclosure.lo), human(cell.enclosure.hi), human(c.sampled.lo), human(c.sampled.hi))
             .arg(c.balls.size())
             .arg(balls.isEmpty() ? QString("none") : balls)
             .arg(leaf));
