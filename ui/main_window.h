@@ -81,6 +81,7 @@ public:
     const FrameResult* shownResult() const { return shownResult_; }
     double lastResolveSeconds() const { return drag_.lastResolveSeconds(); }
     SceneView& view() { return view_; }
+    const ViewParameters& viewParameters() const { return parameters_; }
     QUndoStack* undoStack() const { return undo_; }
     ExportController& exports() const { return *exports_; }
 
@@ -108,6 +109,7 @@ private:
     bool maybeSave();
     void onBallEdited(int ball, int column, double value);
     void startSeries();
+    bool previewing() const; // a drag or playback: the cheaper picture (previewParameters)
     void updateCriteria(); // the criteria window, while open, follows the frame and the section
 
     Scene scene_;
