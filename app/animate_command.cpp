@@ -1,6 +1,8 @@
 // metavol animate: the scene's animation with volume preservation (paper Sect. 2 Steps 2 to 4, Sect. 4).
+#include "animate_outputs.h"
 #include "command_common.h"
 #include "commands.h"
+#include "metered_job.h"
 
 #include "error.h"
 #include "io/atomic_file.h"
@@ -42,6 +44,7 @@ struct AnimateOptions {
     std::string paramsPath;
     std::string exportDir;      // --export: one mesh per frame and a ParaView time series
     int exportResolution = 128; // cells along the longest axis of each frame's grid
+    double termBudget = double(kDefaultTermBudget);
     bool quiet = false;
 };
 
@@ -98,8 +101,10 @@ PreserveOptions optionsFrom(const AnimateOptions& o, const Scene& scene)
 int run(const AnimateOptions& o)
 {
     ThreadLimit limit(o.common.threads);
+    MeteredJob job(o.termBudget, "animate", o.quiet);
     const Scene scene = loadScene(o.common);
-    const PreserveOptions options = optionsFrom(o, scene);
+    PreserveOptions options = optionsFrom(o, scene);
+    options.meter = &job.meter;
     const auto start = std::chrono::steady_clock::now();
     PreservingAnimation animation(scene, options);
 #ifdef METAVOL_WITH_MESH
@@ -109,6 +114,7 @@ int run(const AnimateOptions& o)
         exportOptions.extraction.grid.resolution = o.exportResolution;
         exporter = std::make_unique<FrameSeriesExporter>(o.exportDir, scene, exportOptions);
     }
+    const StoppedRunReport stopped([&] { return exporter ? exporter->leftBehind() : std::string(); });
     long exportMisses = 0;
 #else
     if (!o.exportDir.empty())
@@ -119,7 +125,6 @@ int run(const AnimateOptions& o)
     std::string ballsCsv = ballsCsvHeader();
     double firstTotal = 0, lastTotal = 0, maxDrift = 0, solveSeconds = 0, worstSetError = 0;
     long evaluations = 0, setCount = 0, solvedSets = 0, solvedEvaluations = 0, unreached = 0;
-    double lastProgress = 0;
     while (!animation.finished()) {
         const FrameResult f = animation.next();
         if (f.frame == 0)
@@ -168,17 +173,15 @@ int run(const AnimateOptions& o)
             appendSetRows(setsCsv, f);
         if (!o.paramsPath.empty())
             appendBallRows(ballsCsv, f);
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (!o.quiet && elapsed > 1.0 && (elapsed - lastProgress > 1.0 || animation.finished())) {
-            lastProgress = elapsed;
-            std::cerr << "metavol animate: frame " << f.frame + 1 << "/" << animation.frames() << ", "
-                      << f.sets.size() << " set(s), " << human(elapsed) << " s\n";
-        }
+        // The frames left cost about what the frames so far did: that is the progress bar's whole.
+        job.meter.setExpected(double(job.meter.terms()) * animation.frames() / (f.frame + 1));
+        job.meter.throwIfStopped();
     }
-    if (!o.csvPath.empty())
-        writeFileAtomically(o.csvPath, setsCsv);
-    if (!o.paramsPath.empty())
-        writeFileAtomically(o.paramsPath, ballsCsv);
+#ifdef METAVOL_WITH_MESH
+    if (exporter)
+        exporter->finish();
+#endif
+    writeAnimationTables(o.csvPath, setsCsv, o.paramsPath, ballsCsv);
 
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const int stepped = animation.frames() - 1;
@@ -286,6 +289,7 @@ Action addAnimateCommand(CLI::App& app)
     cmd->add_option("--export-resolution", o->exportResolution, "cells along the longest axis of each exported frame's grid")
         ->check(CLI::Range(4, 4096))
         ->capture_default_str();
+    addTermBudgetOption(*cmd, o->termBudget);
     addThreadsOption(*cmd, o->common);
     cmd->add_flag("--json", o->common.json, "print the summary as JSON");
     cmd->add_flag("--quiet", o->quiet, "no progress on stderr");

@@ -14,6 +14,7 @@ namespace {
 
 struct GraphOptions {
     CommonOptions common;
+    uint64_t edgeBudget = kDefaultEdgeBudget;
 };
 
 // JSON is written by hand: C's entries pass 2^64 quickly, and JSON numbers may have any number of digits.
@@ -102,7 +103,8 @@ int run(const GraphOptions& o)
 {
     ThreadLimit limit(o.common.threads);
     const Scene scene = loadScene(o.common);
-    const MetaballGraph g = buildMetaballGraph(scene.ballsAtFrame(o.common.frame));
+    const MetaballGraph g =
+        namingScene(o.common.scenePath, [&] { return buildMetaballGraph(scene.ballsAtFrame(o.common.frame), o.edgeBudget); });
     const Partition components = connectedComponents(g);
     std::ostringstream out;
     if (o.common.json)
@@ -121,6 +123,10 @@ Action addGraphCommand(CLI::App& app)
     CLI::App* cmd = app.add_subcommand("graph", "the metaball graph of a frame: edges, components, matrices (Sect. 4.1)");
     addSceneArgument(*cmd, o->common);
     addFrameOption(*cmd, o->common);
+    cmd->add_option("--edge-budget", o->edgeBudget,
+                    "refuse a graph with more edges than this (16 bytes each in memory, about 20 printed)")
+        ->check(positiveNumber())
+        ->capture_default_str();
     addThreadsOption(*cmd, o->common);
     cmd->add_flag("--json", o->common.json,
                   "print balls, edges, components and, for n <= 64, adjacency and connection (keys as in CLI.md), "

@@ -13,6 +13,8 @@ namespace {
 // Exit codes of the contract: 0 success, 2 bad input or options, 1 any other failure.
 constexpr int kExitBadInput = 2;
 constexpr int kExitFailure = 1;
+// A job stopped by Ctrl+C or SIGTERM: the shells' 128 + SIGINT, so a script tells it from a failure.
+constexpr int kExitInterrupted = 130;
 
 } // namespace
 
@@ -86,6 +88,9 @@ int main(int argc, char** argv)
     } catch (const mv::InputError& e) {
         std::cerr << "metavol: " << e.what() << "\n";
         return kExitBadInput;
+    } catch (const mv::Interrupted& e) {
+        std::cerr << "metavol: " << e.what() << "\n";
+        return kExitInterrupted;
     } catch (const mv::Error& e) {
         std::cerr << "metavol: " << e.what() << "\n";
         return kExitFailure;

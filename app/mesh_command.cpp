@@ -3,8 +3,10 @@
 #ifdef METAVOL_WITH_MESH
 #include "command_common.h"
 #include "commands.h"
+#include "metered_job.h"
 
 #include "error.h"
+#include "mesh/extraction_cost.h"
 #include "mesh/frame_cross_check.h"
 #include "mesh/frame_series_exporter.h"
 #include "mesh/mesh_io.h"
@@ -32,6 +34,7 @@ struct MeshOptions {
     bool normals = true;
     bool narrowBand = false;
     double memoryBudgetMb = double(kDefaultMeshMemoryBudget) / 1e6;
+    double termBudget = double(kDefaultTermBudget);
     bool quiet = false;
 };
 
@@ -126,6 +129,7 @@ int run(MeshOptions& o)
 {
     const MeshFormat format = meshFormatOf(o.outPath); // a bad ending is refused before any work
     ThreadLimit limit(o.common.threads);
+    MeteredJob job(o.termBudget, "mesh", o.quiet);
     const Scene scene = loadScene(o.common);
     const Field field = fieldAtFrame(scene, o.common.frame);
 
@@ -135,12 +139,24 @@ int run(MeshOptions& o)
     iso.grid.memoryBudget = uint64_t(o.memoryBudgetMb * 1e6);
     iso.normals = o.normals;
     iso.narrowBand = o.narrowBand;
-    sampleGrid(field.bounds(), iso.grid); // refuses a grid past the budget before the subdivision runs
+    // The grid is refused before the subdivision runs: past the memory budget, outside what a mesh file's
+    // floats hold, or past the work budget (the extraction's terms are known up front, the subdivision's not).
+    const SampleGrid grid = sampleGrid(field.bounds(), iso.grid);
+    checkFloatRange(grid, o.common.scenePath);
+    const double extractionTerms = predictExtractionTerms(field, grid);
+    job.meter.refuseIfPredictedOver(extractionTerms, "the extraction on a grid of " + std::to_string(grid.cells[0]) +
+                                                         " x " + std::to_string(grid.cells[1]) + " x " +
+                                                         std::to_string(grid.cells[2]) + " cells");
 
     const auto start = std::chrono::steady_clock::now();
     ErrorControlOptions control;
     control.relError = o.relError;
-    const ControlledVolume v = refineToRelativeError(field, SubdivisionOptions{}, control);
+    SubdivisionOptions subdivision;
+    subdivision.meter = &job.meter;
+    const ControlledVolume v =
+        namingScene(o.common.scenePath, [&] { return refineToRelativeError(field, subdivision, control); });
+    job.meter.refuseIfPredictedOver(extractionTerms, "the extraction after the subdivision");
+    job.meter.setExpected(double(job.meter.terms()) + extractionTerms);
     if (!v.converged && !o.quiet)
         std::cerr << "metavol mesh: warning: " << o.common.scenePath << ": the subdivision stopped short of --rel-error "
                   << human(o.relError) << ": " << v.stopReason << "\n";
@@ -148,6 +164,8 @@ int run(MeshOptions& o)
     const double subdivisionSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     const Isosurface surface = extractIsosurface(field, iso);
+    job.meter.add(uint64_t(extractionTerms));
+    job.meter.throwIfStopped(); // Ctrl+C during the extraction: nothing is written
     const FrameCrossCheck c = crossCheckSurface(field, surface, sub);
     // Two outputs: when the second cannot be written, the first is taken back (if it is new), so that a failed
     // run leaves nothing behind.
@@ -213,6 +231,7 @@ Action addMeshCommand(CLI::App& app)
     cmd->add_option("--memory-budget", o->memoryBudgetMb, "refuse a grid that needs more memory than this (MB)")
         ->check(positiveNumber())
         ->capture_default_str();
+    addTermBudgetOption(*cmd, o->termBudget);
     addThreadsOption(*cmd, o->common);
     cmd->add_flag("--json", o->common.json,
                   "print the result as JSON: subdivision{volume,lower,upper}, mesh{triangles,closed,components,"

@@ -1,6 +1,7 @@
 // metavol volume: the volume of {F > 0} by recursive subdivision (paper Sect. 3).
 #include "command_common.h"
 #include "commands.h"
+#include "metered_job.h"
 
 #include "error.h"
 #include "graph/metaball_graph.h"
@@ -24,6 +25,7 @@ struct VolumeOptions {
     std::string leaf = toString(LeafRule::Quadratic);
     std::string lattice = "general";
     uint64_t cellBudget = kDefaultCellBudget;
+    double termBudget = double(kDefaultTermBudget);
     bool quiet = false;
 };
 
@@ -89,7 +91,7 @@ void printSummary(const Scene& scene, const Field& field, const Report& r, const
     if (!b.empty())
         std::cout << "influence bounds [" << human(b.lo.x()) << ", " << human(b.hi.x()) << "] x [" << human(b.lo.y())
                   << ", " << human(b.hi.y()) << "] x [" << human(b.lo.z()) << ", " << human(b.hi.z()) << "]\n";
-    const Partition sets = connectedComponents(buildMetaballGraph(field.balls()));
+    const Partition sets = connectedComponents(field.balls());
     std::cout << sets.size() << " component(s) (Sect. 4.1)";
     if (sets.size() <= 12) {
         for (const auto& set : sets) {
@@ -129,11 +131,13 @@ Report fixedRun(const Field& field, SubdivisionOptions s, const VolumeOptions& o
 {
     s.placement = o.lattice == "paper" ? paperPlacement() : generalPlacement(0);
     return namingScene(o.common.scenePath, [&] {
-        const double predicted = predictVisitedCells(field, s);
-        if (predicted > double(s.cellBudget))
-            throw BudgetError("this subdivision would visit about " + human(predicted) + " cells, past the budget of " +
+        const PredictedWork predicted = predictWork(field, s);
+        if (predicted.cells > double(s.cellBudget))
+            throw BudgetError("this subdivision would visit about " + human(predicted.cells) + " cells, past the budget of " +
                               std::to_string(s.cellBudget) +
                               " (--cell-budget); use a smaller --depth, a larger --eps or --rel-error");
+        s.meter->setExpected(double(s.meter->terms()) + predicted.terms);
+        s.meter->refuseIfPredictedOver(predicted.terms, "this subdivision");
         const VolumeResult r = subdivisionVolume(field, s);
         return Report{r, r.volume, r.lower, r.upper, nullptr};
     });
@@ -149,12 +153,14 @@ int run(VolumeOptions& o)
     if (chosen == 0)
         o.relError = kDefaultRelError;
     ThreadLimit limit(o.common.threads);
+    MeteredJob job(o.termBudget, "volume", o.quiet);
     const Scene scene = loadScene(o.common);
     const Field field = fieldAtFrame(scene, o.common.frame);
     SubdivisionOptions s;
     s.criterion = *fromString<Criterion>(o.criterion);
     s.leaf = *fromString<LeafRule>(o.leaf);
     s.cellBudget = o.cellBudget;
+    s.meter = &job.meter;
     s.eps = o.eps;
     s.depth = o.depth >= 0 ? o.depth : 8;
 
@@ -210,6 +216,7 @@ Action addVolumeCommand(CLI::App& app)
     cmd->add_option("--cell-budget", o->cellBudget, "refuse or stop a job that would visit more cells than this")
         ->check(positiveNumber())
         ->capture_default_str();
+    addTermBudgetOption(*cmd, o->termBudget);
     addThreadsOption(*cmd, o->common);
     cmd->add_flag("--json", o->common.json, "print the result as JSON (keys in docs/cli.md)");
     cmd->add_flag("--quiet", o->quiet, "no progress on stderr");

@@ -22,6 +22,19 @@ public:
     using InputError::InputError;
 };
 
+// A job stopped on request (Ctrl+C, a window closing) before it finished: nothing was written (exit code 1).
+class Interrupted : public Error {
+public:
+    using Error::Error;
+};
+
+// A job stopped while running because it passed its work budget (exit code 1: unlike a refusal up front,
+// the request looked affordable when it started). Nothing was written.
+class BudgetStop : public Error {
+public:
+    using Error::Error;
+};
+
 // An output that cannot be written (exit code 1).
 class IoError : public Error {
 public:

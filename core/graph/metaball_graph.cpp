@@ -2,31 +2,70 @@
 
 #include "field/spatial_index.h"
 
+#include "error.h"
+
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
+#include <string>
 
 namespace mv {
 
-MetaballGraph buildMetaballGraph(const std::vector<Ball>& balls)
+namespace {
+
+// Calls fn(i, j) for every pair i < j whose influence spheres overlap, ball by ball in index order; stops
+// when fn returns false.
+template <typename Fn>
+void forEachOverlap(const std::vector<Ball>& balls, const SpatialIndex& index, Fn&& fn)
 {
-    MetaballGraph g;
-    g.balls = balls.size();
-    g.neighbours.resize(balls.size());
-    if (balls.empty())
-        return g;
-    const SpatialIndex index(balls);
     for (uint32_t i = 0; i < balls.size(); ++i) {
         const Ball& a = balls[i];
         // A ball j overlaps i only if j's sphere box meets i's sphere box.
         const Box box{a.center - Vec3::Constant(a.radius), a.center + Vec3::Constant(a.radius)};
+        bool go = true;
         index.forEachInBox(box, [&](uint32_t j) {
-            if (j <= i)
+            if (!go || j <= i)
                 return;
             const double reach = a.radius + balls[j].radius;
             if ((a.center - balls[j].center).squaredNorm() < reach * reach)
-                g.edges.emplace_back(i, j);
+                go = fn(i, j);
         });
+        if (!go)
+            return;
     }
+}
+
+// Counting the edges of a refused graph goes on to this multiple of the budget, then gives a lower bound:
+// the count is O(edges) time, and a scene of a million coincident balls has 5e11.
+constexpr uint64_t kCountPastBudget = 100;
+
+[[noreturn]] void refuseEdges(uint64_t counted, bool complete, uint64_t budget)
+{
+    throw BudgetError("the metaball graph has " + std::string(complete ? "" : "more than ") + std::to_string(counted) +
+                      " edges (overlapping influence spheres), past the edge budget of " + std::to_string(budget) +
+                      " (--edge-budget); raise it to " + (complete ? std::to_string(counted) : "more than that") +
+                      " (about 16 bytes and a few nanoseconds per edge) or spread the balls apart");
+}
+
+} // namespace
+
+MetaballGraph buildMetaballGraph(const std::vector<Ball>& balls, uint64_t edgeBudget)
+{
+    MetaballGraph g;
+    g.balls = balls.size();
+    if (balls.empty())
+        return g;
+    const SpatialIndex index(balls);
+    uint64_t counted = 0;
+    const uint64_t countLimit = edgeBudget > UINT64_MAX / kCountPastBudget ? UINT64_MAX : edgeBudget * kCountPastBudget;
+    forEachOverlap(balls, index, [&](uint32_t i, uint32_t j) {
+        if (++counted <= edgeBudget)
+            g.edges.emplace_back(i, j);
+        return counted < countLimit;
+    });
+    if (counted > edgeBudget)
+        refuseEdges(counted, counted < countLimit, edgeBudget);
+    g.neighbours.resize(balls.size());
     std::sort(g.edges.begin(), g.edges.end());
     for (const auto& [i, j] : g.edges) {
         g.neighbours[i].push_back(j);
@@ -35,6 +74,37 @@ MetaballGraph buildMetaballGraph(const std::vector<Ball>& balls)
     for (auto& n : g.neighbours)
         std::sort(n.begin(), n.end());
     return g;
+}
+
+Partition connectedComponents(const std::vector<Ball>& balls)
+{
+    std::vector<uint32_t> parent(balls.size());
+    std::iota(parent.begin(), parent.end(), 0u);
+    const auto root = [&](uint32_t v) {
+        while (parent[v] != v)
+            v = parent[v] = parent[parent[v]];
+        return v;
+    };
+    if (!balls.empty()) {
+        const SpatialIndex index(balls);
+        forEachOverlap(balls, index, [&](uint32_t i, uint32_t j) {
+            const uint32_t a = root(i), b = root(j);
+            if (a != b)
+                parent[std::max(a, b)] = std::min(a, b);
+            return true;
+        });
+    }
+    std::vector<uint32_t> blockOfRoot(balls.size(), UINT32_MAX);
+    Partition blocks;
+    for (uint32_t v = 0; v < balls.size(); ++v) { // ascending, so blocks come ordered by their smallest index
+        uint32_t& b = blockOfRoot[root(v)];
+        if (b == UINT32_MAX) {
+            b = uint32_t(blocks.size());
+            blocks.emplace_back();
+        }
+        blocks[b].push_back(v);
+    }
+    return blocks;
 }
 
 Partition connectedComponents(const MetaballGraph& graph)

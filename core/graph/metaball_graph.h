@@ -15,14 +15,22 @@ struct MetaballGraph {
     std::vector<std::vector<uint32_t>> neighbours;    // sorted per ball
 };
 
-// Edges found through the spatial index: O(N * neighbours), never an O(N^2) scan.
-MetaballGraph buildMetaballGraph(const std::vector<Ball>& balls);
+// Default ceiling on the edges a graph may store: 16 bytes each with the neighbour lists, so 160 MB, and
+// about 200 MB printed as JSON. 25,000 coincident balls have 3.1e8 edges and are refused.
+constexpr uint64_t kDefaultEdgeBudget = 10'000'000;
+
+// Edges found through the spatial index: O(N * neighbours), never an O(N^2) scan. Throws BudgetError, naming
+// the number of edges the scene has (or a lower bound when even counting them would take long), when they
+// are more than edgeBudget; nothing past the budget is stored.
+MetaballGraph buildMetaballGraph(const std::vector<Ball>& balls, uint64_t edgeBudget = kDefaultEdgeBudget);
 
 // A partition of the balls into blocks (sets): each block sorted, blocks ordered by their smallest index.
 using Partition = std::vector<std::vector<uint32_t>>;
 
 // Connected components: the sets of balls that may generate one isolated surface (or several, Fig. 4).
 Partition connectedComponents(const MetaballGraph& graph);
+// The same straight from the balls, storing no edge: memory O(N) however many spheres overlap.
+Partition connectedComponents(const std::vector<Ball>& balls);
 
 // blockOf[i] = index of the block holding ball i.
 std::vector<uint32_t> blockIndex(const Partition& partition, size_t balls);

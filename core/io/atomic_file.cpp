@@ -1,14 +1,11 @@
 #include "io/atomic_file.h"
 
 #include "error.h"
+#include "io/temp_file.h"
 
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <fcntl.h>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -60,47 +57,61 @@ void writeFileAtomically(const std::string& path, const std::string& content)
         writeInPlace(path, content);
         return;
     }
-    std::filesystem::path target(path);
-    std::filesystem::path dir = target.parent_path();
-    if (dir.empty())
-        dir = ".";
-    std::string tmpl = (dir / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
-    const int fd = ::mkstemp(tmpl.data());
+    TempFile tmp(path);
+    const int fd = ::open(tmp.path().c_str(), O_WRONLY | O_TRUNC);
     if (fd < 0)
         failWrite(path, errno);
-    try {
-        writeAll(fd, content, path);
-        if (::fsync(fd) != 0) {
-            const int err = errno;
-            ::close(fd);
-            failWrite(path, err);
-        }
-        if (::close(fd) != 0)
-            failWrite(path, errno);
-        ::chmod(tmpl.c_str(), 0644);
-        if (::rename(tmpl.c_str(), path.c_str()) != 0)
-            failWrite(path, errno);
-    } catch (...) {
-        ::unlink(tmpl.c_str());
-        throw;
-    }
+    writeAll(fd, content, path);
+    if (::close(fd) != 0)
+        failWrite(path, errno);
+    tmp.commit();
 }
 
-std::string readWholeFile(const std::string& path)
+std::string readWholeFile(const std::string& path, uint64_t maxBytes, const std::string& what)
 {
     struct stat st {};
     if (::stat(path.c_str(), &st) != 0)
         throw InputError(path + ": cannot open: " + std::strerror(errno));
     if (S_ISDIR(st.st_mode))
         throw InputError(path + ": cannot open: it is a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
+    const auto tooLarge = [&](const std::string& size) {
+        return InputError(path + ": " + size + "; " + what + " may have at most " + std::to_string(maxBytes) +
+                          " bytes (" + std::to_string(maxBytes >> 20) + " MiB)");
+    };
+    if (S_ISREG(st.st_mode) && uint64_t(st.st_size) > maxBytes)
+        throw tooLarge("the file has " + std::to_string(st.st_size) + " bytes");
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    if (fd < 0)
         throw InputError(path + ": cannot open: " + std::strerror(errno));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad())
-        throw InputError(path + ": cannot read");
-    return ss.str();
+    // Read in chunks up to one byte past the limit, whatever the file is: a device or a pipe has no size to
+    // check first, and /dev/zero never ends.
+    std::string text;
+    char chunk[1 << 16];
+    for (;;) {
+        const ssize_t n = ::read(fd, chunk, sizeof chunk);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0) {
+            const int err = errno;
+            ::close(fd);
+            throw InputError(path + ": cannot read: " + std::strerror(err));
+        }
+        if (n == 0)
+            break;
+        if (text.size() + size_t(n) > maxBytes) {
+            ::close(fd);
+            throw tooLarge(std::string(S_ISREG(st.st_mode) ? "the file" : "the stream") + " goes on past " +
+                           std::to_string(maxBytes) + " bytes");
+        }
+        text.append(chunk, size_t(n));
+    }
+    ::close(fd);
+    return text;
+}
+
+std::string readWholeFile(const std::string& path)
+{
+    return readWholeFile(path, kDefaultReadLimit, "a file");
 }
 
 } // namespace mv

@@ -46,7 +46,7 @@ FrameCrossCheck crossCheckSurface(const Field& field, const Isosurface& surface,
         const float* p = &mesh.points[3 * mesh.triangles[3 * t]];
         surfacePoint[s] = Vec3(p[0], p[1], p[2]);
     }
-    c.components = matchSurfacesToGraph(field, connectedComponents(buildMetaballGraph(field.balls())), surfacePoint);
+    c.components = matchSurfacesToGraph(field, connectedComponents(field.balls()), surfacePoint);
 
     c.allowedDifference = c.extraction.expected + subdivision.error;
     if (c.volumeCgal) {

@@ -79,6 +79,9 @@ FrameSeriesExporter::FrameSeriesExporter(std::string directory, Scene scene, Fra
     if (ec || !std::filesystem::is_directory(directory_))
         throw IoError("cannot write " + directory_ + ": " + (ec ? ec.message() : std::string("not a directory")));
     csv_ = volumesCsvHeader() + "\n";
+    for (const std::string& old : {seriesPath(), csvPath()})
+        if (std::filesystem::is_regular_file(old, ec) && !std::filesystem::remove(old, ec))
+            throw IoError("cannot remove the earlier series' " + old + ": " + ec.message());
 }
 
 std::string FrameSeriesExporter::meshPath(int frame) const
@@ -128,6 +131,13 @@ const FrameCrossCheck& FrameSeriesExporter::addFrame(int frame, const std::vecto
     if (options_.sceneJson)
         writeScene(frameScene(scene_, frame, balls), scenePath(frame));
 
+    csv_ += volumesCsvRow(frame, balls.size(), checks_.back()) + "\n";
+    ++written_;
+    return checks_.back();
+}
+
+void FrameSeriesExporter::finish()
+{
     std::string pvd = "<?xml version=\"1.0\"?>\n"
                       "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
                       "  <Collection>\n";
@@ -135,11 +145,20 @@ const FrameCrossCheck& FrameSeriesExporter::addFrame(int frame, const std::vecto
         pvd += "    <DataSet timestep=\"" + std::to_string(f) + "\" group=\"\" part=\"0\" file=\"" +
                frameName(f, ".vtp") + "\"/>\n";
     pvd += "  </Collection>\n</VTKFile>\n";
-    writeFileAtomically(seriesPath(), pvd);
-
-    csv_ += volumesCsvRow(frame, balls.size(), checks_.back()) + "\n";
+    // The table before the series: a folder with a .pvd then always has its volumes.csv too.
     writeFileAtomically(csvPath(), csv_);
-    return checks_.back();
+    writeFileAtomically(seriesPath(), pvd);
+}
+
+std::string FrameSeriesExporter::leftBehind() const
+{
+    if (written_ == 0)
+        return "no frame of its own in " + directory_ + ", and no metavol.pvd or volumes.csv";
+    const std::string endings = options_.sceneJson ? " (.vtp, .json)" : " (.vtp)";
+    const std::string first = frameName(frameNumbers_.front(), "");
+    const std::string last = frameName(frameNumbers_[size_t(written_ - 1)], "");
+    return (written_ == 1 ? first : first + " to " + last) + endings + " in " + directory_ +
+           ", and no metavol.pvd or volumes.csv";
 }
 
 } // namespace mv

@@ -24,12 +24,20 @@ Scene frameScene(const Scene& scene, int frame, const std::vector<Ball>& balls);
 //   frame_NNNN.json   the frame's scene (frameScene), when options.sceneJson
 //   metavol.pvd       the time series: one DataSet per frame written so far (timestep = frame)
 //   volumes.csv       one row per frame: the cross-check (header in volumesCsvHeader)
-// Every file is written atomically, and the .pvd and .csv are rewritten whole after each frame, so a reader
-// never sees a frame listed before its mesh is complete.
+// Every file is written atomically. The .pvd and the .csv are written last, by finish(), once every frame's
+// files exist: a series stopped part way (a full disk, Ctrl+C, a cancelled export) has frame files but no .pvd
+// or .csv, so it never looks finished. A .pvd and a .csv left in the folder by an earlier export are removed
+// when the exporter starts, since they would list this run's frames among that run's.
 class FrameSeriesExporter {
 public:
     // Creates the folder if needed; throws IoError when it cannot.
     FrameSeriesExporter(std::string directory, Scene scene, FrameExportOptions options = {});
+
+    // Writes metavol.pvd and volumes.csv for the frames added; call once, after the last frame.
+    void finish();
+    // What a run that stops before finish() leaves, for its message: "frame_0000 to frame_0003 (.vtp, .json)
+    // in DIR, and no metavol.pvd or volumes.csv".
+    std::string leftBehind() const;
 
     // Extracts and cross-checks the frame's surface from its balls, then writes its files.
     const FrameCrossCheck& addFrame(int frame, const std::vector<Ball>& balls, const SubdivisionVolume& subdivision);
@@ -51,6 +59,7 @@ private:
     std::vector<int> frameNumbers_;
     std::vector<FrameCrossCheck> checks_;
     std::string csv_;
+    int written_ = 0; // frames whose files are all written
 };
 
 // frame,balls,subdivision_volume,subdivision_lower,subdivision_upper,subdivision_error,volume_cgal,volume_vtk,

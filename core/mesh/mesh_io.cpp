@@ -1,7 +1,7 @@
 #include "mesh/mesh_io.h"
 
 #include "error.h"
-#include "io/atomic_file.h"
+#include "io/temp_file.h"
 #include "mesh/internal/vtk_conversion.h"
 
 #include <vtkCommand.h>
@@ -19,8 +19,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <stdlib.h>
-#include <unistd.h>
+#include <sys/stat.h>
 
 namespace mv {
 
@@ -48,29 +47,6 @@ public:
     std::string message;
 };
 
-// A temporary file of VTK's, removed when this goes.
-class TemporaryFile {
-public:
-    explicit TemporaryFile(const std::string& extension)
-    {
-        std::string tmpl = (std::filesystem::temp_directory_path() / ("metavol-mesh-XXXXXX" + extension)).string();
-        const int fd = ::mkstemps(tmpl.data(), int(extension.size()));
-        if (fd < 0)
-            throw IoError("cannot create a temporary file in " + std::filesystem::temp_directory_path().string());
-        ::close(fd);
-        path_ = tmpl;
-    }
-    ~TemporaryFile()
-    {
-        std::error_code ec;
-        std::filesystem::remove(path_, ec);
-    }
-    const std::string& path() const { return path_; }
-
-private:
-    std::string path_;
-};
-
 template <typename Writer>
 bool writeWith(Writer* writer, vtkPolyData* poly, const std::string& path)
 {
@@ -79,6 +55,32 @@ bool writeWith(Writer* writer, vtkPolyData* poly, const std::string& path)
     writer->SetInputData(poly);
     writer->SetFileName(path.c_str());
     return writer->Write() == 1 && writer->GetErrorCode() == 0 && !errors->failed;
+}
+
+bool writeFormat(vtkPolyData* poly, const std::string& file, MeshFormat format)
+{
+    switch (format) {
+    case MeshFormat::Vtp: {
+        vtkNew<vtkXMLPolyDataWriter> w;
+        w->SetDataModeToAppended();
+        return writeWith(w.Get(), poly, file);
+    }
+    case MeshFormat::Ply: {
+        vtkNew<vtkPLYWriter> w;
+        w->SetFileTypeToBinary();
+        return writeWith(w.Get(), poly, file);
+    }
+    case MeshFormat::Obj: {
+        vtkNew<vtkOBJWriter> w;
+        return writeWith(w.Get(), poly, file);
+    }
+    case MeshFormat::Stl: {
+        vtkNew<vtkSTLWriter> w;
+        w->SetFileTypeToBinary();
+        return writeWith(w.Get(), poly, file);
+    }
+    }
+    return false;
 }
 
 } // namespace
@@ -113,39 +115,22 @@ void writeMesh(const TriangleMesh& mesh, const std::string& path, MeshFormat for
     if (!mesh.isValid())
         throw IoError("cannot write " + path + ": the mesh is malformed (sizes or indices out of range)");
     const vtkSmartPointer<vtkPolyData> poly = toPolyData(mesh);
-    const TemporaryFile tmp(extensionOf(format));
-    bool ok = false;
-    {
-        switch (format) {
-        case MeshFormat::Vtp: {
-            vtkNew<vtkXMLPolyDataWriter> w;
-            w->SetDataModeToAppended();
-            ok = writeWith(w.Get(), poly, tmp.path());
-            break;
-        }
-        case MeshFormat::Ply: {
-            vtkNew<vtkPLYWriter> w;
-            w->SetFileTypeToBinary();
-            ok = writeWith(w.Get(), poly, tmp.path());
-            break;
-        }
-        case MeshFormat::Obj: {
-            vtkNew<vtkOBJWriter> w;
-            ok = writeWith(w.Get(), poly, tmp.path());
-            break;
-        }
-        case MeshFormat::Stl: {
-            vtkNew<vtkSTLWriter> w;
-            w->SetFileTypeToBinary();
-            ok = writeWith(w.Get(), poly, tmp.path());
-            break;
-        }
-        }
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+        // A device or a pipe is written in place, as writeFileAtomically does; renaming over it would replace it.
+        if (S_ISDIR(st.st_mode))
+            throw IoError("cannot write " + path + ": it is a directory");
+        if (!writeFormat(poly, path, format))
+            throw IoError("cannot write " + path + ": VTK's " + std::string(extensionOf(format)) + " writer failed");
+        return;
     }
-    if (!ok)
+    // VTK writes straight into a temporary beside the target, which is then renamed: the bytes are written
+    // once, and neither $TMPDIR nor memory holds a second copy.
+    TempFile tmp(path);
+    if (!writeFormat(poly, tmp.path(), format))
         throw IoError("cannot write " + path + ": VTK's " + std::string(extensionOf(format)) +
-                      " writer failed on a temporary file in " + std::filesystem::temp_directory_path().string());
-    writeFileAtomically(path, readWholeFile(tmp.path()));
+                      " writer failed (the disk may be full or the folder not writable)");
+    tmp.commit();
 }
 
 void writeMesh(const TriangleMesh& mesh, const std::string& path)

@@ -17,8 +17,9 @@ enum class MeshFormat {
 MeshFormat meshFormatOf(const std::string& path);
 const char* extensionOf(MeshFormat format); // ".vtp", ...
 
-// Writes the mesh with VTK's writer for the format, atomically: VTK writes a private temporary file, whose
-// bytes then go through writeFileAtomically. Throws IoError naming the path when it cannot.
+// Writes the mesh with VTK's writer for the format, atomically: VTK writes a temporary file beside the target
+// (io/temp_file.h), which is then renamed over it; devices are written in place. Throws IoError naming the
+// path when it cannot.
 void writeMesh(const TriangleMesh& mesh, const std::string& path, MeshFormat format);
 void writeMesh(const TriangleMesh& mesh, const std::string& path);
 

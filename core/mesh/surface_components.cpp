@@ -2,6 +2,7 @@
 
 #include "error.h"
 
+#include <cmath>
 #include <string>
 
 namespace mv {
@@ -17,20 +18,31 @@ SurfaceComponents matchSurfacesToGraph(const Field& field, const Partition& comp
     const BallArrays& balls = field.arrays();
     for (size_t s = 0; s < surfacePoint.size(); ++s) {
         const Vec3& p = surfacePoint[s];
+        // The nearest centre in units of R decides; any ball whose sphere holds p gives the same block. A surface
+        // point stored in single precision can fall just outside the sphere it lies on (a surface at the spheres
+        // themselves, as when T0 is tiny), so the nearest centre counts even when it is past R; a point whose
+        // grid bin lists no ball is matched against every ball.
+        const auto units = [&](uint32_t i) {
+            return ((p.x() - balls.x[i]) * (p.x() - balls.x[i]) + (p.y() - balls.y[i]) * (p.y() - balls.y[i]) +
+                    (p.z() - balls.z[i]) * (p.z() - balls.z[i])) *
+                   balls.invRadiusSq[i];
+        };
         uint32_t block = UINT32_MAX;
-        // The nearest centre in units of R decides; any ball whose sphere holds p gives the same block.
-        double best = 1;
-        for (uint32_t i : field.index().candidatesAt(p)) {
-            const double u = ((p.x() - balls.x[i]) * (p.x() - balls.x[i]) + (p.y() - balls.y[i]) * (p.y() - balls.y[i]) +
-                              (p.z() - balls.z[i]) * (p.z() - balls.z[i])) *
-                             balls.invRadiusSq[i];
-            if (u < best) {
+        double best = INFINITY;
+        const auto consider = [&](uint32_t i) {
+            if (const double u = units(i); u < best) {
                 best = u;
                 block = blockOf[i];
             }
-        }
+        };
+        const std::vector<uint32_t>& near = field.index().candidatesAt(p);
+        for (uint32_t i : near)
+            consider(i);
+        if (near.empty())
+            for (uint32_t i = 0; i < field.balls().size(); ++i)
+                consider(i);
         if (block == UINT32_MAX)
-            throw Error("surface " + std::to_string(s) + " lies outside every influence sphere");
+            throw Error("surface " + std::to_string(s) + " was found in a scene without balls");
         r.surfaceComponent.push_back(block);
         ++r.surfacesPerComponent[block];
     }

@@ -21,7 +21,7 @@ struct SurfaceComponents {
 
 // surfacePoint[s] is a point of surface s (a mesh corner); it lies where F = 0 > -T0, so inside some
 // ball's influence sphere, and every ball whose sphere holds that point is in the same graph component.
-// Throws Error if a surface lies outside every influence sphere (which would be a bug in the extraction).
+// Each surface goes to the component of the ball whose centre is nearest to one of its points, in units of R.
 SurfaceComponents matchSurfacesToGraph(const Field& field, const Partition& components,
                                        const std::vector<Vec3>& surfacePoint);
 

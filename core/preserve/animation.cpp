@@ -95,7 +95,7 @@ struct PreservingAnimation::State {
     {
         balls = scene.ballsAtFrame(0);
         latticeError = solver.chooseLattice(balls);
-        blocks = connectedComponents(buildMetaballGraph(balls));
+        blocks = connectedComponents(balls);
         std::vector<SolvedSet> sets(blocks.size());
         tbb::parallel_for(size_t(0), blocks.size(), [&](size_t b) {
             const auto start = Clock::now();
@@ -162,7 +162,7 @@ struct PreservingAnimation::State {
                        const MetaballGraph& graph, const std::vector<char>& moving) const
     {
         for (;;) {
-            const Partition grown = connectedComponents(buildMetaballGraph(withSolved(now, sets)));
+            const Partition grown = connectedComponents(withSolved(now, sets));
             if (refines(grown, united, now.size()))
                 return;
             const Partition joined = unionPartitions(united, grown, now.size());
@@ -203,7 +203,7 @@ struct PreservingAnimation::State {
     // balls, in proportion to their volumes, so the total target is unchanged.
     void carryTargets(const Partition& united, std::vector<SolvedSet>& sets, const std::vector<char>& moving)
     {
-        blocks = connectedComponents(buildMetaballGraph(balls));
+        blocks = connectedComponents(balls);
         blockTarget.assign(blocks.size(), 0.0);
         blockVolume.assign(blocks.size(), 0.0);
         const std::vector<uint32_t> setOf = blockIndex(united, balls.size());

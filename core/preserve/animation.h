@@ -34,6 +34,7 @@ struct PreserveOptions {
                                                 // preview takes the cheaper linear rule
     int frames = 0;            // frames to run; 0: the scene's animation.frames
     uint64_t cellBudget = kDefaultCellBudget; // per volume measurement
+    WorkMeter* meter = nullptr; // the whole run's kernel terms, every measurement's; nullptr: unmetered
 };
 
 // How the tolerance tau on the true volume is shared. The solver stops within tau / 2 of the target in the

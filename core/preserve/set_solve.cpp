@@ -49,6 +49,7 @@ SetSolver::SetSolver(const Kernel& kernel, double threshold, const PreserveOptio
       tolerance_(kSolverShareOfTolerance * options.solver.tolerance)
 {
     volume_.cellBudget = options.cellBudget;
+    volume_.meter = options.meter;
     volume_.leaf = options.measureLeaf;
 }
 
@@ -75,7 +76,8 @@ double SetSolver::chooseLattice(const std::vector<Ball>& frame0)
     const double wanted = options_.latticeRelError > 0 ? options_.latticeRelError
                                                        : kLatticeShareOfTolerance * options_.solver.tolerance;
     double error = 0;
-    const SetVolumeOptions chosen = chooseSetLattice(frame0, kernel_, threshold_, wanted, options_.cellBudget, error);
+    const SetVolumeOptions chosen = chooseSetLattice(frame0, kernel_, threshold_, wanted, options_.cellBudget, error,
+                                                       options_.meter);
     volume_.eps = chosen.eps;
     return error;
 }

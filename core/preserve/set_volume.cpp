@@ -21,6 +21,7 @@ SetVolume setVolume(const std::vector<Ball>& balls, const Kernel& kernel, double
     s.criterion = options.criterion;
     s.leaf = options.leaf;
     s.cellBudget = options.cellBudget;
+    s.meter = options.meter;
     s.certify = false;
     s.successiveDepths = false;
     const VolumeResult r = subdivisionVolume(Field(balls, kernel, threshold), s);
@@ -31,7 +32,7 @@ SetVolume setVolume(const std::vector<Ball>& balls, const Kernel& kernel, double
 }
 
 SetVolumeOptions chooseSetLattice(const std::vector<Ball>& frame0, const Kernel& kernel, double threshold,
-                                  double relError, uint64_t cellBudget, double& estimatedError)
+                                  double relError, uint64_t cellBudget, double& estimatedError, WorkMeter* meter)
 {
     SetVolumeOptions o;
     o.cellBudget = cellBudget;
@@ -40,6 +41,7 @@ SetVolumeOptions chooseSetLattice(const std::vector<Ball>& frame0, const Kernel&
     control.relError = relError;
     SubdivisionOptions s;
     s.cellBudget = cellBudget;
+    s.meter = meter;
     const ControlledVolume c = refineToRelativeError(field, s, control);
     o.eps = exactLatticeEdge(c.result.leafEdge > 0 ? c.result.leafEdge : 1.0);
     estimatedError = c.estimate.volume > 0 ? c.estimate.estimatedError / c.estimate.volume : 0;

@@ -15,6 +15,7 @@ struct SetVolumeOptions {
     Criterion criterion = Criterion::Tight;    // Sect. 3.2
     LeafRule leaf = LeafRule::Quadratic;       // continuous in the parameters, so the solver sees no steps
     uint64_t cellBudget = kDefaultCellBudget;  // visited cells per measurement
+    WorkMeter* meter = nullptr;                // the run's kernel terms (SubdivisionOptions::meter)
 };
 
 struct SetVolume {
@@ -31,6 +32,7 @@ SetVolume setVolume(const std::vector<Ball>& balls, const Kernel& kernel, double
 // The lattice for an animation: error control on frame 0 to an estimated relative error of `relError`,
 // whose finest edge becomes eps. estimatedError gets the relative error reached there.
 SetVolumeOptions chooseSetLattice(const std::vector<Ball>& frame0, const Kernel& kernel, double threshold,
-                                  double relError, uint64_t cellBudget, double& estimatedError);
+                                  double relError, uint64_t cellBudget, double& estimatedError,
+                                  WorkMeter* meter = nullptr);
 
 } // namespace mv

@@ -462,11 +462,7 @@ std::string numberProblem(double value, bool positive)
 
 Scene readScene(const std::string& path)
 {
-    struct stat st {};
-    if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && uint64_t(st.st_size) > kMaxSceneBytes)
-        throw InputError(path + ": the file has " + std::to_string(st.st_size) + " bytes; a scene file may have at most " +
-                         std::to_string(kMaxSceneBytes) + " (256 MiB)");
-    return parseScene(readWholeFile(path), path);
+    return parseScene(readWholeFile(path, kMaxSceneBytes, "a scene file"), path);
 }
 
 namespace {

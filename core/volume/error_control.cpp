@@ -44,6 +44,21 @@ std::string unresolvable(const Field& field, int levels, int maxDepth)
            " allowed; move the balls closer together or measure the far ones as a scene of their own";
 }
 
+// The terms the first depth's passes will sum, from a pass two levels coarser (a twentieth of the work or
+// less): refused up front when it would pass the job's budget. Growth per level as for cells below.
+void refuseFirstDepthOverBudget(const Field& field, SubdivisionOptions options, int depth, int passes, double growth)
+{
+    if (!options.meter || depth < 2)
+        return;
+    options.depth = depth - 2;
+    options.certify = false;
+    options.successiveDepths = false;
+    const double probe = double(subdivisionVolume(field, options).ballTerms);
+    const double predicted = probe * growth * growth * passes;
+    options.meter->setExpected(double(options.meter->terms()) + predicted);
+    options.meter->refuseIfPredictedOver(predicted, "the first depth (" + std::to_string(depth) + ")");
+}
+
 } // namespace
 
 int resolutionDepth(const Field& field, const LatticePlacement& placement)
@@ -106,6 +121,8 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
         options.successiveDepths = false;
         options.refinement = kCertifiedRefinement;
     }
+    const double growth = options.criterion == Criterion::Range ? 8.0 : 4.5;
+    refuseFirstDepthOverBudget(field, options, depth, control.certified ? 1 : 2, growth);
     for (;;) {
         options.depth = depth;
         options.placement = first;
@@ -153,12 +170,22 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
             out.stopReason = "reached the deepest level allowed (" + std::to_string(control.maxDepth) + ")";
             break;
         }
-        const double growth = options.criterion == Criterion::Range ? 8.0 : 4.5;
         const double predicted = double(std::max(a.cells.visited, b.cells.visited)) * std::pow(growth, levels);
         if (predicted > double(options.cellBudget)) {
             out.stopReason = "depth " + std::to_string(next) + " would visit about " + number(predicted) +
                              " cells, past the cell budget of " + std::to_string(options.cellBudget);
             break;
+        }
+        if (WorkMeter* meter = options.meter) {
+            const double terms = double(a.ballTerms + b.ballTerms) * std::pow(growth, levels);
+            if (double(meter->terms()) + terms > double(meter->budget())) {
+                out.stopReason = "depth " + std::to_string(next) + " would sum about " + number(terms) +
+                                 " more kernel terms, past the work budget of " + number(double(meter->budget())) +
+                                 " (" + meter->option() + "; about " + number(1.2 * (double(meter->terms()) + terms)) +
+                                 " would do)";
+                break;
+            }
+            meter->setExpected(double(meter->terms()) + terms);
         }
         depth = next;
     }

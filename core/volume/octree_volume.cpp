@@ -14,23 +14,30 @@ VolumeResult subdivisionVolume(const Field& field, const SubdivisionOptions& opt
     return detail::subdivide(field, options, nullptr, 0);
 }
 
-double predictVisitedCells(const Field& field, const SubdivisionOptions& options)
+PredictedWork predictWork(const Field& field, const SubdivisionOptions& options)
 {
     int depth = options.depth;
     latticeFrame(field.balls(), options.placement, options.eps, depth, kMaxDepth);
     constexpr int kProbe = 7;
     if (depth <= kProbe + 1)
-        return 0; // small enough to run; the runtime budget still applies
+        return {}; // small enough to run; the runtime budgets still apply
     SubdivisionOptions probe = options;
     probe.eps = 0;
     probe.certify = false;
     probe.cellBudget = kDefaultCellBudget;
     probe.depth = kProbe;
-    const double fine = double(subdivisionVolume(field, probe).cells.visited);
+    const VolumeResult fine = subdivisionVolume(field, probe);
     probe.depth = kProbe - 1;
-    const double coarse = double(subdivisionVolume(field, probe).cells.visited);
-    const double growth = std::clamp(fine / std::max(coarse, 1.0), 2.0, 8.0);
-    return fine * std::pow(growth, depth - kProbe);
+    const VolumeResult coarse = subdivisionVolume(field, probe);
+    const double growth = std::clamp(double(fine.cells.visited) / std::max(double(coarse.cells.visited), 1.0), 2.0, 8.0);
+    const double termGrowth = std::clamp(double(fine.ballTerms) / std::max(double(coarse.ballTerms), 1.0), 2.0, 8.0);
+    return {double(fine.cells.visited) * std::pow(growth, depth - kProbe),
+            double(fine.ballTerms) * std::pow(termGrowth, depth - kProbe)};
+}
+
+double predictVisitedCells(const Field& field, const SubdivisionOptions& options)
+{
+    return predictWork(field, options).cells;
 }
 
 OctreeRecord recordOctree(const Field& field, const SubdivisionOptions& options, size_t maxCells)

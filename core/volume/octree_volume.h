@@ -4,6 +4,8 @@
 #include "volume/lattice.h"
 #include "volume/leaf_estimate.h"
 
+#include "work_meter.h"
+
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -27,6 +29,8 @@ struct SubdivisionOptions {
     BoxRefinement refinement;  // how far the certified bounds split a wide finest cell
     bool successiveDepths = true; // also the estimates at depth - 1 .. depth - 3 (VolumeResult::coarser)
     uint64_t cellBudget = kDefaultCellBudget; // visited cells; the job is refused or stopped past it
+    WorkMeter* meter = nullptr; // the job's kernel terms go here as they are summed; stops the pass when it
+                                // says so (budget or stop request). nullptr: unmetered
 };
 
 struct CellCounts {
@@ -69,7 +73,13 @@ struct VolumeResult {
 // job would pass options.cellBudget.
 VolumeResult subdivisionVolume(const Field& field, const SubdivisionOptions& options);
 
-// Cells visited at the requested depth, predicted from two shallow runs (for refusing up front).
+// Cells visited and kernel terms summed at the requested depth, predicted from two shallow runs (for
+// refusing up front); zeros when the pass is shallow enough to just run.
+struct PredictedWork {
+    double cells = 0;
+    double terms = 0;
+};
+PredictedWork predictWork(const Field& field, const SubdivisionOptions& options);
 double predictVisitedCells(const Field& field, const SubdivisionOptions& options);
 
 // One cell as the subdivision saw it, for display and debugging. Its box is in lattice coordinates.

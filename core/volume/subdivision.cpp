@@ -31,6 +31,7 @@ struct Sums {
     double coarseFraction[kCoarseLevels + 1] = {};
     uint64_t evaluations = 0;
     uint64_t ballTerms = 0;
+    uint64_t reportedTerms = 0; // the part of ballTerms already added to the job's meter
 
     void add(const Sums& o)
     {
@@ -50,6 +51,7 @@ struct Sums {
         }
         evaluations += o.evaluations;
         ballTerms += o.ballTerms;
+        reportedTerms += o.reportedTerms;
     }
 };
 
@@ -106,6 +108,9 @@ public:
         Sums sums;
         if (!scratch.ids.empty())
             visit(CellKey{}, scratch, 0, scratch.ids.size(), sums);
+        reportTerms(sums);
+        if (options_.meter)
+            options_.meter->throwIfStopped();
         if (overBudget_.load())
             throw BudgetError("the subdivision passed its budget of " + std::to_string(options_.cellBudget) +
                               " cells at depth " + std::to_string(depth_) +
@@ -219,8 +224,20 @@ private:
         }
     }
 
+    // Hands the terms summed since the last report to the job's meter, which may stop the pass.
+    void reportTerms(Sums& sums)
+    {
+        if (options_.meter && !options_.meter->add(sums.ballTerms - sums.reportedTerms))
+            overBudget_.store(true);
+        sums.reportedTerms = sums.ballTerms;
+    }
+
     bool countVisit(Sums& sums, int level)
     {
+        // A few milliseconds of work between reports: often enough to stop promptly, rare enough to cost nothing.
+        constexpr uint64_t kReportTerms = 1u << 21;
+        if (sums.ballTerms - sums.reportedTerms >= kReportTerms)
+            reportTerms(sums);
         ++sums.visited;
         ++sums.visitedAt[size_t(level)];
         if ((sums.visited & 1023u) == 0) {

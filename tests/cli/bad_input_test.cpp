@@ -402,7 +402,7 @@ TEST(BadInputLimits, TenMillionBallsAreRefusedByTheFileSize)
     const RunResult r = runMetavol({"volume", path, "--depth", "2"});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_EQ(r.err, "metavol: " + path + ": the file has " + std::to_string(bytes) +
-                         " bytes; a scene file may have at most 268435456 (256 MiB)\n");
+                         " bytes; a scene file may have at most 268435456 bytes (256 MiB)\n");
 }
 
 } // namespace

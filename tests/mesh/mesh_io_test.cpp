@@ -109,8 +109,11 @@ TEST(FrameSeriesExporter, WritesMeshesSeriesScenesAndCsv)
         balls[0].radius *= 1.0 + 0.01 * frame; // as if preservation had adjusted R and q
         balls[0].density *= 1.0 + 0.02 * frame;
         exporter.addFrame(frame, balls, SubdivisionVolume{7.5, 7.0, 8.0, 0.5});
+        EXPECT_FALSE(std::filesystem::exists(exporter.seriesPath())) << "a series listed before its last frame";
+        EXPECT_FALSE(std::filesystem::exists(exporter.csvPath()));
     }
     ASSERT_EQ(exporter.frames().size(), 3u);
+    exporter.finish();
 
     const std::string pvd = readWholeFile(exporter.seriesPath());
     const std::regex dataset("<DataSet timestep=\"([0-9]+)\" group=\"\" part=\"0\" file=\"([^\"]+)\"/>");

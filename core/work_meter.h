@@ -1,0 +1,47 @@
+#pragma once
+#include <atomic>
+#include <cstdint>
+#include <string>
+
+namespace mv {
+
+// Default ceiling on the kernel terms one job may sum: about 25 s on 2 cores (4e8 terms/s per core
+// measured on 10,000 coincident balls), a minute on one.
+constexpr uint64_t kDefaultTermBudget = 20'000'000'000;
+
+// The real cost of a job, counted as it is done: kernel terms summed (one ball's contribution to one field
+// value or bound). Cells undercount it when every cell holds every ball. One meter is shared by every thread
+// and every pass of a job; the job's stop request (Ctrl+C, a window closing) travels with it, so a long loop
+// checks one thing. Without a meter (nullptr in the options) a job is unmetered.
+class WorkMeter {
+public:
+    // option: what the user types to raise the budget, named in messages ("--term-budget").
+    explicit WorkMeter(uint64_t termBudget = kDefaultTermBudget, std::string option = "--term-budget");
+
+    // Adds terms; false once the job must stop (budget passed or stop requested). Thread-safe, lock-free.
+    bool add(uint64_t terms);
+    // Throws what stopped the job: BudgetError past the budget, Interrupted after requestStop(). No-op otherwise.
+    void throwIfStopped() const;
+    // Refuses up front (BudgetError) a job predicted to sum `predicted` more terms than are left; `what`
+    // names the job ("depth 7 of the subdivision").
+    void refuseIfPredictedOver(double predicted, const std::string& what) const;
+
+    void requestStop() { stopRequested_.store(true, std::memory_order_relaxed); }
+    bool stopped() const;
+    uint64_t terms() const { return terms_.load(std::memory_order_relaxed); }
+    uint64_t budget() const { return budget_; }
+    const std::string& option() const { return option_; }
+
+    // The whole job's predicted terms (0 when unknown), for a progress bar's fraction and ETA.
+    void setExpected(double terms) { expected_.store(terms, std::memory_order_relaxed); }
+    double expected() const { return expected_.load(std::memory_order_relaxed); }
+
+private:
+    uint64_t budget_;
+    std::string option_;
+    std::atomic<uint64_t> terms_{0};
+    std::atomic<bool> stopRequested_{false};
+    std::atomic<double> expected_{0};
+};
+
+} // namespace mv
