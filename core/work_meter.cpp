@@ -19,20 +19,30 @@ std::string raisedBudget(double need)
 
 WorkMeter::WorkMeter(uint64_t termBudget, std::string option) : budget_(termBudget), option_(std::move(option)) {}
 
+WorkMeter::WorkMeter(const WorkMeter& job, int)
+    : budget_(job.terms() < job.budget() ? job.budget() - job.terms() : 0), option_(job.option()), job_(&job)
+{
+}
+
 bool WorkMeter::add(uint64_t terms)
 {
     const uint64_t now = terms_.fetch_add(terms, std::memory_order_relaxed) + terms;
-    return now <= budget_ && !stopRequested_.load(std::memory_order_relaxed);
+    return now <= budget_ && !stopRequested();
+}
+
+bool WorkMeter::stopRequested() const
+{
+    return stopRequested_.load(std::memory_order_relaxed) || (job_ && job_->stopRequested());
 }
 
 bool WorkMeter::stopped() const
 {
-    return terms() > budget_ || stopRequested_.load(std::memory_order_relaxed);
+    return terms() > budget_ || stopRequested();
 }
 
 void WorkMeter::throwIfStopped() const
 {
-    if (stopRequested_.load(std::memory_order_relaxed))
+    if (stopRequested())
         throw Interrupted("stopped on request after " + human(double(terms())) + " kernel terms; nothing was written");
     if (terms() > budget_) {
         const double need = expected();

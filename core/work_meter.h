@@ -17,6 +17,9 @@ class WorkMeter {
 public:
     // option: what the user types to raise the budget, named in messages ("--term-budget").
     explicit WorkMeter(uint64_t termBudget = kDefaultTermBudget, std::string option = "--term-budget");
+    // A meter for a prediction's probe: what is left of the job's budget, and the job's stop request. Its terms
+    // are not the job's until added, so a probe that passes the budget gives a figure instead of a stop.
+    explicit WorkMeter(const WorkMeter& job, int probeTag);
 
     // Adds terms; false once the job must stop (budget passed or stop requested). Thread-safe, lock-free.
     bool add(uint64_t terms);
@@ -28,6 +31,7 @@ public:
 
     void requestStop() { stopRequested_.store(true, std::memory_order_relaxed); }
     bool stopped() const;
+    bool stopRequested() const;
     uint64_t terms() const { return terms_.load(std::memory_order_relaxed); }
     uint64_t budget() const { return budget_; }
     const std::string& option() const { return option_; }
@@ -39,6 +43,7 @@ public:
 private:
     uint64_t budget_;
     std::string option_;
+    const WorkMeter* job_ = nullptr; // a probe's job, whose stop request it shares
     std::atomic<uint64_t> terms_{0};
     std::atomic<bool> stopRequested_{false};
     std::atomic<double> expected_{0};

@@ -15,21 +15,18 @@ namespace mv {
 
 namespace {
 
-constexpr const char* kMarker = ".metavol-";
-constexpr const char* kSuffix = ".tmp";
+constexpr const char* kPrefix = ".metavol-";
 
 // The PID in a name of the temporaries' pattern, or 0 when the name does not follow it.
 pid_t pidOfTemporary(const std::string& name)
 {
-    const size_t marker = name.rfind(kMarker);
-    const size_t suffix = std::strlen(kSuffix);
-    if (name.empty() || name[0] != '.' || marker == std::string::npos || name.size() < suffix ||
-        name.compare(name.size() - suffix, suffix, kSuffix) != 0)
+    const size_t prefix = std::strlen(kPrefix);
+    if (name.compare(0, prefix, kPrefix) != 0)
         return 0;
-    const char* digits = name.c_str() + marker + std::strlen(kMarker);
+    const char* digits = name.c_str() + prefix;
     char* end = nullptr;
     const long pid = std::strtol(digits, &end, 10);
-    return end != digits && *end == '-' && pid > 0 ? pid_t(pid) : 0;
+    return end != digits && *end == '-' && std::strlen(end) > 8 && end[7] == '.' && pid > 0 ? pid_t(pid) : 0;
 }
 
 bool alive(pid_t pid)
@@ -70,12 +67,13 @@ TempFile::TempFile(const std::string& target) : target_(target)
 {
     const std::string folder = folderOf(target);
     removeStaleTemporaries(folder);
-    std::string name = std::filesystem::path(target).filename().string();
-    std::string tmpl = folder + "/." + name + kMarker + std::to_string(::getpid()) + "-XXXXXX" + kSuffix;
-    const int fd = ::mkstemps(tmpl.data(), int(std::strlen(kSuffix)));
+    // The target's name comes last, so the temporary keeps its ending: VTK's PLY writer appends ".ply" to
+    // a name without it.
+    const std::string name = "." + std::filesystem::path(target).filename().string();
+    std::string tmpl = folder + "/" + kPrefix + std::to_string(::getpid()) + "-XXXXXX" + name;
+    const int fd = ::mkstemps(tmpl.data(), int(name.size()));
     if (fd < 0)
-        throw IoError("cannot write " + target + ": cannot create a temporary file in " + folder + ": " +
-                      std::strerror(errno));
+        throw IoError("cannot write " + target + ": " + std::strerror(errno));
     ::fchmod(fd, 0644);
     ::close(fd);
     path_ = tmpl;

@@ -3,7 +3,7 @@
 
 namespace mv {
 
-// A temporary file beside its target, named .NAME.metavol-PID-XXXXXX.tmp: in the target's own folder, so the
+// A temporary file beside its target, named .metavol-PID-XXXXXX.NAME: in the target's own folder, so the
 // final rename stays on one file system and never goes through $TMPDIR. The PID in the name lets a later run
 // tell a temporary left by a killed run (its PID is gone) from one that is being written; creating a new
 // temporary removes the dead runs' ones in that folder. The file is removed when this goes, unless

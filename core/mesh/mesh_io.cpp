@@ -1,6 +1,7 @@
 #include "mesh/mesh_io.h"
 
 #include "error.h"
+#include "io/atomic_file.h"
 #include "io/temp_file.h"
 #include "mesh/internal/vtk_conversion.h"
 
@@ -19,7 +20,12 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <sys/mman.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace mv {
 
@@ -83,6 +89,30 @@ bool writeFormat(vtkPolyData* poly, const std::string& file, MeshFormat format)
     return false;
 }
 
+// The file's bytes in memory, for a target that is a device or a pipe: an anonymous memory file VTK writes by
+// its /proc name, or for PLY, whose writer appends ".ply" to such a name, its own output string.
+bool writeToMemory(vtkPolyData* poly, MeshFormat format, std::string& bytes)
+{
+    if (format == MeshFormat::Ply) {
+        vtkNew<vtkPLYWriter> w;
+        w->SetFileTypeToBinary();
+        w->WriteToOutputStringOn();
+        w->SetInputData(poly);
+        const bool ok = w->Write() == 1 && w->GetErrorCode() == 0;
+        bytes = w->GetOutputString();
+        return ok;
+    }
+    const int fd = ::memfd_create("metavol-mesh", 0);
+    if (fd < 0)
+        return false;
+    const std::string file = "/proc/self/fd/" + std::to_string(fd);
+    const bool ok = writeFormat(poly, file, format);
+    if (ok)
+        bytes = readWholeFile(file, UINT64_MAX, "a mesh");
+    ::close(fd);
+    return ok;
+}
+
 } // namespace
 
 MeshFormat meshFormatOf(const std::string& path)
@@ -117,11 +147,14 @@ void writeMesh(const TriangleMesh& mesh, const std::string& path, MeshFormat for
     const vtkSmartPointer<vtkPolyData> poly = toPolyData(mesh);
     struct stat st {};
     if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-        // A device or a pipe is written in place, as writeFileAtomically does; renaming over it would replace it.
+        // A device or a pipe (/dev/stdout, /dev/full) cannot be renamed over: VTK writes into an anonymous file
+        // in memory, whose bytes then go in place, so that an error names its reason.
         if (S_ISDIR(st.st_mode))
             throw IoError("cannot write " + path + ": it is a directory");
-        if (!writeFormat(poly, path, format))
+        std::string bytes;
+        if (!writeToMemory(poly, format, bytes))
             throw IoError("cannot write " + path + ": VTK's " + std::string(extensionOf(format)) + " writer failed");
+        writeFileAtomically(path, bytes);
         return;
     }
     // VTK writes straight into a temporary beside the target, which is then renamed: the bytes are written

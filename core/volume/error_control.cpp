@@ -45,18 +45,28 @@ std::string unresolvable(const Field& field, int levels, int maxDepth)
 }
 
 // The terms the first depth's passes will sum, from a pass two levels coarser (a twentieth of the work or
-// less): refused up front when it would pass the job's budget. Growth per level as for cells below.
+// less): refused up front when it would pass the job's budget. Growth per level as for cells below. A probe
+// that itself passes the budget stops early; its terms so far then give a lower bound of the need.
 void refuseFirstDepthOverBudget(const Field& field, SubdivisionOptions options, int depth, int passes, double growth)
 {
-    if (!options.meter || depth < 2)
+    WorkMeter* meter = options.meter;
+    if (!meter || depth < 2)
         return;
+    WorkMeter probe(*meter, 0);
+    options.meter = &probe;
     options.depth = depth - 2;
     options.certify = false;
     options.successiveDepths = false;
-    const double probe = double(subdivisionVolume(field, options).ballTerms);
-    const double predicted = probe * growth * growth * passes;
-    options.meter->setExpected(double(options.meter->terms()) + predicted);
-    options.meter->refuseIfPredictedOver(predicted, "the first depth (" + std::to_string(depth) + ")");
+    try {
+        subdivisionVolume(field, options);
+    } catch (const BudgetStop&) {
+    }
+    meter->add(probe.terms());
+    if (meter->stopRequested())
+        meter->throwIfStopped(); // the probe's terms may pass the budget: refused with a figure below
+    const double predicted = double(probe.terms()) * growth * growth * passes;
+    meter->setExpected(double(meter->terms()) + predicted);
+    meter->refuseIfPredictedOver(predicted, "the first depth (" + std::to_string(depth) + ")");
 }
 
 } // namespace

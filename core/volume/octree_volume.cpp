@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace mv {
@@ -25,10 +26,30 @@ PredictedWork predictWork(const Field& field, const SubdivisionOptions& options)
     probe.eps = 0;
     probe.certify = false;
     probe.cellBudget = kDefaultCellBudget;
-    probe.depth = kProbe;
-    const VolumeResult fine = subdivisionVolume(field, probe);
-    probe.depth = kProbe - 1;
-    const VolumeResult coarse = subdivisionVolume(field, probe);
+    VolumeResult fine, coarse;
+    // Probes run on meters of their own: one that passes the job's budget ends the prediction, whose lower
+    // bound (the terms so far, grown to the depth) then refuses the job with a figure.
+    std::optional<WorkMeter> fineMeter, coarseMeter;
+    if (options.meter) {
+        fineMeter.emplace(*options.meter, 0);
+        coarseMeter.emplace(*options.meter, 0);
+    }
+    try {
+        probe.meter = fineMeter ? &*fineMeter : nullptr;
+        probe.depth = kProbe;
+        fine = subdivisionVolume(field, probe);
+        probe.meter = coarseMeter ? &*coarseMeter : nullptr;
+        probe.depth = kProbe - 1;
+        coarse = subdivisionVolume(field, probe);
+    } catch (const BudgetStop&) {
+        options.meter->add(fineMeter->terms() + coarseMeter->terms());
+        return {0, double(fineMeter->terms()) * std::pow(4.5, depth - kProbe)};
+    }
+    if (options.meter) {
+        options.meter->add(fine.ballTerms + coarse.ballTerms);
+        if (options.meter->stopRequested())
+            options.meter->throwIfStopped(); // the probes' terms may pass the budget: refused with a figure below
+    }
     const double growth = std::clamp(double(fine.cells.visited) / std::max(double(coarse.cells.visited), 1.0), 2.0, 8.0);
     const double termGrowth = std::clamp(double(fine.ballTerms) / std::max(double(coarse.ballTerms), 1.0), 2.0, 8.0);
     return {double(fine.cells.visited) * std::pow(growth, depth - kProbe),

@@ -25,6 +25,11 @@ std::string slurp(const std::filesystem::path& p)
 
 RunResult runMetavol(const std::vector<std::string>& args)
 {
+    return runMetavol(args, {});
+}
+
+RunResult runMetavol(const std::vector<std::string>& args, const std::vector<std::string>& environment)
+{
     // The captures live outside any test's directory, so that they never count as an output left behind.
     TempDir capture;
     const std::string outPath = capture.file("stdout"), errPath = capture.file("stderr");
@@ -49,6 +54,8 @@ RunResult runMetavol(const std::vector<std::string>& args)
         ::dup2(in, 0);
         ::dup2(out, 1);
         ::dup2(err, 2);
+        for (const std::string& entry : environment)
+            ::putenv(const_cast<char*>(entry.c_str()));
         ::execv(argv[0], argv.data());
         ::_exit(127);
     }

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <fcntl.h>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <sys/resource.h>
@@ -60,32 +61,21 @@ pid_t deadPid()
     return pid;
 }
 
-// Sets an environment variable for the runs inside one scope.
-class ScopedEnv {
-public:
-    ScopedEnv(const char* name, const char* value) : name_(name)
-    {
-        if (const char* old = std::getenv(name))
-            old_ = old, had_ = true;
-        ::setenv(name, value, 1);
-    }
-    ~ScopedEnv() { had_ ? ::setenv(name_, old_.c_str(), 1) : ::unsetenv(name_); }
-
-private:
-    const char* name_;
-    std::string old_;
-    bool had_ = false;
-};
-
-TEST(Budget, CoincidentBallsAreStoppedAtTheTermBudgetNamingIt)
+// 1000 balls at one point: the first depth of error control alone passes a budget of 1e6 terms and is refused
+// before it runs; under 1e8 the first depth runs and refinement stops before the next, unconverged and saying so.
+TEST(Budget, CoincidentBallsAreRefusedOrStoppedAtTheTermBudgetNamingIt)
 {
     TempDir dir;
     const std::string scene = dir.write("coincident.json", coincidentScene(1000));
-    const RunResult r = runMetavol({"volume", scene, "--term-budget", "1e8", "--threads", "2"});
-    EXPECT_TRUE(r.exitCode == 1 || r.exitCode == 2) << r.exitCode << r.err;
-    EXPECT_NE(r.err.find("--term-budget"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("kernel terms"), std::string::npos) << r.err;
+    RunResult r = runMetavol({"volume", scene, "--term-budget", "1e6", "--threads", "2"});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("the first depth (5) would sum about"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("raise --term-budget to at least"), std::string::npos) << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
+    r = runMetavol({"volume", scene, "--term-budget", "1e8", "--threads", "2", "--json"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("kernel terms, past the work budget of 1e+08 (--term-budget"), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find("\"converged\": false"), std::string::npos);
 }
 
 TEST(Budget, AFixedPassPredictedPastTheTermBudgetIsRefusedWithTheFigure)
@@ -167,9 +157,9 @@ TEST(AtomicWrite, MeshWritesBesideItsTargetWithoutTmpdir)
 {
     REQUIRE_MESH();
     TempDir dir;
-    const ScopedEnv tmpdir("TMPDIR", "/nonexistent");
-    const RunResult r = runMetavol({"mesh", data("fig3-five-balls.json"), "--resolution", "24", "--out",
-                                    dir.file("f.obj"), "--quiet"});
+    const RunResult r = runMetavol(
+        {"mesh", data("fig3-five-balls.json"), "--resolution", "24", "--out", dir.file("f.obj"), "--quiet"},
+        {"TMPDIR=/nonexistent"});
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"f.obj"});
 }
@@ -179,8 +169,8 @@ TEST(AtomicWrite, MeshWritesBesideItsTargetWithoutTmpdir)
 TEST(AtomicWrite, ANextRunRemovesTheTemporariesOfKilledRuns)
 {
     TempDir dir;
-    const std::string stale = ".f.vtp.metavol-" + std::to_string(deadPid()) + "-a1b2c3.tmp";
-    const std::string live = ".g.vtp.metavol-" + std::to_string(::getpid()) + "-d4e5f6.tmp";
+    const std::string stale = ".metavol-" + std::to_string(deadPid()) + "-a1b2c3.f.vtp";
+    const std::string live = ".metavol-" + std::to_string(::getpid()) + "-d4e5f6.g.vtp";
     dir.write(stale, std::string(1000, 'x'));
     dir.write(live, "y");
     dir.write("mine.tmp", "z"); // not MetaVol's pattern
@@ -262,7 +252,7 @@ TEST(MultiFile, AnExportStoppedByAFullDiskLeavesNoFinishedLookingSeries)
     EXPECT_FALSE(std::filesystem::exists(folder + "/volumes.csv"));
     EXPECT_NE(r.err.find("the run stopped; it left"), std::string::npos) << r.err;
     for (const auto& e : std::filesystem::directory_iterator(folder))
-        EXPECT_EQ(e.path().filename().string().find(".metavol-"), std::string::npos) << e.path();
+        EXPECT_NE(e.path().filename().string().rfind(".metavol-", 0), 0u) << e.path();
 }
 
 TEST(Interrupt, CtrlCStopsCleanlyWithNoOutput)
