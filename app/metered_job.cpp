@@ -26,7 +26,7 @@ void addTermBudgetOption(CLI::App& cmd, double& termBudget)
 {
     cmd.add_option("--term-budget", termBudget,
                    "refuse or stop a job that would sum more kernel terms than this (one ball's term in one field "
-                   "value or bound; about 4e8 per second per core)")
+                   "value or bound; about 1e8 per second on 2 cores when cells hold many balls)")
         ->check(positiveNumber())
         ->capture_default_str();
 }

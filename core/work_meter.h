@@ -5,9 +5,10 @@
 
 namespace mv {
 
-// Default ceiling on the kernel terms one job may sum: about 25 s on 2 cores (4e8 terms/s per core
-// measured on 10,000 coincident balls), a minute on one.
-constexpr uint64_t kDefaultTermBudget = 20'000'000'000;
+// Default ceiling on the kernel terms one job may sum: under a minute on 2 cores where terms dominate the
+// cost (10,000 coincident balls with the certified leaf: 1.1e8 terms/s on 2 cores, measured). Where cells
+// dominate (a few balls per cell) the cell budget is the one that binds.
+constexpr uint64_t kDefaultTermBudget = 5'000'000'000;
 
 // The real cost of a job, counted as it is done: kernel terms summed (one ball's contribution to one field
 // value or bound). Cells undercount it when every cell holds every ball. One meter is shared by every thread
