@@ -44,6 +44,31 @@ std::string unresolvable(const Field& field, int levels, int maxDepth)
            " allowed; move the balls closer together or measure the far ones as a scene of their own";
 }
 
+// The terms the first depth's passes will sum, from a pass two levels coarser (a twentieth of the work or
+// less): refused up front when it would pass the job's budget. Growth per level as for cells below. A probe
+// that itself passes the budget stops early; its terms so far then give a lower bound of the need.
+void refuseFirstDepthOverBudget(const Field& field, SubdivisionOptions options, int depth, int passes, double growth)
+{
+    WorkMeter* meter = options.meter;
+    if (!meter || depth < 2)
+        return;
+    WorkMeter probe(*meter, 0);
+    options.meter = &probe;
+    options.depth = depth - 2;
+    options.certify = false;
+    options.successiveDepths = false;
+    try {
+        subdivisionVolume(field, options);
+    } catch (const BudgetStop&) {
+    }
+    meter->add(probe.terms());
+    if (meter->stopRequested())
+        meter->throwIfStopped(); // the probe's terms may pass the budget: refused with a figure below
+    const double predicted = double(probe.terms()) * growth * growth * passes;
+    meter->setExpected(double(meter->terms()) + predicted);
+    meter->refuseIfPredictedOver(predicted, "the first depth (" + std::to_string(depth) + ")");
+}
+
 } // namespace
 
 int resolutionDepth(const Field& field, const LatticePlacement& placement)
@@ -106,6 +131,8 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
         options.successiveDepths = false;
         options.refinement = kCertifiedRefinement;
     }
+    const double growth = options.criterion == Criterion::Range ? 8.0 : 4.5;
+    refuseFirstDepthOverBudget(field, options, depth, control.certified ? 1 : 2, growth);
     for (;;) {
         options.depth = depth;
         options.placement = first;
@@ -153,12 +180,22 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
             out.stopReason = "reached the deepest level allowed (" + std::to_string(control.maxDepth) + ")";
             break;
         }
-        const double growth = options.criterion == Criterion::Range ? 8.0 : 4.5;
         const double predicted = double(std::max(a.cells.visited, b.cells.visited)) * std::pow(growth, levels);
         if (predicted > double(options.cellBudget)) {
             out.stopReason = "depth " + std::to_string(next) + " would visit about " + number(predicted) +
                              " cells, past the cell budget of " + std::to_string(options.cellBudget);
             break;
+        }
+        if (WorkMeter* meter = options.meter) {
+            const double terms = double(a.ballTerms + b.ballTerms) * std::pow(growth, levels);
+            if (double(meter->terms()) + terms > double(meter->budget())) {
+                out.stopReason = "depth " + std::to_string(next) + " would sum about " + number(terms) +
+                                 " more kernel terms, past the work budget of " + number(double(meter->budget())) +
+                                 " (" + meter->option() + "; about " + number(1.2 * (double(meter->terms()) + terms)) +
+                                 " would do)";
+                break;
+            }
+            meter->setExpected(double(meter->terms()) + terms);
         }
         depth = next;
     }
