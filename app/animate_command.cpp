@@ -1,8 +1,8 @@
 // metavol animate: the scene's animation with volume preservation (paper Sect. 2 Steps 2 to 4, Sect. 4).
 #include "animate_outputs.h"
 #include "command_common.h"
-#include "graph/duty_coefficients.h"
 #include "commands.h"
+#include "graph/duty_coefficients.h"
 #include "metered_job.h"
 
 #include "error.h"
@@ -152,8 +152,8 @@ int run(const AnimateOptions& o)
                 ++exportMisses;
                 std::cerr << "metavol animate: warning: frame " << f.frame << ": the mesh "
                           << (c.closed ? "volume " + human(*c.volumeCgal) + " differs from the frame's volume " +
-                                             human(f.totalVolume) + " by more than the " +
-                                             human(c.allowedDifference) + " the error models allow"
+                                             human(f.totalVolume) + " by more than the " + human(c.allowedDifference) +
+                                             " the error models allow"
                                        : std::string("is not closed; its volume is not measured"))
                           << "\n";
             }
@@ -209,26 +209,26 @@ int run(const AnimateOptions& o)
         j["seconds"] = seconds;
         std::cout << j.dump(2) << "\n";
     } else {
-        std::cout << "scene " << o.common.scenePath << ": " << scene.balls.size() << " balls, "
-                  << animation.frames() << " frame(s); mode " << toString(options.mode) << ", weights "
-                  << (options.mode == PreserveMode::Global ? "equal" : toString(options.localWeights))
-                  << ", control " << toString(options.solver.control) << ", solver "
-                  << toString(options.solver.method) << ", targets " << toString(options.target) << ", tolerance "
-                  << human(options.solver.tolerance) << "\n";
+        std::cout << "scene " << o.common.scenePath << ": " << scene.balls.size() << " balls, " << animation.frames()
+                  << " frame(s); mode " << toString(options.mode) << ", weights "
+                  << (options.mode == PreserveMode::Global ? "equal" : toString(options.localWeights)) << ", control "
+                  << toString(options.solver.control) << ", solver " << toString(options.solver.method) << ", targets "
+                  << toString(options.target) << ", tolerance " << human(options.solver.tolerance) << "\n";
         std::cout << "lattice leaf edge " << human(animation.leafEdge()) << " (frame 0's estimated relative error "
                   << human(animation.latticeError()) << ")\n";
         if (std::isnan(animation.trueVolumeBound()))
-            std::cout << "each set's true volume: no bound (the lattice was given with --eps, so nothing estimates its error)\n";
+            std::cout << "each set's true volume: no bound (the lattice was given with --eps, so nothing estimates its "
+                         "error)\n";
         else
             std::cout << "each set's true volume stays within " << human(animation.trueVolumeBound())
                       << " (relative) of its target\n";
-        std::cout << "total volume: frame 0 " << human(firstTotal) << ", last frame " << human(lastTotal)
-                  << "; drift " << human(firstTotal > 0 ? (lastTotal - firstTotal) / firstTotal : 0)
-                  << " (largest " << human(maxDrift) << ")\n";
-        std::cout << setCount << " set-frames, " << solvedSets << " solved, " << evaluations
-                  << " volume evaluations (" << human(solvedSets ? double(solvedEvaluations) / double(solvedSets) : 0)
-                  << " per solved set), " << human(stepped > 0 ? 1000 * solveSeconds / stepped : 0)
-                  << " ms per frame; " << unreached << " set-frame(s) missed the target\n";
+        std::cout << "total volume: frame 0 " << human(firstTotal) << ", last frame " << human(lastTotal) << "; drift "
+                  << human(firstTotal > 0 ? (lastTotal - firstTotal) / firstTotal : 0) << " (largest "
+                  << human(maxDrift) << ")\n";
+        std::cout << setCount << " set-frames, " << solvedSets << " solved, " << evaluations << " volume evaluations ("
+                  << human(solvedSets ? double(solvedEvaluations) / double(solvedSets) : 0) << " per solved set), "
+                  << human(stepped > 0 ? 1000 * solveSeconds / stepped : 0) << " ms per frame; " << unreached
+                  << " set-frame(s) missed the target\n";
     }
     return 0;
 }
@@ -240,9 +240,11 @@ Action addAnimateCommand(CLI::App& app)
     auto o = std::make_shared<AnimateOptions>();
     CLI::App* cmd = app.add_subcommand("animate", "run the scene's animation with volume preservation (Sect. 2, 4)");
     addSceneArgument(*cmd, o->common);
-    cmd->add_option("--mode", o->mode, "none, global (equal weights, Fig. 7) or local (Sect. 4.2); default: the scene's")
+    cmd->add_option("--mode", o->mode,
+                    "none, global (equal weights, Fig. 7) or local (Sect. 4.2); default: the scene's")
         ->check(CLI::IsMember(enumNames<PreserveMode>()));
-    cmd->add_option("--coefficients", o->coefficients, "c0,c1,... for local mode (the rest are 0); default: the scene's");
+    cmd->add_option("--coefficients", o->coefficients,
+                    "c0,c1,... for local mode (the rest are 0); default: the scene's");
     cmd->add_option("--weights", o->weights,
                     "local duties: walks (the paper's walk counts, G = sum c_s A^s) or hops (c indexed by the BFS "
                     "distance from the moving balls)")
@@ -270,13 +272,15 @@ Action addAnimateCommand(CLI::App& app)
                     "choose the lattice by refining frame 0 to this estimated relative error (default: a sixth of the "
                     "tolerance, so that each set's true volume stays within the tolerance)")
         ->check(positiveNumber());
-    cmd->add_option("--csv", o->csvPath, "per frame and set: frame,set,balls,target,volume,rel_error,mu,evaluations,seconds");
+    cmd->add_option("--csv", o->csvPath,
+                    "per frame and set: frame,set,balls,target,volume,rel_error,mu,evaluations,seconds");
     cmd->add_option("--params", o->paramsPath, "per frame and ball: frame,ball,x,y,z,radius,density,weight,set");
     cmd->add_option("--export", o->exportDir,
                     "write into DIR one mesh per frame (frame_NNNN.vtp), the ParaView time series metavol.pvd, each "
                     "frame's scene with its adjusted R and q (frame_NNNN.json) and volumes.csv (each frame's volume "
                     "against the CGAL and VTK volumes of its mesh)");
-    cmd->add_option("--export-resolution", o->exportResolution, "cells along the longest axis of each exported frame's grid")
+    cmd->add_option("--export-resolution", o->exportResolution,
+                    "cells along the longest axis of each exported frame's grid")
         ->check(CLI::Range(4, 4096))
         ->capture_default_str();
     addTermBudgetOption(*cmd, o->termBudget);

@@ -90,7 +90,8 @@ std::string dataDirectory()
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
     if (!ec) {
         // Installed (PREFIX/bin/metavol beside PREFIX/share/metavol/data), then the build tree (build/bin).
-        for (const fs::path& candidate : {exe.parent_path() / "../share/metavol/data", exe.parent_path() / "../../data"})
+        for (const fs::path& candidate :
+             {exe.parent_path() / "../share/metavol/data", exe.parent_path() / "../../data"})
             if (fs::exists(candidate / "default.json", ec))
                 return fs::weakly_canonical(candidate, ec).string();
     }

@@ -67,5 +67,4 @@ std::string dataDirectory();
 // The bundled default scene, default.json in dataDirectory().
 std::string defaultScenePath();
 
-
 } // namespace mv::app

@@ -103,8 +103,8 @@ int run(const GraphOptions& o)
 {
     ThreadLimit limit(o.common.threads);
     const Scene scene = loadScene(o.common);
-    const MetaballGraph g =
-        namingScene(o.common.scenePath, [&] { return buildMetaballGraph(scene.ballsAtFrame(o.common.frame), o.edgeBudget); });
+    const MetaballGraph g = namingScene(
+        o.common.scenePath, [&] { return buildMetaballGraph(scene.ballsAtFrame(o.common.frame), o.edgeBudget); });
     const Partition components = connectedComponents(g);
     std::ostringstream out;
     if (o.common.json)
@@ -120,7 +120,8 @@ int run(const GraphOptions& o)
 Action addGraphCommand(CLI::App& app)
 {
     auto o = std::make_shared<GraphOptions>();
-    CLI::App* cmd = app.add_subcommand("graph", "the metaball graph of a frame: edges, components, matrices (Sect. 4.1)");
+    CLI::App* cmd =
+        app.add_subcommand("graph", "the metaball graph of a frame: edges, components, matrices (Sect. 4.1)");
     addSceneArgument(*cmd, o->common);
     addFrameOption(*cmd, o->common);
     cmd->add_option("--edge-budget", o->edgeBudget,

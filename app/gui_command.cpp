@@ -32,12 +32,14 @@ Action addGuiCommand(CLI::App& app)
                     "drag a ball N steps around a circle through the same path as the mouse (edit, recompute, "
                     "redraw), print the updates per second and quit")
         ->check(CLI::Range(1, 100000));
-    cmd->add_option("--ball", o->dragBall, "ball dragged by --measure-drag")->check(CLI::NonNegativeNumber)
+    cmd->add_option("--ball", o->dragBall, "ball dragged by --measure-drag")
+        ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     cmd->add_option("--screenshot", o->screenshot,
                     "save a PNG of the whole window once the preserved frames are computed, and quit");
-    cmd->add_option("--raise", o->raiseDock, "panel brought to the front: balls, components, matrices, parameters, "
-                                             "octree, volume_plot");
+    cmd->add_option("--raise", o->raiseDock,
+                    "panel brought to the front: balls, components, matrices, parameters, "
+                    "octree, volume_plot");
     cmd->add_option("--lecture", o->lecture, "open in lecture mode at step N (1..6; F6 steps on, Esc leaves)")
         ->check(CLI::Range(1, 6));
     cmd->add_flag("--no-preserve", o->noPreserve, "start with volume preservation off");

@@ -8,7 +8,8 @@ namespace mv::app {
 namespace {
 
 std::atomic<WorkMeter*> guarded{nullptr};
-struct sigaction previousInt {}, previousTerm {};
+struct sigaction previousInt {
+}, previousTerm{};
 
 extern "C" void askToStop(int signal)
 {

@@ -44,7 +44,8 @@ std::string JobProgress::line(double seconds) const
 {
     const double terms = double(meter_.terms());
     const double expected = meter_.expected();
-    std::string text = "metavol " + label_ + ": " + human(std::round(seconds)) + " s, " + human(terms) + " kernel terms";
+    std::string text =
+        "metavol " + label_ + ": " + human(std::round(seconds)) + " s, " + human(terms) + " kernel terms";
     if (expected > terms && terms > 0) {
         const double share = terms / expected;
         const double left = seconds * (1 - share) / share;
@@ -54,8 +55,8 @@ std::string JobProgress::line(double seconds) const
                    std::string(size_t(kBarWidth - filled), ' ') + "] " + human(std::round(100 * share)) + " %, ETA " +
                    human(std::round(left)) + " s";
         } else {
-            text += " (" + human(std::round(100 * share)) + " % of the predicted work, about " + human(std::round(left)) +
-                    " s left)";
+            text += " (" + human(std::round(100 * share)) + " % of the predicted work, about " +
+                    human(std::round(left)) + " s left)";
         }
     }
     return text;

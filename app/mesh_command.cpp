@@ -16,8 +16,8 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
 namespace mv::app {
@@ -26,8 +26,8 @@ namespace {
 
 struct MeshOptions {
     CommonOptions common;
-    int resolution = 128;   // cells along the grid's longest axis
-    double cellEdge = 0;    // > 0: instead of --resolution
+    int resolution = 128; // cells along the grid's longest axis
+    double cellEdge = 0;  // > 0: instead of --resolution
     std::string outPath;
     std::string scenePath;  // the frame's scene JSON, when given
     double relError = 1e-4; // the subdivision's target
@@ -110,7 +110,8 @@ void printSummary(const Scene& scene, const FrameCrossCheck& c, const Isosurface
                   << c.rejectedTriangles << " non-manifold triangles)\n";
     if (c.relativeDifference)
         std::cout << "relative difference " << human(*c.relativeDifference) << "; expected extraction error "
-                  << human(c.extraction.expected) << " (" << human(c.extraction.expected / std::max(1e-300, c.volumeVtk))
+                  << human(c.extraction.expected) << " ("
+                  << human(c.extraction.expected / std::max(1e-300, c.volumeVtk))
                   << " relative), corrected mesh volume " << human(c.extraction.correctedVolume) << ": "
                   << (c.withinExpectedError ? "within" : "NOT within") << " the expected error\n";
     std::cout << c.components.graphComponents << " graph component(s) (Sect. 4.1), " << c.components.surfaces
@@ -158,8 +159,9 @@ int run(MeshOptions& o)
     job.meter.refuseIfPredictedOver(extractionTerms, "the extraction after the subdivision");
     job.meter.setExpected(double(job.meter.terms()) + extractionTerms);
     if (!v.converged && !o.quiet)
-        std::cerr << "metavol mesh: warning: " << o.common.scenePath << ": the subdivision stopped short of --rel-error "
-                  << human(o.relError) << ": " << v.stopReason << "\n";
+        std::cerr << "metavol mesh: warning: " << o.common.scenePath
+                  << ": the subdivision stopped short of --rel-error " << human(o.relError) << ": " << v.stopReason
+                  << "\n";
     const SubdivisionVolume sub{v.estimate.volume, v.estimate.lower, v.estimate.upper, v.estimate.estimatedError};
     const double subdivisionSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -185,7 +187,8 @@ int run(MeshOptions& o)
     if (!o.quiet) {
         if (!c.closed)
             std::cerr << "metavol mesh: warning: " << o.outPath << ": the mesh is not closed (" << c.borderEdges
-                      << " border edges, " << c.rejectedTriangles << " non-manifold triangles); its volume is not measured\n";
+                      << " border edges, " << c.rejectedTriangles
+                      << " non-manifold triangles); its volume is not measured\n";
         else if (!c.withinExpectedError)
             std::cerr << "metavol mesh: warning: " << o.common.scenePath << " frame " << o.common.frame
                       << ": the mesh volume " << human(*c.volumeCgal) << " and the subdivision volume "

@@ -12,7 +12,7 @@ namespace {
 uint64_t wholeTerms(double budget)
 {
     return budget >= double(std::numeric_limits<uint64_t>::max()) ? std::numeric_limits<uint64_t>::max()
-                                                                   : uint64_t(std::ceil(budget));
+                                                                  : uint64_t(std::ceil(budget));
 }
 
 } // namespace

@@ -37,7 +37,7 @@ constexpr double kDefaultRelError = 1e-4;
 
 // What one run reports, whichever way it was controlled.
 struct Report {
-    VolumeResult result;         // cells, depth, lattice, evaluations and seconds
+    VolumeResult result; // cells, depth, lattice, evaluations and seconds
     double volume = 0;
     double lower = 0, upper = 0; // certified
     const ControlledVolume* controlled = nullptr;
@@ -137,8 +137,8 @@ Report fixedRun(const Field& field, SubdivisionOptions s, const VolumeOptions& o
     return namingScene(o.common.scenePath, [&] {
         const PredictedWork predicted = predictWork(field, s);
         if (predicted.cells > double(s.cellBudget))
-            throw BudgetError("this subdivision would visit about " + human(predicted.cells) + " cells, past the budget of " +
-                              std::to_string(s.cellBudget) +
+            throw BudgetError("this subdivision would visit about " + human(predicted.cells) +
+                              " cells, past the budget of " + std::to_string(s.cellBudget) +
                               " (--cell-budget); use a smaller --depth, a larger --eps or --rel-error");
         s.meter->setExpected(double(s.meter->terms()) + predicted.terms);
         s.meter->refuseIfPredictedOver(predicted.terms, "this subdivision");
@@ -153,7 +153,8 @@ int run(VolumeOptions& o)
     if (chosen > 1)
         throw InputError("--eps, --depth and --rel-error exclude each other: give one");
     if (o.certified && (o.eps > 0 || o.depth >= 0))
-        throw InputError("--certified refines until the certified bounds meet --rel-error: it excludes --eps and --depth");
+        throw InputError(
+            "--certified refines until the certified bounds meet --rel-error: it excludes --eps and --depth");
     if (chosen == 0)
         o.relError = kDefaultRelError;
     ThreadLimit limit(o.common.threads);

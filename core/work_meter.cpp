@@ -17,7 +17,9 @@ std::string raisedBudget(double need)
 
 } // namespace
 
-WorkMeter::WorkMeter(uint64_t termBudget, std::string option) : budget_(termBudget), option_(std::move(option)) {}
+WorkMeter::WorkMeter(uint64_t termBudget, std::string option) : budget_(termBudget), option_(std::move(option))
+{
+}
 
 WorkMeter::WorkMeter(const WorkMeter& job, int)
     : budget_(job.terms() < job.budget() ? job.budget() - job.terms() : 0), option_(job.option()), job_(&job)
@@ -47,10 +49,10 @@ void WorkMeter::throwIfStopped() const
     if (terms() > budget_) {
         const double need = expected();
         throw BudgetStop("stopped after " + human(double(terms())) + " kernel terms summed, past the work budget of " +
-                          human(double(budget_)) + " (" + option_ + ")" +
-                          (need > double(budget_) ? "; the job needs about " + human(need) : "") +
-                          "; raise " + option_ + (need > double(budget_) ? " to " + raisedBudget(need) : "") +
-                          " or ask for less work; nothing was written");
+                         human(double(budget_)) + " (" + option_ + ")" +
+                         (need > double(budget_) ? "; the job needs about " + human(need) : "") + "; raise " + option_ +
+                         (need > double(budget_) ? " to " + raisedBudget(need) : "") +
+                         " or ask for less work; nothing was written");
     }
 }
 

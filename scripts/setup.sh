@@ -13,6 +13,7 @@ packages=(
   xvfb xauth libgl1-mesa-dri         # windows under Xvfb on llvmpipe
   clang libclang-rt-14-dev           # libFuzzer and sanitizers
   dpkg-dev file                      # cpack -G DEB: dpkg-shlibdeps finds the runtime dependencies
+  clang-format clang-tidy            # scripts/lint.sh: style (CI) and static checks
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -3,7 +3,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+# Style first: it takes a second, and a format diff fails the run.
+bash scripts/lint.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMETAVOL_STRICT_WARNINGS=ON
 cmake --build build -j2
 (
   cd build

@@ -62,7 +62,10 @@ void BallDragger::attach(const Vec3& centre, double size)
     d_->widget->EnabledOn();
 }
 
-void BallDragger::detach() { d_->widget->EnabledOff(); }
+void BallDragger::detach()
+{
+    d_->widget->EnabledOff();
+}
 
 void BallDragger::place(const Vec3& centre)
 {

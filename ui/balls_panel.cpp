@@ -21,7 +21,10 @@ QTableWidgetItem* numberItem(double v, bool editable)
     return item;
 }
 
-QColor toQColor(const Rgb& c) { return QColor::fromRgbF(c[0], c[1], c[2]); }
+QColor toQColor(const Rgb& c)
+{
+    return QColor::fromRgbF(c[0], c[1], c[2]);
+}
 
 } // namespace
 

@@ -34,11 +34,8 @@ void ComponentsPanel::setSnapshot(const FrameSnapshot& snapshot)
             members += (k ? ", " : "") + QString::number(set[k]);
         if (set.size() > 24)
             members += ", ...";
-        const QString text = QString("set %1: %2 ball%3  {%4}")
-                                 .arg(s + 1)
-                                 .arg(set.size())
-                                 .arg(set.size() == 1 ? "" : "s")
-                                 .arg(members);
+        const QString text =
+            QString("set %1: %2 ball%3  {%4}").arg(s + 1).arg(set.size()).arg(set.size() == 1 ? "" : "s").arg(members);
         QPixmap swatch(14, 14);
         const Rgb c = setColour(s);
         swatch.fill(QColor::fromRgbF(c[0], c[1], c[2]));

@@ -20,10 +20,9 @@ constexpr std::array<Criterion, 3> kCriteria{Criterion::Range, Criterion::Interv
 constexpr std::array<const char*, 3> kTitles{"range (Fig. 2)", "interval (Sect. 3.1)", "tight (Sect. 3.2)"};
 } // namespace
 
-CriteriaText fillCriteriaViews(std::array<std::unique_ptr<SceneView>, 3>& views, const Scene& scene,
-                                             int frame, const std::vector<Ball>& balls,
-                                             const ViewParameters& parameters, int depthLimit, bool resetCameras,
-                                             const SectionPlane& section)
+CriteriaText fillCriteriaViews(std::array<std::unique_ptr<SceneView>, 3>& views, const Scene& scene, int frame,
+                               const std::vector<Ball>& balls, const ViewParameters& parameters, int depthLimit,
+                               bool resetCameras, const SectionPlane& section)
 {
     CriteriaText text;
     LayerSet layers;

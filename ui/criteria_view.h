@@ -49,10 +49,9 @@ struct CriteriaText {
 
 // Fills the three views of a window with the criteria, each with its counts per level at its side; shared by
 // CriteriaView and `metavol render --criteria`.
-CriteriaText fillCriteriaViews(std::array<std::unique_ptr<SceneView>, 3>& views, const Scene& scene,
-                                             int frame, const std::vector<Ball>& balls,
-                                             const ViewParameters& parameters, int depthLimit, bool resetCameras,
-                                             const SectionPlane& section = {});
+CriteriaText fillCriteriaViews(std::array<std::unique_ptr<SceneView>, 3>& views, const Scene& scene, int frame,
+                               const std::vector<Ball>& balls, const ViewParameters& parameters, int depthLimit,
+                               bool resetCameras, const SectionPlane& section = {});
 
 // The counts per level as lines of columns: level, inside, undetermined (finest), split, outside.
 std::string levelTable(const std::vector<LevelCounts>& levels);

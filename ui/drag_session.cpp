@@ -20,7 +20,10 @@ void DragSession::end()
     before_.clear();
 }
 
-int DragSession::undoKey() const { return kMergeDragBase + (serial_ & 0xfffff); }
+int DragSession::undoKey() const
+{
+    return kMergeDragBase + (serial_ & 0xfffff);
+}
 
 void DragSession::resolve(const Scene& scene, int frame, PreserveOptions options, double leafEdge)
 {

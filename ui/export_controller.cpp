@@ -51,7 +51,7 @@ void ExportController::addActions(QMenu* menu)
         if (!path.isEmpty())
             viewScreenshotTo(path);
     });
-    shot->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
+    shot->setShortcut(QKeySequence(int(Qt::CTRL) | Qt::Key_P));
     menu->addAction("Screenshot of the &window (PNG)...", this, [this, parent] {
         const QString path =
             QFileDialog::getSaveFileName(parent, "Window screenshot", "metavol-window.png", "PNG images (*.png)");
@@ -169,11 +169,15 @@ bool ExportController::seriesTo(const QString& directory)
             progress.setValue(int(k));
             QApplication::processEvents();
             if (progress.wasCanceled()) {
-                window_.statusBar()->showMessage(QString("time series cancelled after %1 frame(s)").arg(k), 8000);
+                window_.statusBar()->showMessage(QString("time series cancelled after %1 frame(s): %2")
+                                                     .arg(k)
+                                                     .arg(QString::fromStdString(exporter.leftBehind())),
+                                                 8000);
                 return false;
             }
             exporter.addPreservedFrame(frames[k], series->leafEdge, 0.0);
         }
+        exporter.finish(); // the .pvd and volumes.csv, only once every frame is there
         progress.setValue(int(frames.size()));
         window_.statusBar()->showMessage(QString("%1 frames written; open %2 in ParaView")
                                              .arg(frames.size())

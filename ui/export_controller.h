@@ -21,11 +21,11 @@ public:
 
     void addActions(QMenu* menu);
 
-    bool viewScreenshotTo(const QString& path);                     // the 3D picture alone
-    bool widgetScreenshotTo(QWidget* widget, const QString& path);  // a panel or the whole window
-    bool meshTo(const QString& path);                               // the shown frame's isosurface (.vtp .ply .obj .stl)
-    bool seriesTo(const QString& directory);                        // every preserved frame, metavol.pvd, volumes.csv
-    bool csvTo(const QString& setsPath, const QString& ballsPath);  // animate's --csv and --params tables
+    bool viewScreenshotTo(const QString& path);                    // the 3D picture alone
+    bool widgetScreenshotTo(QWidget* widget, const QString& path); // a panel or the whole window
+    bool meshTo(const QString& path);                              // the shown frame's isosurface (.vtp .ply .obj .stl)
+    bool seriesTo(const QString& directory);                       // every preserved frame, metavol.pvd, volumes.csv
+    bool csvTo(const QString& setsPath, const QString& ballsPath); // animate's --csv and --params tables
     // The preserved animation as an Ogg Theora video (.ogv), with the view's layers and camera, 720 pixels
     // high at the view's aspect; with progress and Cancel (false when cancelled or failed).
     bool videoTo(const QString& path);

@@ -34,14 +34,14 @@ struct FrameSnapshot {
     Box octreeRoot;              // the recorded octree's root cube, in scene coordinates
     LeafRule leaf = LeafRule::Quadratic; // the rule behind the octree's leaf fractions
     std::vector<LevelCounts> levels;
-    double seconds = 0;          // computing this snapshot
+    double seconds = 0; // computing this snapshot
 
     // The isosurface {F = 0} when asked for and the mesh module is built: triangles as plain arrays.
     bool hasSurface = false;
-    std::vector<float> surfacePoints;      // x y z per point
+    std::vector<float> surfacePoints;       // x y z per point
     std::vector<uint32_t> surfaceTriangles; // three point indices per triangle, outward
-    std::vector<float> surfaceNormals;     // per point, outward
-    std::optional<double> cgalVolume;      // CGAL's volume of the mesh, when it is closed
+    std::vector<float> surfaceNormals;      // per point, outward
+    std::optional<double> cgalVolume;       // CGAL's volume of the mesh, when it is closed
     double surfaceSeconds = 0;
 };
 
@@ -49,7 +49,10 @@ struct FrameSnapshot {
 bool surfaceAvailable();
 
 // Whether the view offers this layer in this build: the isosurface needs the mesh module.
-inline bool layerAvailable(Layer layer) { return layer != Layer::Surface || surfaceAvailable(); }
+inline bool layerAvailable(Layer layer)
+{
+    return layer != Layer::Surface || surfaceAvailable();
+}
 
 // The layers of the window's first picture: the liquid, the thing MetaVol is about, with the centres, the
 // graph and the cube; the influence spheres would hide it.

@@ -12,7 +12,8 @@ namespace mv::ui {
 
 FrameStatus::FrameStatus(QStatusBar* bar)
     : volume_(new QLabel(bar)), preserve_(new QLabel(bar)), sets_(new QLabel(bar)), time_(new QLabel(bar)),
-      preview_(new QLabel("<b>preview</b> while it moves: linear leaf rule, coarse surface; full frame when it stops", bar))
+      preview_(
+          new QLabel("<b>preview</b> while it moves: linear leaf rule, coarse surface; full frame when it stops", bar))
 {
     volume_->setObjectName("statusVolume");
     preview_->setObjectName("statusPreview");

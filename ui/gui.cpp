@@ -80,7 +80,10 @@ QDockWidget* raisePanel(MainWindow& window, const std::string& name)
     return dock;
 }
 
-bool isBatch(const GuiOptions& options) { return options.measureDragSteps > 0 || !options.screenshotPath.empty(); }
+bool isBatch(const GuiOptions& options)
+{
+    return options.measureDragSteps > 0 || !options.screenshotPath.empty();
+}
 
 // What a batch run does once the window stands: measure, screenshot, and close without asking to save.
 int runBatch(MainWindow& window, const GuiOptions& options, QDockWidget* shown)

@@ -7,8 +7,8 @@ class QDockWidget;
 namespace mv::ui {
 
 struct GuiOptions {
-    std::string scenePath;      // opened at start; empty: an empty scene
-    int measureDragSteps = 0;   // > 0: drag a ball that many steps, print the rate, and quit
+    std::string scenePath;    // opened at start; empty: an empty scene
+    int measureDragSteps = 0; // > 0: drag a ball that many steps, print the rate, and quit
     int measureDragBall = 0;
     std::string screenshotPath; // non-empty: save a screenshot of the whole window, and quit
     int frame = 0;              // shown first

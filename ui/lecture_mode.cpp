@@ -25,17 +25,23 @@ struct LectureStep {
 };
 
 constexpr std::array<LectureStep, LectureMode::kSteps> kStepTable{{
-    {"Step 1 (Sect. 2): move the balls along their paths", {true, true, false, false, false, true, true, false},
+    {"Step 1 (Sect. 2): move the balls along their paths",
+     {true, true, false, false, false, true, true, false},
      "balls"},
     {"Step 2 (Sect. 4.1): classify the balls into sets: components of the metaball graph",
-     {true, false, true, false, false, true, true, false}, "components"},
+     {true, false, true, false, false, true, true, false},
+     "components"},
     {"Step 3 (Appendix): take the union with the previous frame's partition",
-     {true, false, true, false, false, true, true, false}, "components"},
+     {true, false, true, false, false, true, true, false},
+     "components"},
     {"Step 4 (Sect. 4.2): assign the weights w = d / sum d, d from G = sum c_s A^s",
-     {true, false, true, false, false, true, true, false}, "matrices"},
+     {true, false, true, false, false, true, true, false},
+     "matrices"},
     {"Step 5 (Sect. 2 Step 4): search for mu per set: R, q <- (1 + w mu) R, q",
-     {true, true, false, false, false, true, true, false}, "volume_plot"},
-    {"Step 6 (Sect. 3, 5): extract the surface F = 0", {true, false, false, false, false, true, true, true},
+     {true, true, false, false, false, true, true, false},
+     "volume_plot"},
+    {"Step 6 (Sect. 3, 5): extract the surface F = 0",
+     {true, false, false, false, false, true, true, true},
      "volume_plot"},
 }};
 
@@ -45,22 +51,26 @@ constexpr double kLectureCaptionScale = 1.9;
 // The step's panel beside the view: the view keeps over 60 % of the window.
 constexpr double kPanelShare = 0.28;
 
-QString plural(size_t n) { return n == 1 ? "" : "s"; }
+QString plural(size_t n)
+{
+    return n == 1 ? "" : "s";
+}
 
 } // namespace
 
-LectureMode::LectureMode(MainWindow& window) : QObject(&window), window_(window) {}
+LectureMode::LectureMode(MainWindow& window) : QObject(&window), window_(window)
+{
+}
 
 void LectureMode::addActions(QMenu* menu)
 {
-    QAction* next = menu->addAction("&Next step", this, [this] {
-        window_.statusBar()->showMessage(window_.setLectureStep(step_ % kSteps + 1));
-    });
+    QAction* next = menu->addAction(
+        "&Next step", this, [this] { window_.statusBar()->showMessage(window_.setLectureStep(step_ % kSteps + 1)); });
     next->setShortcut(QKeySequence(Qt::Key_F6));
     QAction* previous = menu->addAction("&Previous step", this, [this] {
         window_.statusBar()->showMessage(window_.setLectureStep(std::max(1, step_ - 1)));
     });
-    previous->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F6));
+    previous->setShortcut(QKeySequence(int(Qt::SHIFT) | Qt::Key_F6));
     QAction* leave = menu->addAction("&Leave lecture mode", this, [this] { window_.setLectureStep(0); });
     leave->setShortcut(QKeySequence(Qt::Key_Escape));
 }
@@ -106,7 +116,7 @@ void LectureMode::enterLayout()
 {
     layoutBefore_ = window_.saveState();
     for (QToolBar* bar : window_.findChildren<QToolBar*>())
-        bar->hide(); // the step sets the layers
+        bar->hide();             // the step sets the layers
     window_.statusBar()->hide(); // the caption says what the step shows
 }
 

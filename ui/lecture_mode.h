@@ -35,8 +35,7 @@ public:
     int step() const { return step_; }
     // What the current step changes in the frame's picture: the caption with the step's numbers, and at
     // step 3 the sets coloured by the union partition that preservation adjusts.
-    void decorate(SceneView& view, const Scene& scene, const FrameSnapshot& snapshot,
-                  const FrameResult* result) const;
+    void decorate(SceneView& view, const Scene& scene, const FrameSnapshot& snapshot, const FrameResult* result) const;
 
 private:
     void enterLayout();

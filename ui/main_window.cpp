@@ -124,7 +124,11 @@ void MainWindow::connectPanels()
         redraw();
     });
     ParametersPanel* parameters = panels_.parameters;
-    const auto edited = [this](auto change) { Scene after = scene_; change(after); return after; };
+    const auto edited = [this](auto change) {
+        Scene after = scene_;
+        change(after);
+        return after;
+    };
     connect(parameters, &ParametersPanel::kernelEdited, this, [this, edited](const QString& k) {
         editScene(edited([&](Scene& s) { s.kernel = k.toStdString(); }), "Kernel " + k);
     });
@@ -216,7 +220,8 @@ bool MainWindow::saveSceneAs(const QString& path)
 
 void MainWindow::editScene(const Scene& after, const QString& text, int mergeKey)
 {
-    undo_->push(new SceneEditCommand(text, scene_, after, [this](const Scene& s) { applyScene(s); }, mergeKey));
+    undo_->push(new SceneEditCommand(
+        text, scene_, after, [this](const Scene& s) { applyScene(s); }, mergeKey));
 }
 
 void MainWindow::moveBall(int ball, const Vec3& centre)
@@ -294,9 +299,9 @@ void MainWindow::selectCell(int cell)
     } else {
         try {
             const Field field(snapshot_.balls, kernelByName(scene_.kernel), scene_.threshold);
-            panels_.octree->showCell(snapshot_, cell,
-                                     inspectCell(field, snapshot_.octree.cells[size_t(cell)].box,
-                                                 parameters_.subdivision.criterion));
+            panels_.octree->showCell(
+                snapshot_, cell,
+                inspectCell(field, snapshot_.octree.cells[size_t(cell)].box, parameters_.subdivision.criterion));
         } catch (const std::exception& e) {
             errors_.report("Cannot inspect the cell", QString::fromStdString(e.what()));
         }
@@ -393,7 +398,10 @@ void MainWindow::open()
         openScene(path);
 }
 
-bool MainWindow::save() { return path_.isEmpty() ? saveAs() : saveSceneAs(path_); }
+bool MainWindow::save()
+{
+    return path_.isEmpty() ? saveAs() : saveSceneAs(path_);
+}
 
 bool MainWindow::saveAs()
 {
@@ -402,13 +410,20 @@ bool MainWindow::saveAs()
     return !path.isEmpty() && saveSceneAs(path);
 }
 
-void MainWindow::redraw() { viewWidget_->redraw(); }
+void MainWindow::redraw()
+{
+    viewWidget_->redraw();
+}
 
-void MainWindow::toggleFullScreen() { isFullScreen() ? showNormal() : showFullScreen(); }
+void MainWindow::toggleFullScreen()
+{
+    isFullScreen() ? showNormal() : showFullScreen();
+}
 
 void MainWindow::onBallEdited(int ball, int column, double value)
 {
-    static_assert(BallsPanel::Density - BallsPanel::X == int(BallValue::Density), "the table's columns in BallValue order");
+    static_assert(BallsPanel::Density - BallsPanel::X == int(BallValue::Density),
+                  "the table's columns in BallValue order");
     const auto which = BallValue(column - BallsPanel::X);
     Scene after = scene_;
     try {
@@ -450,7 +465,8 @@ void MainWindow::updateCriteria()
     if (!criteria_)
         return;
     try {
-        criteria_->setFrame(scene_, frame_, snapshot_.balls, parameters_, panels_.octree->depthLimit(), view_.section());
+        criteria_->setFrame(scene_, frame_, snapshot_.balls, parameters_, panels_.octree->depthLimit(),
+                            view_.section());
     } catch (const std::exception& e) {
         errors_.report("Cannot compare the criteria", QString::fromStdString(e.what()));
     }
@@ -463,7 +479,10 @@ QString MainWindow::setLectureStep(int step)
     return caption;
 }
 
-int MainWindow::lectureStep() const { return lecture_->step(); }
+int MainWindow::lectureStep() const
+{
+    return lecture_->step();
+}
 
 void MainWindow::startSeries()
 {
@@ -473,9 +492,15 @@ void MainWindow::startSeries()
     worker_->start(scene_, preserveOptionsFor(scene_, parameters_));
 }
 
-bool MainWindow::previewing() const { return drag_.active() || timeline_->playing(); }
+bool MainWindow::previewing() const
+{
+    return drag_.active() || timeline_->playing();
+}
 
-void MainWindow::beginDrag() { drag_.begin(snapshot_.balls); }
+void MainWindow::beginDrag()
+{
+    drag_.begin(snapshot_.balls);
+}
 
 void MainWindow::endDrag()
 {

@@ -110,7 +110,7 @@ private:
     void onBallEdited(int ball, int column, double value);
     void startSeries();
     bool previewing() const; // a drag or playback: the cheaper picture (previewParameters)
-    void updateCriteria(); // the criteria window, while open, follows the frame and the section
+    void updateCriteria();   // the criteria window, while open, follows the frame and the section
 
     Scene scene_;
     QString path_;

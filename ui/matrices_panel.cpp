@@ -70,7 +70,8 @@ QWidget* makeTable(const Grid& g, QWidget* parent)
             item->setToolTip(QString("row %1, column %2: %3").arg(g.rowLabels[r], g.columnLabels[c], g.text[r][c]));
             table->setItem(int(r), int(c), item);
         }
-    table->horizontalHeader()->setDefaultSectionSize(std::max(28, 9 * int(g.text.empty() ? 2 : g.text[0][0].size() + 2)));
+    table->horizontalHeader()->setDefaultSectionSize(
+        std::max(28, 9 * int(g.text.empty() ? 2 : g.text[0][0].size() + 2)));
     table->verticalHeader()->setDefaultSectionSize(22);
     table->resizeColumnsToContents();
     return table;
@@ -101,10 +102,11 @@ protected:
     {
         const int r = e->pos().y() / scale_, c = e->pos().x() / scale_;
         if (r >= 0 && c >= 0 && size_t(r) < grid_.rowLabels.size() && size_t(c) < grid_.columnLabels.size())
-            QToolTip::showText(e->globalPos(), QString("row %1, column %2: %3")
-                                                   .arg(grid_.rowLabels[size_t(r)], grid_.columnLabels[size_t(c)],
-                                                        grid_.text[size_t(r)][size_t(c)]),
-                               this);
+            QToolTip::showText(
+                e->globalPos(),
+                QString("row %1, column %2: %3")
+                    .arg(grid_.rowLabels[size_t(r)], grid_.columnLabels[size_t(c)], grid_.text[size_t(r)][size_t(c)]),
+                this);
     }
 
 private:

@@ -183,13 +183,25 @@ void OctreePanel::showCell(const FrameSnapshot& snapshot, int index, const CellI
             .arg(leaf));
 }
 
-QString OctreePanel::cellText() const { return cellText_->text(); }
+QString OctreePanel::cellText() const
+{
+    return cellText_->text();
+}
 
-void OctreePanel::clearCell() { cellText_->setText("<i>Ctrl+click a cell in the view (octree layer on) to inspect it.</i>"); }
+void OctreePanel::clearCell()
+{
+    cellText_->setText("<i>Ctrl+click a cell in the view (octree layer on) to inspect it.</i>");
+}
 
-void OctreePanel::setDepthLimit(int level) { slider_->setValue(level); }
+void OctreePanel::setDepthLimit(int level)
+{
+    slider_->setValue(level);
+}
 
-int OctreePanel::depthLimit() const { return slider_->value(); }
+int OctreePanel::depthLimit() const
+{
+    return slider_->value();
+}
 
 void OctreePanel::setSection(const SectionPlane& section)
 {

@@ -8,9 +8,9 @@ namespace mv::ui {
 
 struct RenderRequest {
     int frame = 0;
-    int width = 1200;  // pixels
-    int height = 800;  // pixels
-    LayerSet layers;   // the window's defaults
+    int width = 1200;    // pixels
+    int height = 800;    // pixels
+    LayerSet layers;     // the window's defaults
     int depthLimit = -1; // octree levels shown; -1: all recorded
     bool influenceWireframe = false;
     bool criteria = false; // the octree under range, interval and tight side by side (layers ignored)

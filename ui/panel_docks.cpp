@@ -17,8 +17,7 @@ namespace {
 
 // Each panel scrolls inside its dock, so that the docks' minimum sizes do not add up past a laptop's or a
 // projector's screen (they summed to 1500 x 1062).
-QDockWidget* dock(QMainWindow& window, QWidget* panel, const QString& title, const char* name,
-                  Qt::DockWidgetArea area)
+QDockWidget* dock(QMainWindow& window, QWidget* panel, const QString& title, const char* name, Qt::DockWidgetArea area)
 {
     auto* d = new QDockWidget(title, &window);
     d->setObjectName(name);
@@ -63,7 +62,8 @@ void sizePanelDocks(QMainWindow& window)
     constexpr double kRightShare = 0.27, kLeftShare = 0.21, kPlotShare = 0.17;
     const auto dock = [&](const char* name) { return window.findChild<QDockWidget*>(name); };
     const int w = window.width(), h = window.height();
-    window.resizeDocks({dock("balls"), dock("parameters")}, {int(kRightShare * w), int(kLeftShare * w)}, Qt::Horizontal);
+    window.resizeDocks({dock("balls"), dock("parameters")}, {int(kRightShare * w), int(kLeftShare * w)},
+                       Qt::Horizontal);
     window.resizeDocks({dock("balls"), dock("components")}, {int(0.55 * h), int(0.25 * h)}, Qt::Vertical);
     window.resizeDocks({dock("parameters"), dock("octree")}, {int(0.35 * h), int(0.5 * h)}, Qt::Vertical);
     window.resizeDocks({dock("volume_plot")}, {int(kPlotShare * h)}, Qt::Vertical);

@@ -58,7 +58,8 @@ ParametersPanel::ParametersPanel(QWidget* parent)
     mode_->addItem("none", int(PreserveMode::None));
     mode_->addItem("global (Fig. 7)", int(PreserveMode::Global));
     mode_->addItem("local (Fig. 8)", int(PreserveMode::Local));
-    mode_->setToolTip("none: the balls move and the volume drifts; global: equal weights in a set; local: G = sum c_s A^s");
+    mode_->setToolTip(
+        "none: the balls move and the volume drifts; global: equal weights in a set; local: G = sum c_s A^s");
     coefficients_->setToolTip("c_0, c_1, ... for local mode (Sect. 4.2), e.g. 4, 4, 2, 0.2; c_0 > 0, all >= 0");
     tolerance_->setRange(1e-7, 0.1);
     tolerance_->setDecimals(7);

@@ -11,9 +11,15 @@ constexpr int kMaxRecent = 8;
 constexpr const char* kKey = "recentFiles";
 } // namespace
 
-RecentFiles::RecentFiles(QMenu* menu, QObject* parent) : QObject(parent), menu_(menu) { rebuildMenu(); }
+RecentFiles::RecentFiles(QMenu* menu, QObject* parent) : QObject(parent), menu_(menu)
+{
+    rebuildMenu();
+}
 
-QStringList RecentFiles::files() const { return QSettings().value(kKey).toStringList(); }
+QStringList RecentFiles::files() const
+{
+    return QSettings().value(kKey).toStringList();
+}
 
 void RecentFiles::add(const QString& path)
 {

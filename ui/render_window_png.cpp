@@ -25,8 +25,8 @@ void writeRenderWindowPng(vtkRenderWindow* window, const std::string& path)
     vtkUnsignedCharArray* bytes = writer->GetResult();
     if (!bytes || bytes->GetNumberOfTuples() == 0)
         throw IoError(path + ": PNG encoding failed");
-    writeFileAtomically(path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
-                                          size_t(bytes->GetNumberOfTuples())));
+    writeFileAtomically(
+        path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)), size_t(bytes->GetNumberOfTuples())));
 }
 
 } // namespace mv::ui

@@ -8,11 +8,20 @@ SceneEditCommand::SceneEditCommand(const QString& text, Scene before, Scene afte
 {
 }
 
-void SceneEditCommand::undo() { apply_(before_); }
+void SceneEditCommand::undo()
+{
+    apply_(before_);
+}
 
-void SceneEditCommand::redo() { apply_(after_); }
+void SceneEditCommand::redo()
+{
+    apply_(after_);
+}
 
-int SceneEditCommand::id() const { return mergeKey_; }
+int SceneEditCommand::id() const
+{
+    return mergeKey_;
+}
 
 bool SceneEditCommand::mergeWith(const QUndoCommand* other)
 {

@@ -12,8 +12,8 @@
 #include <vtkCellPicker.h>
 #include <vtkClipPolyData.h>
 #include <vtkFloatArray.h>
-#include <vtkNew.h>
 #include <vtkMapper.h>
+#include <vtkNew.h>
 #include <vtkOutlineSource.h>
 #include <vtkPlane.h>
 #include <vtkPointData.h>
@@ -205,10 +205,7 @@ struct SceneView::Internals {
         selectedCell->SetVisibility(cell);
     }
 
-    void updateCaption()
-    {
-        overlays.setCaption(userCaption.empty() ? formatCaption(scene, snapshot) : userCaption);
-    }
+    void updateCaption() { overlays.setCaption(userCaption.empty() ? formatCaption(scene, snapshot) : userCaption); }
 
     void applyVisibility()
     {
@@ -220,7 +217,10 @@ struct SceneView::Internals {
     }
 };
 
-SceneView::SceneView() : d_(std::make_unique<Internals>()) { d_->applyVisibility(); }
+SceneView::SceneView() : d_(std::make_unique<Internals>())
+{
+    d_->applyVisibility();
+}
 
 SceneView::~SceneView() = default;
 
@@ -248,7 +248,10 @@ void SceneView::setLayers(const LayerSet& layers)
     d_->applyVisibility();
 }
 
-const LayerSet& SceneView::layers() const { return d_->layers; }
+const LayerSet& SceneView::layers() const
+{
+    return d_->layers;
+}
 
 void SceneView::setDepthLimit(int level)
 {
@@ -259,7 +262,10 @@ void SceneView::setDepthLimit(int level)
     d_->applyVisibility();
 }
 
-int SceneView::depthLimit() const { return d_->depthLimit; }
+int SceneView::depthLimit() const
+{
+    return d_->depthLimit;
+}
 
 void SceneView::setInfluenceWireframe(bool wireframe)
 {
@@ -278,7 +284,10 @@ void SceneView::setSection(const SectionPlane& section)
     d_->applyVisibility();
 }
 
-const SectionPlane& SceneView::section() const { return d_->section; }
+const SectionPlane& SceneView::section() const
+{
+    return d_->section;
+}
 
 void SceneView::setSelectedBall(int ball)
 {
@@ -298,9 +307,15 @@ void SceneView::setCaption(const std::string& caption)
     d_->updateCaption();
 }
 
-void SceneView::setFontScale(double scale) { d_->overlays.setFontScale(scale); }
+void SceneView::setFontScale(double scale)
+{
+    d_->overlays.setFontScale(scale);
+}
 
-void SceneView::setSideText(const std::string& text) { d_->overlays.setSideText(text); }
+void SceneView::setSideText(const std::string& text)
+{
+    d_->overlays.setSideText(text);
+}
 
 void SceneView::resetCamera()
 {
@@ -341,7 +356,10 @@ void SceneView::setCameraPose(const CameraPose& pose)
     d_->renderer->ResetCameraClippingRange();
 }
 
-vtkRenderer* SceneView::renderer() const { return d_->renderer; }
+vtkRenderer* SceneView::renderer() const
+{
+    return d_->renderer;
+}
 
 void SceneView::prepareRender()
 {
@@ -375,8 +393,9 @@ int SceneView::pickBall(int x, int y) const
     const auto& balls = d_->snapshot.balls;
     for (size_t i = 0; i < balls.size(); ++i) {
         // A centre is small: it takes clicks a little around it.
-        const double t = std::min(centres ? rayHit(from, dir, balls[i].center, 1.5 * d_->balls.centreRadius()) : nearest,
-                                  influence ? rayHit(from, dir, balls[i].center, balls[i].radius) : nearest);
+        const double t =
+            std::min(centres ? rayHit(from, dir, balls[i].center, 1.5 * d_->balls.centreRadius()) : nearest,
+                     influence ? rayHit(from, dir, balls[i].center, balls[i].radius) : nearest);
         if (t < nearest) {
             nearest = t;
             best = int(i);

@@ -45,6 +45,9 @@ void SeriesProgress::started(int frames)
     show();
 }
 
-void SeriesProgress::stopped() { hide(); }
+void SeriesProgress::stopped()
+{
+    hide();
+}
 
 } // namespace mv::ui

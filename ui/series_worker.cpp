@@ -6,7 +6,9 @@
 
 namespace mv::ui {
 
-SeriesWorker::SeriesWorker(QObject* parent) : QObject(parent) {}
+SeriesWorker::SeriesWorker(QObject* parent) : QObject(parent)
+{
+}
 
 SeriesWorker::~SeriesWorker()
 {
@@ -69,7 +71,10 @@ void SeriesWorker::cancel()
         cancel_->store(true);
 }
 
-bool SeriesWorker::running() const { return thread_ && thread_->isRunning(); }
+bool SeriesWorker::running() const
+{
+    return thread_ && thread_->isRunning();
+}
 
 void SeriesWorker::wait()
 {

@@ -106,13 +106,25 @@ void Timeline::showFrame(int frame)
     number_->setValue(frame);
 }
 
-void Timeline::setPlaying(bool on) { play_->setChecked(on); }
+void Timeline::setPlaying(bool on)
+{
+    play_->setChecked(on);
+}
 
-bool Timeline::playing() const { return play_->isChecked(); }
+bool Timeline::playing() const
+{
+    return play_->isChecked();
+}
 
-double Timeline::framesPerSecond() const { return kBaseFramesPerSecond * speed_->currentData().toDouble(); }
+double Timeline::framesPerSecond() const
+{
+    return kBaseFramesPerSecond * speed_->currentData().toDouble();
+}
 
-void Timeline::step(int delta) { emit frameRequested(std::clamp(frame_ + delta, 0, frames_ - 1)); }
+void Timeline::step(int delta)
+{
+    emit frameRequested(std::clamp(frame_ + delta, 0, frames_ - 1));
+}
 
 void Timeline::updatePlayButton(bool on)
 {

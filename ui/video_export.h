@@ -12,11 +12,11 @@
 namespace mv::ui {
 
 struct VideoRequest {
-    int width = 1280;              // pixels; Theora's 4:2:0 colour wants even sizes (odd ones are rounded down)
+    int width = 1280; // pixels; Theora's 4:2:0 colour wants even sizes (odd ones are rounded down)
     int height = 720;
-    int framesPerSecond = 24;      // the paper's animations are made at 24
-    LayerSet layers;               // the window's defaults
-    int depthLimit = -1;           // octree levels shown; -1: all recorded
+    int framesPerSecond = 24;         // the paper's animations are made at 24
+    LayerSet layers;                  // the window's defaults
+    int depthLimit = -1;              // octree levels shown; -1: all recorded
     std::optional<CameraPose> camera; // the window's view; none: framed as `metavol render` frames a scene
     ViewParameters parameters;
 };

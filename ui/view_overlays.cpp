@@ -36,8 +36,9 @@ std::vector<Entry> legendEntries(const FrameSnapshot& snapshot, const LayerSet& 
     if (layers[Layer::Centres] || layers[Layer::Influence]) {
         for (size_t s = 0; s < listed; ++s) {
             const size_t n = snapshot.sets[s].size();
-            entries.push_back({"set " + std::to_string(s + 1) + " (" + std::to_string(n) + (n == 1 ? " ball)" : " balls)"),
-                               setColour(s)});
+            entries.push_back(
+                {"set " + std::to_string(s + 1) + " (" + std::to_string(n) + (n == 1 ? " ball)" : " balls)"),
+                 setColour(s)});
         }
         if (snapshot.sets.size() > listed)
             entries.push_back({"... " + std::to_string(snapshot.sets.size() - listed) + " more sets", {0.5, 0.5, 0.5}});
@@ -47,9 +48,10 @@ std::vector<Entry> legendEntries(const FrameSnapshot& snapshot, const LayerSet& 
     if (layers[Layer::Octree]) {
         const auto [coarsest, finest] = levels;
         if (coarsest < finest) {
-            entries.push_back({"inside, level " + std::to_string(coarsest) + " (coarse)",
-                               insideShade(coarsest, coarsest, finest)});
-            entries.push_back({"inside, level " + std::to_string(finest) + " (fine)", insideShade(finest, coarsest, finest)});
+            entries.push_back(
+                {"inside, level " + std::to_string(coarsest) + " (coarse)", insideShade(coarsest, coarsest, finest)});
+            entries.push_back(
+                {"inside, level " + std::to_string(finest) + " (fine)", insideShade(finest, coarsest, finest)});
         } else {
             entries.push_back({"inside cell", kInsideColour});
         }
@@ -132,7 +134,10 @@ void ViewOverlays::buildLegend(const FrameSnapshot& snapshot, const LayerSet& la
     d_->legend->SetVisibility(layers[Layer::Legend] && !entries.empty());
 }
 
-void ViewOverlays::setCaption(const std::string& text) { d_->caption->SetInput(text.c_str()); }
+void ViewOverlays::setCaption(const std::string& text)
+{
+    d_->caption->SetInput(text.c_str());
+}
 
 void ViewOverlays::setSideText(const std::string& text)
 {

@@ -36,8 +36,14 @@ ViewParameters previewParameters(ViewParameters p, bool octreeShown)
     return p;
 }
 
-const char* layerName(Layer layer) { return kLayers[size_t(layer)].name; }
-const char* layerTitle(Layer layer) { return kLayers[size_t(layer)].title; }
+const char* layerName(Layer layer)
+{
+    return kLayers[size_t(layer)].name;
+}
+const char* layerTitle(Layer layer)
+{
+    return kLayers[size_t(layer)].title;
+}
 
 std::optional<Layer> layerFromName(const std::string& name)
 {

@@ -18,15 +18,15 @@ struct ViewParameters {
         s.depth = 6; // interactive at drops-38: about 20k cells, a few ms
         return s;
     }();
-    double relError = 0;            // > 0: refine the volume until this estimated relative error (depth ignored)
-    int maxRecordedDepth = 7;       // the octree layer and the cell counts stop here (memory and drawing)
+    double relError = 0;      // > 0: refine the volume until this estimated relative error (depth ignored)
+    int maxRecordedDepth = 7; // the octree layer and the cell counts stop here (memory and drawing)
     size_t maxRecordedCells = 2'000'000;
-    bool surface = false;           // extract the isosurface (the window asks while its layer is on)
-    int meshResolution = 64;        // isosurface grid cells along the longest axis
-    bool checkMesh = true;          // CGAL's volume of the mesh, for the status bar
-    bool recordOctree = true;       // the octree's cells for its layers and panel; false: the root cell only
+    bool surface = false;     // extract the isosurface (the window asks while its layer is on)
+    int meshResolution = 64;  // isosurface grid cells along the longest axis
+    bool checkMesh = true;    // CGAL's volume of the mesh, for the status bar
+    bool recordOctree = true; // the octree's cells for its layers and panel; false: the root cell only
     WeightScheme weights = WeightScheme::Walks; // local mode's duties (Sect. 4.2): walk counts or hop classes
-    Control control = Control::RQ;  // what mu scales: R and q (the paper), q alone (Murta and Miller) or R alone
+    Control control = Control::RQ; // what mu scales: R and q (the paper), q alone (Murta and Miller) or R alone
 };
 
 // A cheaper picture while the mouse drags a ball: the volume without certified bounds and with the linear

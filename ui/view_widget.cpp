@@ -57,7 +57,10 @@ ViewWidget::ViewWidget(SceneView& view, QWidget* parent)
     };
 }
 
-ViewWidget::~ViewWidget() { dragger_.reset(); }
+ViewWidget::~ViewWidget()
+{
+    dragger_.reset();
+}
 
 void ViewWidget::redraw()
 {
@@ -70,13 +73,25 @@ void ViewWidget::redraw()
     });
 }
 
-void ViewWidget::render() { view_.render(); }
+void ViewWidget::render()
+{
+    view_.render();
+}
 
-void ViewWidget::attachHandle(const Vec3& centre, double size) { dragger_->attach(centre, size); }
+void ViewWidget::attachHandle(const Vec3& centre, double size)
+{
+    dragger_->attach(centre, size);
+}
 
-void ViewWidget::detachHandle() { dragger_->detach(); }
+void ViewWidget::detachHandle()
+{
+    dragger_->detach();
+}
 
-void ViewWidget::placeHandle(const Vec3& centre) { dragger_->place(centre); }
+void ViewWidget::placeHandle(const Vec3& centre)
+{
+    dragger_->place(centre);
+}
 
 void ViewWidget::pick(const QPoint& at, bool cellPick)
 {

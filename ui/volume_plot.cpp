@@ -77,7 +77,10 @@ void VolumePlot::setFrame(int frame)
     rebuild();
 }
 
-const std::vector<VolumePlot::Line>& VolumePlot::lines() const { return d_->lines; }
+const std::vector<VolumePlot::Line>& VolumePlot::lines() const
+{
+    return d_->lines;
+}
 
 void VolumePlot::rebuild()
 {
@@ -97,8 +100,10 @@ void VolumePlot::rebuild()
     };
     std::vector<Spec> specs;
     Spec target{{"target (sum of sets)", {}}, {0.1, 0.1, 0.1}, 2.0f, vtkPen::DASH_LINE};
-    Spec reached{{std::string("reached, ") + toString(s->options.mode) + " preservation", {}}, {0.16, 0.42, 0.80},
-                 2.5f, vtkPen::SOLID_LINE};
+    Spec reached{{std::string("reached, ") + toString(s->options.mode) + " preservation", {}},
+                 {0.16, 0.42, 0.80},
+                 2.5f,
+                 vtkPen::SOLID_LINE};
     Spec none{{"without preservation", {}}, {0.85, 0.25, 0.2}, 2.0f, vtkPen::SOLID_LINE};
     for (size_t f = 0; f < n; ++f) {
         target.line.y.push_back(s->preserved[f].totalTarget);

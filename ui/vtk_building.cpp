@@ -20,7 +20,10 @@ vtkSmartPointer<vtkActor> makeActor(vtkPolyData* data)
     return actor;
 }
 
-void setColour(vtkActor* actor, const Rgb& c) { actor->GetProperty()->SetColor(c[0], c[1], c[2]); }
+void setColour(vtkActor* actor, const Rgb& c)
+{
+    actor->GetProperty()->SetColor(c[0], c[1], c[2]);
+}
 
 void setPolyInput(vtkActor* actor, vtkPolyData* data)
 {

@@ -38,7 +38,7 @@ void WindowMenus::createFileMenu()
     file->addSeparator();
     QAction* close = file->addAction("&Close", &window_, &QWidget::close);
     close->setObjectName("close");
-    close->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_W));
+    close->setShortcut(QKeySequence(int(Qt::CTRL) | Qt::Key_W));
     file->addAction("&Quit", &window_, &QWidget::close)->setShortcut(QKeySequence::Quit);
 }
 
@@ -64,7 +64,7 @@ void WindowMenus::createViewMenu()
         a->setObjectName(QString("layer_") + layerName(layer));
         a->setCheckable(true);
         a->setChecked(window_.view().layers()[layer]);
-        a->setShortcut(QKeySequence(Qt::CTRL | Qt::Key(Qt::Key_1 + int(i))));
+        a->setShortcut(QKeySequence(int(Qt::CTRL) | (Qt::Key_1 + int(i))));
         a->setToolTip(QString("%1 (%2)").arg(layerTitle(layer), a->shortcut().toString()));
         a->setEnabled(layerAvailable(layer));
         a->setVisible(layerAvailable(layer));
@@ -81,21 +81,24 @@ void WindowMenus::createViewMenu()
         window_.view().setInfluenceWireframe(on);
         window_.redraw();
     });
-    view_->addAction("&Reset camera", &window_, [this] {
-        window_.view().resetCamera();
-        window_.redraw();
-    })->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    view_
+        ->addAction("&Reset camera", &window_,
+                    [this] {
+                        window_.view().resetCamera();
+                        window_.redraw();
+                    })
+        ->setShortcut(QKeySequence(int(Qt::CTRL) | Qt::Key_R));
     QAction* fullScreen = view_->addAction("&Full screen", &window_, &MainWindow::toggleFullScreen);
     fullScreen->setObjectName("fullScreen");
     fullScreen->setShortcut(QKeySequence(Qt::Key_F11));
     view_->addAction("&Criteria side by side (Fig. 2 vs Sect. 3.2)", &window_, [this] { window_.showCriteria(); })
-        ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
+        ->setShortcut(QKeySequence(int(Qt::CTRL) | Qt::Key_K));
     view_->addSeparator();
     preserve_ = view_->addAction("&Preserve volume (animation and drags)");
     preserve_->setObjectName("preserve");
     preserve_->setCheckable(true);
     preserve_->setChecked(true);
-    preserve_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    preserve_->setShortcut(QKeySequence(int(Qt::CTRL) | Qt::Key_E));
     connect(preserve_, &QAction::toggled, &window_, &MainWindow::setPreserve);
     bar->addSeparator();
     bar->addAction(preserve_);

@@ -22,7 +22,7 @@ struct BallArrays {
 };
 
 struct FieldSample {
-    double value = 0;           // F(p)
+    double value = 0;             // F(p)
     Vec3 gradient = Vec3::Zero(); // grad F(p)
 };
 

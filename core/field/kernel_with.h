@@ -143,8 +143,7 @@ public:
         }
         return sum;
     }
-    Range tightSum(const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids,
-                   size_t n) const final
+    Range tightSum(const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids, size_t n) const final
     {
         double lb = 0, ub = 0;
         for (size_t k = 0; k < n; ++k) {
@@ -222,8 +221,8 @@ public:
         gradient[2] = gz;
         return sum;
     }
-    double sampleSecondOrderSum(const double p[3], const BallView& b, const uint32_t* ids, size_t n,
-                                double gradient[3], double hessian[6]) const final
+    double sampleSecondOrderSum(const double p[3], const BallView& b, const uint32_t* ids, size_t n, double gradient[3],
+                                double hessian[6]) const final
     {
         double sum = 0, g[3] = {}, h[6] = {};
         for (size_t k = 0; k < n; ++k) {

@@ -30,7 +30,8 @@ SpatialIndex::SpatialIndex(const std::vector<Ball>& balls)
     const double maxBins = 64.0 * double(balls.size()) + 64.0;
     const Vec3 extent = bounds.size();
     while ((std::floor(extent.x() / binSize_) + 1) * (std::floor(extent.y() / binSize_) + 1) *
-               (std::floor(extent.z() / binSize_) + 1) > maxBins)
+               (std::floor(extent.z() / binSize_) + 1) >
+           maxBins)
         binSize_ *= 1.5;
     origin_ = bounds.lo;
     for (int a = 0; a < 3; ++a)

@@ -31,8 +31,8 @@ public:
     Range naturalRangeSq(double uLo, double uHi) const override
     {
         const Interval u(uLo, uHi);
-        const Interval f = Interval(-4.0 / 9.0) * u * u * u + Interval(17.0 / 9.0) * u * u -
-                           Interval(22.0 / 9.0) * u + Interval(1.0);
+        const Interval f =
+            Interval(-4.0 / 9.0) * u * u * u + Interval(17.0 / 9.0) * u * u - Interval(22.0 / 9.0) * u + Interval(1.0);
         return {f.lower(), f.upper()};
     }
 };

@@ -49,8 +49,8 @@ void checkFloatRange(const SampleGrid& grid, const std::string& scenePath)
         why = "the grid's cells are " + human(grid.cellEdge) + " across, below the " + human(kSmallestCellEdge) +
               " that the single-precision points of mesh files resolve";
     else if (relative < kSmallestRelativeCell)
-        why = "the grid's cells (" + human(grid.cellEdge) + ") are too small beside the coordinates (" + human(largest) +
-              ") for single-precision points to keep them apart";
+        why = "the grid's cells (" + human(grid.cellEdge) + ") are too small beside the coordinates (" +
+              human(largest) + ") for single-precision points to keep them apart";
     if (!why.empty())
         throw InputError(scenePath + ": " + why +
                          "; scale the scene (centres and radii by one factor) or move it near the origin, then "

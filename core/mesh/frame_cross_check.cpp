@@ -52,7 +52,8 @@ FrameCrossCheck crossCheckSurface(const Field& field, const Isosurface& surface,
     if (c.volumeCgal) {
         const double v = *c.volumeCgal;
         const double diff = std::abs(v - subdivision.volume);
-        c.relativeDifference = subdivision.volume != 0 ? diff / std::abs(subdivision.volume) : (v == 0 ? 0.0 : INFINITY);
+        c.relativeDifference =
+            subdivision.volume != 0 ? diff / std::abs(subdivision.volume) : (v == 0 ? 0.0 : INFINITY);
         c.libraryDifference = v != 0 ? std::abs(v - c.volumeVtk) / std::abs(v) : std::abs(c.volumeVtk);
         c.withinExpectedError = diff <= c.allowedDifference;
     }

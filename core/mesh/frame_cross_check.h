@@ -14,7 +14,7 @@ struct SubdivisionVolume {
     double volume = 0; // the estimate
     double lower = 0;  // the enclosure: lower <= V <= upper
     double upper = 0;
-    double error = 0;  // estimated absolute error of volume (error control's estimate; 0 if unknown)
+    double error = 0; // estimated absolute error of volume (error control's estimate; 0 if unknown)
 };
 
 // One frame's cross-check: the subdivision's volume against two measures of the extracted surface.
@@ -22,7 +22,7 @@ struct FrameCrossCheck {
     SubdivisionVolume subdivision;
     size_t points = 0;
     size_t triangles = 0;
-    bool closed = false;         // CGAL::is_closed and every triangle accepted
+    bool closed = false; // CGAL::is_closed and every triangle accepted
     size_t rejectedTriangles = 0;
     size_t borderEdges = 0;
     SurfaceComponents components;

@@ -9,9 +9,9 @@
 
 #include <vtkDoubleArray.h>
 #include <vtkFlyingEdges3D.h>
-#include <vtkPointData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkSampleFunction.h>
 
@@ -89,7 +89,8 @@ vtkSmartPointer<vtkImageData> sampleNarrowBand(const Field& field, const SampleG
         for (int j = 0; j < by; ++j)
             for (int i = 0; i < bx; ++i) {
                 const CellState st = state[(size_t(k) * by + j) * bx + i];
-                const int i1 = std::min((i + 1) * kBandBlock, g.cells[0]), j1 = std::min((j + 1) * kBandBlock, g.cells[1]),
+                const int i1 = std::min((i + 1) * kBandBlock, g.cells[0]),
+                          j1 = std::min((j + 1) * kBandBlock, g.cells[1]),
                           k1 = std::min((k + 1) * kBandBlock, g.cells[2]);
                 for (int z = k * kBandBlock; z <= k1; ++z)
                     for (int y = j * kBandBlock; y <= j1; ++y)

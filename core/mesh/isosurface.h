@@ -21,7 +21,7 @@ constexpr int kBandBlock = 4; // cells along a narrow band block's edge
 struct Isosurface {
     TriangleMesh mesh;
     SampleGrid grid;
-    uint64_t evaluations = 0; // field evaluations (one per sample evaluated, plus one per point for normals)
+    uint64_t evaluations = 0;  // field evaluations (one per sample evaluated, plus one per point for normals)
     double sampleSeconds = 0;  // vtkSampleFunction, or the narrow band's classification and evaluation
     double contourSeconds = 0; // vtkFlyingEdges3D and the copy into the mesh
     double normalSeconds = 0;

@@ -69,9 +69,9 @@ struct PreservingAnimation::State {
     SetSolver solver;
     double latticeError = 0;
     int frames = 1;
-    int frame = 0; // the next frame to compute
-    std::vector<Ball> balls;   // after the last computed frame
-    Partition blocks;          // components of the last frame's final graph
+    int frame = 0;           // the next frame to compute
+    std::vector<Ball> balls; // after the last computed frame
+    Partition blocks;        // components of the last frame's final graph
     std::vector<double> blockTarget, blockVolume;
 
     State(const Scene& s, PreserveOptions o)
@@ -82,7 +82,8 @@ struct PreservingAnimation::State {
             throw InputError("the tolerance must be > 0, got " + std::to_string(options.solver.tolerance));
         if (options.mode == PreserveMode::Local)
             if (const auto problem = coefficientProblem(options.coefficients))
-                throw InputError("local mode's coefficient c_" + std::to_string(problem->index) + ": " + problem->reason);
+                throw InputError("local mode's coefficient c_" + std::to_string(problem->index) + ": " +
+                                 problem->reason);
     }
 
     // Frame 0: the lattice, the partition, and every set's measured volume as its target.

@@ -27,18 +27,18 @@ struct EnumNames<TargetRule> {
 struct PreserveOptions {
     PreserveMode mode = PreserveMode::Global;
     WeightScheme localWeights = WeightScheme::Walks; // local mode's duties; global mode uses Equal
-    std::vector<double> coefficients{4, 4, 2, 1};     // c_0, c_1, ... (local mode)
-    SolverOptions solver;                             // method and control; solver.tolerance is the user's
-                                                      // tolerance tau on the true volume (see below)
+    std::vector<double> coefficients{4, 4, 2, 1};    // c_0, c_1, ... (local mode)
+    SolverOptions solver;                            // method and control; solver.tolerance is the user's
+                                                     // tolerance tau on the true volume (see below)
     TargetRule target = TargetRule::Carried;
-    double eps = 0;            // lattice leaf edge (scene units); 0: chosen at frame 0 from latticeRelError
+    double eps = 0;             // lattice leaf edge (scene units); 0: chosen at frame 0 from latticeRelError
     double latticeRelError = 0; // frame 0's whole scene is refined until its estimated relative error is at
                                 // most this, and that leaf edge stays for every frame; 0: tau / 6
     LeafRule measureLeaf = LeafRule::Quadratic; // the sets' measure (SetVolumeOptions::leaf); the window's drag
                                                 // preview takes the cheaper linear rule
-    int frames = 0;            // frames to run; 0: the scene's animation.frames
-    uint64_t cellBudget = kDefaultCellBudget; // per volume measurement
-    WorkMeter* meter = nullptr; // the whole run's kernel terms, every measurement's; nullptr: unmetered
+    int frames = 0;                             // frames to run; 0: the scene's animation.frames
+    uint64_t cellBudget = kDefaultCellBudget;   // per volume measurement
+    WorkMeter* meter = nullptr;                 // the whole run's kernel terms, every measurement's; nullptr: unmetered
 };
 
 // How the tolerance tau on the true volume is shared. The solver stops within tau / 2 of the target in the
@@ -64,11 +64,11 @@ struct SetResult {
     double target = 0;           // the volume the set must keep
     double volume = 0;           // reached
     double mu = 0;
-    int evaluations = 0;         // volume measurements spent on the set this frame
+    int evaluations = 0; // volume measurements spent on the set this frame
     double seconds = 0;
-    bool solved = false;         // mu was searched for
-    bool reached = true;         // |volume - target| <= tolerance * target
-    int merges = 0;              // sets solved apart and joined by their grown radii, then solved again
+    bool solved = false; // mu was searched for
+    bool reached = true; // |volume - target| <= tolerance * target
+    int merges = 0;      // sets solved apart and joined by their grown radii, then solved again
 
     double relativeError() const { return target > 0 ? (volume - target) / target : 0.0; }
 };
@@ -81,7 +81,7 @@ struct FrameResult {
     double totalTarget = 0; // sum of the sets' targets
     double totalVolume = 0; // sum of the sets' volumes
     int evaluations = 0;
-    double seconds = 0;     // wall time of the frame's stepping (graph, union, weights, solves)
+    double seconds = 0; // wall time of the frame's stepping (graph, union, weights, solves)
 };
 
 // Steps a scene's animation with volume preservation (paper Sect. 2 Steps 2 to 4): each frame moves the balls

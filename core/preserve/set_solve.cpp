@@ -73,11 +73,11 @@ double SetSolver::chooseLattice(const std::vector<Ball>& frame0)
         }
         return 0;
     }
-    const double wanted = options_.latticeRelError > 0 ? options_.latticeRelError
-                                                       : kLatticeShareOfTolerance * options_.solver.tolerance;
+    const double wanted =
+        options_.latticeRelError > 0 ? options_.latticeRelError : kLatticeShareOfTolerance * options_.solver.tolerance;
     double error = 0;
-    const SetVolumeOptions chosen = chooseSetLattice(frame0, kernel_, threshold_, wanted, options_.cellBudget, error,
-                                                       options_.meter);
+    const SetVolumeOptions chosen =
+        chooseSetLattice(frame0, kernel_, threshold_, wanted, options_.cellBudget, error, options_.meter);
     volume_.eps = chosen.eps;
     return error;
 }
@@ -117,9 +117,9 @@ SolvedSet SetSolver::solve(const std::vector<uint32_t>& ids, double target, cons
         solver.tolerance = tolerance_;
         solver.volumeExponent = volumeExponent(kernel_, threshold_, out.balls, solver.control);
         const std::vector<Ball> base = out.balls;
-        const SolveResult r = solveMu(
-            [&](double mu) { return measure(scaledBalls(base, out.weights, mu, solver.control)); }, target, v0,
-            out.weights, solver);
+        const SolveResult r =
+            solveMu([&](double mu) { return measure(scaledBalls(base, out.weights, mu, solver.control)); }, target, v0,
+                    out.weights, solver);
         out.result.solved = true;
         out.result.mu = r.mu;
         out.result.volume = r.volume;

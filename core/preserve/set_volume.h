@@ -11,11 +11,11 @@ namespace mv {
 // tilted placement), so that a set that did not change gives exactly the same cells and volume from frame
 // to frame and the measure moves continuously with R, q and the centres.
 struct SetVolumeOptions {
-    double eps = 0.05;                         // leaf edge of the lattice (scene units), > 0
-    Criterion criterion = Criterion::Tight;    // Sect. 3.2
-    LeafRule leaf = LeafRule::Quadratic;       // continuous in the parameters, so the solver sees no steps
-    uint64_t cellBudget = kDefaultCellBudget;  // visited cells per measurement
-    WorkMeter* meter = nullptr;                // the run's kernel terms (SubdivisionOptions::meter)
+    double eps = 0.05;                        // leaf edge of the lattice (scene units), > 0
+    Criterion criterion = Criterion::Tight;   // Sect. 3.2
+    LeafRule leaf = LeafRule::Quadratic;      // continuous in the parameters, so the solver sees no steps
+    uint64_t cellBudget = kDefaultCellBudget; // visited cells per measurement
+    WorkMeter* meter = nullptr;               // the run's kernel terms (SubdivisionOptions::meter)
 };
 
 struct SetVolume {

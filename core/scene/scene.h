@@ -35,7 +35,8 @@ enum class PreserveMode { None, Global, Local };
 
 template <>
 struct EnumNames<PreserveMode> {
-    static constexpr std::array names = {std::pair{PreserveMode::None, "none"}, std::pair{PreserveMode::Global, "global"},
+    static constexpr std::array names = {std::pair{PreserveMode::None, "none"},
+                                         std::pair{PreserveMode::Global, "global"},
                                          std::pair{PreserveMode::Local, "local"}};
 };
 
@@ -57,6 +58,5 @@ struct Scene {
     // a track's first key wins).
     std::vector<Ball> ballsAtFrame(int frame) const;
 };
-
 
 } // namespace mv

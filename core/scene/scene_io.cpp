@@ -48,10 +48,7 @@ public:
         return parent.empty() ? key : parent + "." + key;
     }
 
-    static std::string index(const std::string& parent, size_t i)
-    {
-        return parent + "[" + std::to_string(i) + "]";
-    }
+    static std::string index(const std::string& parent, size_t i) { return parent + "[" + std::to_string(i) + "]"; }
 
     void expectObject(const json& v, const std::string& path) const
     {

@@ -113,8 +113,8 @@ public:
 private:
     struct Frame {
         bool array = false;
-        size_t index = 0;    // arrays: index of the next element
-        std::string key;     // objects: the last key read
+        size_t index = 0; // arrays: index of the next element
+        std::string key;  // objects: the last key read
         std::set<std::string> keys;
     };
 

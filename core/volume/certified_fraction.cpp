@@ -123,8 +123,8 @@ Range certifiedFraction(const Field& field, const Box& cell, const uint32_t* ids
     TermSums sizes;
     field.kernel().termSums(p, lo, hi, field.arrays().view(), ids, count, sizes, nullptr);
     const double hessianSize = formSize(sizes.magnitude, reach);
-    const double slack = rounding.value(count) + rounding.gradient(count) * reach.sum() +
-                         (double(count) + 128) * kEps * hessianSize;
+    const double slack =
+        rounding.value(count) + rounding.gradient(count) * reach.sum() + (double(count) + 128) * kEps * hessianSize;
     const Range r = boxFraction(CellModel{field, ids, count, c, slack, refinement, &counted}, Vec3::Zero(), half, 0);
     if (boxes)
         *boxes += counted;

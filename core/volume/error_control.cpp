@@ -102,7 +102,8 @@ DepthEstimate estimateAtDepth(const VolumeResult& a, const VolumeResult& b, Leaf
     }
     // Levels above the root (NaN) leave their terms out; the certified cap below still holds.
     const auto term = [](double v) { return std::isnan(v) ? 0.0 : v; };
-    double error = std::max(term(std::fabs(mean[0] - mean[1]) / (f - 1)), term(std::fabs(mean[1] - mean[2]) / (f * (f - 1))));
+    double error =
+        std::max(term(std::fabs(mean[0] - mean[1]) / (f - 1)), term(std::fabs(mean[1] - mean[2]) / (f * (f - 1))));
     double fall = 1;
     for (int k = 0; k <= 2; ++k, fall *= kNoiseFallPerLevel)
         error = std::max(error, term(2 * spread[k] / fall));
@@ -113,7 +114,8 @@ DepthEstimate estimateAtDepth(const VolumeResult& a, const VolumeResult& b, Leaf
     return e;
 }
 
-ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions options, const ErrorControlOptions& control,
+ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions options,
+                                       const ErrorControlOptions& control,
                                        const std::function<void(const VolumeResult&, const DepthEstimate&)>& progress)
 {
     options.eps = 0;

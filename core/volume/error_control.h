@@ -27,13 +27,13 @@ struct DepthEstimate {
 };
 
 struct ControlledVolume {
-    VolumeResult result;  // the last pass on the first lattice (cells, depth, lattice), with its evaluations,
-                          // ball terms and seconds replaced by the totals over every pass on both lattices
+    VolumeResult result; // the last pass on the first lattice (cells, depth, lattice), with its evaluations,
+                         // ball terms and seconds replaced by the totals over every pass on both lattices
     DepthEstimate estimate;
-    bool converged = false;  // the stopping rule held (see refineToRelativeError)
-    bool certified = false;  // converged on the certified bounds (ErrorControlOptions::certified)
-    int passes = 0;          // subdivisions run
-    std::string stopReason;  // why refinement stopped when it did not converge
+    bool converged = false; // the stopping rule held (see refineToRelativeError)
+    bool certified = false; // converged on the certified bounds (ErrorControlOptions::certified)
+    int passes = 0;         // subdivisions run
+    std::string stopReason; // why refinement stopped when it did not converge
 };
 
 // The depth at which the finest cells of this placement resolve every ball: an edge at most a quarter of
@@ -56,7 +56,8 @@ DepthEstimate estimateAtDepth(const VolumeResult& a, const VolumeResult& b, Leaf
 // estimate of 0 under a positive upper bound is not converged. When the error is too large the next depth
 // is the one the convergence order predicts. It stops, and says so, before a depth whose predicted cells
 // would pass the budget or past maxDepth. progress (may be empty) hears each pass's estimate.
-ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions options, const ErrorControlOptions& control,
-                                       const std::function<void(const VolumeResult&, const DepthEstimate&)>& progress = {});
+ControlledVolume refineToRelativeError(
+    const Field& field, SubdivisionOptions options, const ErrorControlOptions& control,
+    const std::function<void(const VolumeResult&, const DepthEstimate&)>& progress = {});
 
 } // namespace mv

@@ -24,7 +24,8 @@ struct EnumNames<Criterion> {
 template <>
 struct EnumNames<CellState> {
     static constexpr std::array names = {std::pair{CellState::Undetermined, "undetermined"},
-                                         std::pair{CellState::Inside, "inside"}, std::pair{CellState::Outside, "outside"}};
+                                         std::pair{CellState::Inside, "inside"},
+                                         std::pair{CellState::Outside, "outside"}};
 };
 
 // An enclosure [lb, ub] of F over the box, from the given balls (those whose influence sphere meets the

@@ -40,7 +40,8 @@ LatticePlacement generalPlacement(int k)
     // each sequence. These constants keep every placement at least 36 degrees from each of the cube's 24
     // rotational symmetries and the placements at least 31 degrees apart (lattice_test checks it).
     const double kk = double(k);
-    const Vec3 axis(fraction(std::sqrt(2.0) + kk * std::sqrt(17.0)) - 0.5, fraction(std::sqrt(3.0) + kk * std::numbers::pi) - 0.5,
+    const Vec3 axis(fraction(std::sqrt(2.0) + kk * std::sqrt(17.0)) - 0.5,
+                    fraction(std::sqrt(3.0) + kk * std::numbers::pi) - 0.5,
                     fraction(std::sqrt(5.0) + kk * std::numbers::e) - 0.5);
     const double angle = fraction(0.6 + kk * std::numbers::phi) + 0.55;
     LatticePlacement p;

@@ -16,8 +16,8 @@ namespace mv {
 // depths cannot estimate it (docs/method.md, "Lattices").
 struct LatticePlacement {
     Eigen::Matrix3d axes = Eigen::Matrix3d::Identity(); // the lattice's axes in scene coordinates (columns)
-    Vec3 shift = Vec3::Zero();  // in [0, 1)^3: the root's offset within its margin, or the lattice's in eps
-    bool centred = false;       // the paper's root: the bounding cube of the influence spheres, no margin
+    Vec3 shift = Vec3::Zero(); // in [0, 1)^3: the root's offset within its margin, or the lattice's in eps
+    bool centred = false;      // the paper's root: the bounding cube of the influence spheres, no margin
 };
 
 // The axis-aligned root of the paper's pictures (Fig. 2, Sect. 3.2).

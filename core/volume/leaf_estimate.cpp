@@ -51,8 +51,8 @@ void planeBasis(const Vec3& n, Vec3& t1, Vec3& t2)
 constexpr int kEdgeStart[12] = {0, 2, 4, 6, 0, 1, 4, 5, 0, 1, 2, 3};
 constexpr int kEdgeAxis[12] = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2};
 // The four edges of each face: face 2 a + side lies at x_a = (side ? +half_a : -half_a).
-constexpr int kFaceEdges[6][4] = {{4, 6, 8, 10}, {5, 7, 9, 11}, {0, 2, 9, 8}, {1, 3, 11, 10},
-                                  {0, 1, 5, 4},  {2, 3, 7, 6}};
+constexpr int kFaceEdges[6][4] = {{4, 6, 8, 10},  {5, 7, 9, 11}, {0, 2, 9, 8},
+                                  {1, 3, 11, 10}, {0, 1, 5, 4},  {2, 3, 7, 6}};
 
 } // namespace
 
@@ -209,12 +209,9 @@ double leafFraction(const Field& field, const Box& cell, const uint32_t* ids, si
 int convergenceOrder(LeafRule rule)
 {
     switch (rule) {
-    case LeafRule::Half:
-        return 1;
-    case LeafRule::Linear:
-        return 2;
-    case LeafRule::Quadratic:
-        return 3;
+    case LeafRule::Half: return 1;
+    case LeafRule::Linear: return 2;
+    case LeafRule::Quadratic: return 3;
     }
     return 1;
 }

@@ -17,8 +17,8 @@ enum class LeafRule {
 
 template <>
 struct EnumNames<LeafRule> {
-    static constexpr std::array names = {std::pair{LeafRule::Quadratic, "quadratic"}, std::pair{LeafRule::Linear, "linear"},
-                                         std::pair{LeafRule::Half, "half"}};
+    static constexpr std::array names = {std::pair{LeafRule::Quadratic, "quadratic"},
+                                         std::pair{LeafRule::Linear, "linear"}, std::pair{LeafRule::Half, "half"}};
 };
 
 // The order p of the rule's error c h^p once cells resolve the surface (half 1, linear 2, quadratic 3): the

@@ -50,7 +50,8 @@ PredictedWork predictWork(const Field& field, const SubdivisionOptions& options)
         if (options.meter->stopRequested())
             options.meter->throwIfStopped(); // the probes' terms may pass the budget: refused with a figure below
     }
-    const double growth = std::clamp(double(fine.cells.visited) / std::max(double(coarse.cells.visited), 1.0), 2.0, 8.0);
+    const double growth =
+        std::clamp(double(fine.cells.visited) / std::max(double(coarse.cells.visited), 1.0), 2.0, 8.0);
     const double termGrowth = std::clamp(double(fine.ballTerms) / std::max(double(coarse.ballTerms), 1.0), 2.0, 8.0);
     return {double(fine.cells.visited) * std::pow(growth, depth - kProbe),
             double(fine.ballTerms) * std::pow(termGrowth, depth - kProbe)};

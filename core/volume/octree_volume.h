@@ -20,13 +20,13 @@ constexpr int kMaxDepth = 40;
 constexpr int kCoarseLevels = 3;
 
 struct SubdivisionOptions {
-    int depth = 8;           // smallest cell = root edge / 2^depth (used when eps <= 0)
-    double eps = 0;          // > 0: smallest cell edge in scene units, on one fixed lattice of space
+    int depth = 8;  // smallest cell = root edge / 2^depth (used when eps <= 0)
+    double eps = 0; // > 0: smallest cell edge in scene units, on one fixed lattice of space
     Criterion criterion = Criterion::Tight;
     LeafRule leaf = LeafRule::Quadratic;
     LatticePlacement placement = generalPlacement(0);
-    bool certify = true;     // certified bounds for the finest undetermined cells (costs a Hessian enclosure)
-    BoxRefinement refinement;  // how far the certified bounds split a wide finest cell
+    bool certify = true;          // certified bounds for the finest undetermined cells (costs a Hessian enclosure)
+    BoxRefinement refinement;     // how far the certified bounds split a wide finest cell
     bool successiveDepths = true; // also the estimates at depth - 1 .. depth - 3 (VolumeResult::coarser)
     uint64_t cellBudget = kDefaultCellBudget; // visited cells; the job is refused or stopped past it
     WorkMeter* meter = nullptr; // the job's kernel terms go here as they are summed; stops the pass when it
@@ -55,11 +55,11 @@ struct VolumeResult {
     bool certified = false;
     CellCounts cells;
     std::vector<LevelCounts> levels; // index = level, 0 = the root
-    uint64_t evaluations = 0; // field evaluations: 2 per inclusion test (Sect. 3.2), 1 per linear leaf
-    uint64_t ballTerms = 0;   // kernel terms summed in those evaluations
-    int depth = 0;            // levels below the root
-    double leafEdge = 0;      // edge of the finest cells
-    LatticeFrame lattice;     // where the cells lie
+    uint64_t evaluations = 0;        // field evaluations: 2 per inclusion test (Sect. 3.2), 1 per linear leaf
+    uint64_t ballTerms = 0;          // kernel terms summed in those evaluations
+    int depth = 0;                   // levels below the root
+    double leafEdge = 0;             // edge of the finest cells
+    LatticeFrame lattice;            // where the cells lie
     double seconds = 0;
     // The estimates that runs at depth - 1, depth - 2, depth - 3 on the same lattice would give (NaN above
     // the root, or when not asked for), gathered in the same pass: successive depths for error control.
@@ -88,9 +88,9 @@ struct OctreeCell {
     int level = 0;
     CellState state = CellState::Undetermined; // undetermined and level < depth: the cell was split
     bool split = false;
-    Range enclosure;      // the criterion's [lb, ub] of F over the cell
-    uint32_t balls = 0;   // balls kept (their influence sphere meets the cell)
-    double fraction = 0;  // leaf estimate of a finest undetermined cell, else 0 or 1
+    Range enclosure;       // the criterion's [lb, ub] of F over the cell
+    uint32_t balls = 0;    // balls kept (their influence sphere meets the cell)
+    double fraction = 0;   // leaf estimate of a finest undetermined cell, else 0 or 1
     Range certified{0, 0}; // a finest undetermined cell's certified fraction; [0, 0] or [1, 1] otherwise
 };
 

@@ -402,8 +402,7 @@ private:
                 continue; // a child that meets no sphere is outside: F = -T0 there
             sums.evaluations += 2;
             sums.ballTerms += 2 * meets[c];
-            const CellState state =
-                classify(Range{sumsOf[c].lo - t0, sumsOf[c].hi - t0}, rounding_.value(meets[c]));
+            const CellState state = classify(Range{sumsOf[c].lo - t0, sumsOf[c].hi - t0}, rounding_.value(meets[c]));
             if (state == CellState::Inside) {
                 ++sums.insideAt[size_t(depth_)];
             } else if (state == CellState::Undetermined) {
@@ -463,8 +462,8 @@ private:
     LatticeFrame frame_;
     Field local_; // the balls in lattice coordinates
     RoundingBound rounding_;
-    double edges_[kMaxDepth + 2] = {};  // cell edge per level
-    int64_t span_[kMaxDepth + 2] = {};  // finest cells along an edge, per level
+    double edges_[kMaxDepth + 2] = {}; // cell edge per level
+    int64_t span_[kMaxDepth + 2] = {}; // finest cells along an edge, per level
     std::atomic<uint64_t> visitedShared_{0};
     std::atomic<bool> overBudget_{false};
 };

@@ -64,7 +64,8 @@ int main(int argc, char** argv)
                 "the turned square sheets, grids and clusters to 1e-6, compared at targets 1e-3 and 1e-4)\n\n",
                 family.size(), certified ? " --certified" : "");
     if (rows)
-        std::printf("| scene | balls | target | depth | true error | estimated | s | |\n|---|---|---|---|---|---|---|---|\n");
+        std::printf(
+            "| scene | balls | target | depth | true error | estimated | s | |\n|---|---|---|---|---|---|---|---|\n");
     for (const test::FamilyScene& s : family) {
         const double truth = reference(s);
         const Field field(s.balls, kernelByName(s.kernel), s.threshold);
@@ -91,14 +92,17 @@ int main(int argc, char** argv)
             if (estimate < error)
                 t.worstUnder = std::max(t.worstUnder, estimate > 0 ? error / estimate : INFINITY);
             if (rows)
-                std::printf("| %s | %zu | %.0e | %d | %.2e | %.2e | %.3f | %s |\n", s.name.c_str(), s.balls.size(), target,
-                            v.result.depth, error, estimate, seconds,
-                            !v.converged ? "not converged" : error > target ? "OVER THE TARGET"
-                                                         : error > estimate ? "under-estimated" : "");
+                std::printf("| %s | %zu | %.0e | %d | %.2e | %.2e | %.3f | %s |\n", s.name.c_str(), s.balls.size(),
+                            target, v.result.depth, error, estimate, seconds,
+                            !v.converged       ? "not converged"
+                            : error > target   ? "OVER THE TARGET"
+                            : error > estimate ? "under-estimated"
+                                               : "");
             std::fflush(stdout);
         }
     }
-    std::printf("\n| target | runs | worst true / target | estimate covers | worst under-estimate | not converged | time (s) |\n"
+    std::printf("\n| target | runs | worst true / target | estimate covers | worst under-estimate | not converged | "
+                "time (s) |\n"
                 "|---|---|---|---|---|---|---|\n");
     int over = 0;
     for (const auto& [target, t] : tally) {

@@ -3,19 +3,19 @@
 // moving. Goal: drops-38 at <= 40 ms per frame on 2 cores with <= 5 volume evaluations per solved set.
 //
 // Run: build/bin/metavol_preserve_bench [--threads N] [--frames-blob N]
-#include "preserve/animation.h"
 #include "bench/scene_family.h"
 #include "field/kernel.h"
 #include "oracle/reference_cache.h"
 #include "oracle/scene_oracle.h"
+#include "preserve/animation.h"
 #include "test_support.h"
 
 #include <tbb/global_control.h>
 
 #include <algorithm>
-#include <ctime>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <memory>
 #include <string>
 
@@ -189,16 +189,18 @@ int main(int argc, char** argv)
 
     const Scene drops = test::loadData("drops-38.json");
     const Scene blob = movingBlob(blobFrames);
-    std::printf("tolerance 1e-4, %d thread(s); global mode (the scenes' preserve block), R and q controlled\n", threads);
-    std::printf("| scene | solver | frames | leaf edge | ms/frame (mean) | ms/frame (max) | CPU ms/frame | solved set-frames | "
-                "evaluations per solved set | evaluations per set-frame | largest drift | missed |\n");
+    std::printf("tolerance 1e-4, %d thread(s); global mode (the scenes' preserve block), R and q controlled\n",
+                threads);
+    std::printf(
+        "| scene | solver | frames | leaf edge | ms/frame (mean) | ms/frame (max) | CPU ms/frame | solved set-frames | "
+        "evaluations per solved set | evaluations per set-frame | largest drift | missed |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const auto& [name, scene] : {std::pair<std::string, const Scene*>{"drops-38", &drops},
                                       std::pair<std::string, const Scene*>{"blob-1000, 10 moving", &blob}})
         for (SolverMethod m : {SolverMethod::Bisection, SolverMethod::Illinois}) {
             const Row r = measure(name, *scene, m);
-            std::printf("| %s | %s | %d | %.4g | %.1f | %.1f | %.1f | %ld | %.2f | %.2f | %.2g | %d |\n", r.scene.c_str(),
-                        r.method.c_str(), r.frames, r.leafEdge, r.meanMs, r.maxMs, r.cpuMs, r.solved,
+            std::printf("| %s | %s | %d | %.4g | %.1f | %.1f | %.1f | %ld | %.2f | %.2f | %.2g | %d |\n",
+                        r.scene.c_str(), r.method.c_str(), r.frames, r.leafEdge, r.meanMs, r.maxMs, r.cpuMs, r.solved,
                         r.solved ? double(r.solvedEvaluations) / double(r.solved) : 0.0,
                         r.setFrames ? double(r.evaluations) / double(r.setFrames) : 0.0, r.drift, r.unreached);
             std::fflush(stdout);
@@ -207,10 +209,10 @@ int main(int argc, char** argv)
     std::printf("\ntotal volume drift against frame 0 (global mode, tolerance 1e-4), by target rule\n");
     std::printf("| animation | frames | carried: last | carried: largest | measured: last | measured: largest |\n");
     std::printf("|---|---|---|---|---|---|\n");
-    for (const auto& [name, scene] :
-         {std::pair<std::string, Scene>{"drops-38", drops}, std::pair<std::string, Scene>{"ten-merge", test::loadData("ten-merge.json")},
-          std::pair<std::string, Scene>{"Fig. 3, V4 swings 20 times", swingingV4(20)},
-          std::pair<std::string, Scene>{"drops-38, a drop bobs 5 times", bobbingDrop(5)}}) {
+    for (const auto& [name, scene] : {std::pair<std::string, Scene>{"drops-38", drops},
+                                      std::pair<std::string, Scene>{"ten-merge", test::loadData("ten-merge.json")},
+                                      std::pair<std::string, Scene>{"Fig. 3, V4 swings 20 times", swingingV4(20)},
+                                      std::pair<std::string, Scene>{"drops-38, a drop bobs 5 times", bobbingDrop(5)}}) {
         const Drift c = drift(scene, TargetRule::Carried), m = drift(scene, TargetRule::Measured);
         std::printf("| %s | %d | %.2g | %.2g | %.2g | %.2g |\n", name.c_str(), c.frames, c.last, c.largest, m.last,
                     m.largest);

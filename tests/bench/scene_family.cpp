@@ -203,7 +203,6 @@ std::vector<FamilyScene> sceneFamily(bool large)
     add("one-far-pair", "murakami", 0.5, uniform({Vec3::Zero(), Vec3(40, 0, 0)}, 1.0));
     add("small-and-large", "murakami", 0.25, {{Vec3::Zero(), 2.0, 1.0}, {Vec3(3.5, 0, 0), 0.3, 1.0}});
 
-
     const std::vector<Ball> five = loadData("fig3-five-balls.json").balls;
     if (large) {
         f.push_back({"fig3-copies-2000", "murakami", 0.25, copies(five, 400, 12.0, 5), five, 400, 1e-8, 1e-6});

@@ -40,6 +40,7 @@ std::vector<int> sheetColumn(int rows, int column, int count);
 std::vector<int> sheetRow(int columns, int rows, int row);
 
 // The balls rotated by the rotation with these Euler angles (z, then y, then x) about the origin, then moved.
-std::vector<Ball> transformed(std::vector<Ball> balls, double az, double ay, double ax, const Vec3& move = Vec3::Zero());
+std::vector<Ball> transformed(std::vector<Ball> balls, double az, double ay, double ax,
+                              const Vec3& move = Vec3::Zero());
 
 } // namespace mv::test

@@ -8,10 +8,10 @@
 #include "oracle/scene_oracle.h"
 #include "test_support.h"
 
+#include "bench/baselines/uniform_sampling.h"
 #include "field/kernel.h"
 #include "volume/error_control.h"
 #include "volume/octree_volume.h"
-#include "bench/baselines/uniform_sampling.h"
 #ifdef METAVOL_WITH_MESH
 #include "bench/baselines/vtk_pipeline_volume.h"
 #endif
@@ -66,19 +66,22 @@ double relative(double v, double ref)
 // Certified error control: the depth, time and evaluations that prove each relative width.
 void benchCertified(const Field& field, double reference)
 {
-    std::printf("| --certified | depth | lower | upper | half width / lower | holds | evaluations | s |\n|---|---|---|---|---|---|---|---|\n");
+    std::printf("| --certified | depth | lower | upper | half width / lower | holds | evaluations | s "
+                "|\n|---|---|---|---|---|---|---|---|\n");
     for (double target : {1e-2, 1e-3, 1e-4}) {
         ErrorControlOptions c;
         c.relError = target;
         c.certified = true;
         const ControlledVolume v = fastestOf(2, [&] {
-            ControlledVolume r = refineToRelativeError(field, SubdivisionOptions{}, c);
-            return Timed<ControlledVolume>{r, r.result.seconds};
-        }).value;
+                                       ControlledVolume r = refineToRelativeError(field, SubdivisionOptions{}, c);
+                                       return Timed<ControlledVolume>{r, r.result.seconds};
+                                   }).value;
         const DepthEstimate& e = v.estimate;
-        std::printf("| %.0e | %d | %.10g | %.10g | %.2e | %s | %llu | %.4f |\n", target, v.result.depth, e.lower, e.upper,
-                    0.5 * (e.upper - e.lower) / e.lower,
-                    std::isnan(reference) ? "(no reference)" : e.lower <= reference && reference <= e.upper ? "yes" : "NO",
+        std::printf("| %.0e | %d | %.10g | %.10g | %.2e | %s | %llu | %.4f |\n", target, v.result.depth, e.lower,
+                    e.upper, 0.5 * (e.upper - e.lower) / e.lower,
+                    std::isnan(reference)                          ? "(no reference)"
+                    : e.lower <= reference && reference <= e.upper ? "yes"
+                                                                   : "NO",
                     (unsigned long long)v.result.evaluations, v.result.seconds);
     }
 }
@@ -111,10 +114,11 @@ void benchScene(const std::string& file, double target)
 
     ErrorControlOptions c;
     c.relError = target;
-    const ControlledVolume controlled = fastestOf(3, [&] {
-        ControlledVolume r = refineToRelativeError(field, SubdivisionOptions{}, c);
-        return Timed<ControlledVolume>{r, r.result.seconds}; // seconds: the total over every pass
-    }).value;
+    const ControlledVolume controlled =
+        fastestOf(3, [&] {
+            ControlledVolume r = refineToRelativeError(field, SubdivisionOptions{}, c);
+            return Timed<ControlledVolume>{r, r.result.seconds}; // seconds: the total over every pass
+        }).value;
     const double achieved = std::max(relative(controlled.estimate.volume, reference), 1e-12);
     std::printf("--rel-error %g: depth %d, volume %.10g, true error %.2e, estimated %.2e, %d passes, %llu evaluations, "
                 "%.4f s\n\n",
@@ -124,7 +128,8 @@ void benchScene(const std::string& file, double target)
     benchCertified(field, reference);
     benchWidth(field);
 
-    std::printf("| criterion | leaf | depth | estimate | lower | upper | true error | cells visited | evaluations | s |\n");
+    std::printf(
+        "| criterion | leaf | depth | estimate | lower | upper | true error | cells visited | evaluations | s |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     const int depth = controlled.result.depth;
     for (Criterion cr : {Criterion::Tight, Criterion::Interval, Criterion::Range}) {
@@ -135,12 +140,14 @@ void benchScene(const std::string& file, double target)
             o.leaf = leaf;
             o.cellBudget = 200'000'000;
             if (predictVisitedCells(field, o) > 1e8) {
-                std::printf("| %s | %s | %d | (skipped: over 1e8 cells) | | | | | | |\n", toString(cr), toString(leaf), depth);
+                std::printf("| %s | %s | %d | (skipped: over 1e8 cells) | | | | | | |\n", toString(cr), toString(leaf),
+                            depth);
                 continue;
             }
-            const VolumeResult r = fastestOf(cr == Criterion::Tight ? 3 : 1, [&] { return subdivisionVolume(field, o); });
-            std::printf("| %s | %s | %d | %.10g | %.8g | %.8g | %.2e | %llu | %llu | %.4f |\n", toString(cr), toString(leaf),
-                        depth, r.volume, r.lower, r.upper, relative(r.volume, reference),
+            const VolumeResult r =
+                fastestOf(cr == Criterion::Tight ? 3 : 1, [&] { return subdivisionVolume(field, o); });
+            std::printf("| %s | %s | %d | %.10g | %.8g | %.8g | %.2e | %llu | %llu | %.4f |\n", toString(cr),
+                        toString(leaf), depth, r.volume, r.lower, r.upper, relative(r.volume, reference),
                         (unsigned long long)r.cells.visited, (unsigned long long)r.evaluations, r.seconds);
         }
     }
@@ -172,11 +179,14 @@ void benchScene(const std::string& file, double target)
             break;
         }
     }
-    std::printf("  -> %s; evaluations ratio uniform / subdivision %s %.0fx\n", reached ? "reached" : "NOT reached within the budget",
+    std::printf("  -> %s; evaluations ratio uniform / subdivision %s %.0fx\n",
+                reached ? "reached" : "NOT reached within the budget",
                 reached ? "=" : ">=", double(u.evaluations) / double(controlled.result.evaluations));
 
 #ifdef METAVOL_WITH_MESH
-    std::printf("VTK pipeline (vtkSampleFunction + vtkFlyingEdges3D + vtkMassProperties) until its true error is at most %.2e:\n", equal);
+    std::printf("VTK pipeline (vtkSampleFunction + vtkFlyingEdges3D + vtkMassProperties) until its true error is at "
+                "most %.2e:\n",
+                equal);
     VtkPipelineVolume p;
     reached = false;
     for (int n : {64, 128, 192, 256, 384, 512}) {

@@ -1,8 +1,8 @@
 // Not run by ctest: how interactive the window is on drops-38 and blob-1000 (window issue, item 7). Under
 // xvfb-run, per scene: the time from opening the file to the first picture, the drag rate (a ball moved
 // through the mouse's path: edit, re-solve, preview snapshot, render) and the playback rate once the
-// preserved series is computed (the Play button at its fastest speed: each frame's preview and render). The machine's load average is printed
-// beside, since a busy 2-core machine halves every rate.
+// preserved series is computed (the Play button at its fastest speed: each frame's preview and render). The machine's
+// load average is printed beside, since a busy 2-core machine halves every rate.
 //   xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/metavol_window_bench [--steps N] [SCENE.json ...]
 #include "ui/drag_rate.h"
 #include "ui/main_window.h"

@@ -55,8 +55,8 @@ TEST(AnimateCommand, CsvFilesHaveTheContractHeadersAndOneRowPerFrameAndSet)
 
 TEST(AnimateCommand, TenMergeWithQAloneWarnsWithFrameSetAndGapAndGoesOn)
 {
-    const RunResult r = runMetavol({"animate", data("ten-merge.json"), "--control", "q", "--frames", "34",
-                                    "--quiet", "--json"});
+    const RunResult r =
+        runMetavol({"animate", data("ten-merge.json"), "--control", "q", "--frames", "34", "--quiet", "--json"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("warning: frame "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(", set 0"), std::string::npos) << r.err;
@@ -89,8 +89,9 @@ TEST(AnimateCommand, SameCsvForAnyThreadCount)
 {
     TempDir dir;
     for (const char* n : {"1", "2"}) {
-        const RunResult r = runMetavol({"animate", data("fig3-animation.json"), "--mode", "local", "--frames", "6",
-                                        "--params", dir.file(std::string("p") + n + ".csv"), "--quiet", "--threads", n});
+        const RunResult r =
+            runMetavol({"animate", data("fig3-animation.json"), "--mode", "local", "--frames", "6", "--params",
+                        dir.file(std::string("p") + n + ".csv"), "--quiet", "--threads", n});
         ASSERT_EQ(r.exitCode, 0) << r.err;
     }
     EXPECT_EQ(lines(dir.file("p1.csv")), lines(dir.file("p2.csv")));
@@ -108,8 +109,8 @@ TEST(AnimateCommand, BadOptionsAreBadInput)
 TEST(AnimateCommand, UnwritableCsvFailsWithExitOneAndLeavesNothing)
 {
     TempDir dir;
-    const RunResult r = runMetavol({"animate", data("fig6a.json"), "--frames", "2", "--quiet", "--csv",
-                                    dir.file("missing/sets.csv")});
+    const RunResult r =
+        runMetavol({"animate", data("fig6a.json"), "--frames", "2", "--quiet", "--csv", dir.file("missing/sets.csv")});
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_TRUE(dir.entries().empty());
 }

@@ -11,7 +11,8 @@ struct RunResult {
     std::string err;
 };
 
-// Runs build/bin/metavol (METAVOL_EXE, or the environment's METAVOL_TEST_EXE when set) with the arguments, stdin from /dev/null, and captures its output.
+// Runs build/bin/metavol (METAVOL_EXE, or the environment's METAVOL_TEST_EXE when set) with the arguments, stdin from
+// /dev/null, and captures its output.
 RunResult runMetavol(const std::vector<std::string>& args);
 // The same with NAME=VALUE entries added to the child's environment only (the test's own is left alone).
 RunResult runMetavol(const std::vector<std::string>& args, const std::vector<std::string>& environment);

@@ -21,10 +21,8 @@ TEST(GraphCommand, Fig3JsonHasTheContractKeysAndThePaperMatrices)
     EXPECT_EQ(j["balls"], 5);
     EXPECT_EQ(j["edges"], nlohmann::json::parse("[[0, 1], [1, 3], [2, 4]]"));
     EXPECT_EQ(j["components"], nlohmann::json::parse("[[0, 1, 3], [2, 4]]"));
-    EXPECT_EQ(j["adjacency"],
-              nlohmann::json::parse("[[0,1,0,0,0],[1,0,0,1,0],[0,0,0,0,1],[0,1,0,0,0],[0,0,1,0,0]]"));
-    EXPECT_EQ(j["connection"],
-              nlohmann::json::parse("[[4,3,0,3,0],[3,7,0,3,0],[0,0,3,0,2],[3,3,0,4,0],[0,0,2,0,3]]"));
+    EXPECT_EQ(j["adjacency"], nlohmann::json::parse("[[0,1,0,0,0],[1,0,0,1,0],[0,0,0,0,1],[0,1,0,0,0],[0,0,1,0,0]]"));
+    EXPECT_EQ(j["connection"], nlohmann::json::parse("[[4,3,0,3,0],[3,7,0,3,0],[0,0,3,0,2],[3,3,0,4,0],[0,0,2,0,3]]"));
     EXPECT_EQ(j["block_order"], nlohmann::json::parse("[0, 1, 3, 2, 4]"));
 }
 
@@ -59,7 +57,8 @@ TEST(GraphCommand, BigConnectionEntriesStayExact)
         balls += std::string(i ? "," : "") + "{\"center\": [" + std::to_string(0.01 * i) +
                  ", 0, 0], \"radius\": 1, \"density\": 1}";
     const std::string scene = dir.write("k40.json", "{\"format\": \"metavol-scene\", \"version\": 1, \"kernel\": "
-                                                     "\"murakami\", \"threshold\": 0.25, \"balls\": [" + balls + "]}");
+                                                    "\"murakami\", \"threshold\": 0.25, \"balls\": [" +
+                                                        balls + "]}");
     const RunResult r = runMetavol({"graph", scene, "--json"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     // On K_40, A = J - I: C_01 = sum_{s<40} (39^s - (-1)^s) / 40, about 39^39 / 40, far past 2^64.

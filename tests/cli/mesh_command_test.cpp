@@ -17,8 +17,8 @@ std::string data(const std::string& name)
     return std::string(METAVOL_DATA_DIR) + "/" + name;
 }
 
-#define REQUIRE_MESH()                                                                                               \
-    if (!hasSubcommand("mesh"))                                                                                      \
+#define REQUIRE_MESH()                                                                                                 \
+    if (!hasSubcommand("mesh"))                                                                                        \
     GTEST_SKIP() << "this metavol has no mesh module"
 
 // The JSON keys of the contract, a closed mesh and the Fig. 3 counts.
@@ -37,9 +37,11 @@ TEST(MeshCommand, Fig3JsonHasTheContractKeys)
     EXPECT_TRUE(m.at("closed").get<bool>());
     EXPECT_EQ(m.at("components").get<int>(), 2);
     EXPECT_TRUE(m.at("volume_vtk").is_number());
-    EXPECT_NEAR(m.at("volume_cgal").get<double>(), m.at("volume_vtk").get<double>(), 1e-9 * m.at("volume_vtk").get<double>());
+    EXPECT_NEAR(m.at("volume_cgal").get<double>(), m.at("volume_vtk").get<double>(),
+                1e-9 * m.at("volume_vtk").get<double>());
     const double sub = j.at("subdivision").at("volume").get<double>();
-    EXPECT_NEAR(j.at("relative_difference").get<double>(), std::abs(m.at("volume_cgal").get<double>() - sub) / sub, 1e-12);
+    EXPECT_NEAR(j.at("relative_difference").get<double>(), std::abs(m.at("volume_cgal").get<double>() - sub) / sub,
+                1e-12);
     EXPECT_TRUE(j.at("within_expected_error").get<bool>());
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"fig3.vtp"});
 }
@@ -94,8 +96,8 @@ TEST(MeshCommand, SceneOutWritesTheFrameScene)
 {
     REQUIRE_MESH();
     TempDir dir;
-    const RunResult r = runMetavol({"mesh", data("fig3-animation.json"), "--frame", "12", "--resolution", "24",
-                                    "--out", dir.file("f.obj"), "--scene-out", dir.file("f.json"), "--quiet"});
+    const RunResult r = runMetavol({"mesh", data("fig3-animation.json"), "--frame", "12", "--resolution", "24", "--out",
+                                    dir.file("f.obj"), "--scene-out", dir.file("f.json"), "--quiet"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const RunResult v = runMetavol({"volume", dir.file("f.json"), "--json", "--depth", "6"});
     ASSERT_EQ(v.exitCode, 0) << v.err;

@@ -25,8 +25,8 @@ std::string data(const std::string& name)
     return std::string(METAVOL_DATA_DIR) + "/" + name;
 }
 
-#define REQUIRE_MESH()                                                                                               \
-    if (!hasSubcommand("mesh"))                                                                                      \
+#define REQUIRE_MESH()                                                                                                 \
+    if (!hasSubcommand("mesh"))                                                                                        \
     GTEST_SKIP() << "this metavol has no mesh module"
 
 // n Murakami balls of radius R at the origin: every cell of a subdivision holds every ball.
@@ -157,9 +157,9 @@ TEST(AtomicWrite, MeshWritesBesideItsTargetWithoutTmpdir)
 {
     REQUIRE_MESH();
     TempDir dir;
-    const RunResult r = runMetavol(
-        {"mesh", data("fig3-five-balls.json"), "--resolution", "24", "--out", dir.file("f.obj"), "--quiet"},
-        {"TMPDIR=/nonexistent"});
+    const RunResult r =
+        runMetavol({"mesh", data("fig3-five-balls.json"), "--resolution", "24", "--out", dir.file("f.obj"), "--quiet"},
+                   {"TMPDIR=/nonexistent"});
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"f.obj"});
 }
@@ -206,7 +206,8 @@ TEST(AtomicWrite, AKilledMeshFollowedByACleanRunLeavesNoStrayFile)
     ::waitpid(pid, &status, 0);
     ::close(err[0]);
     EXPECT_EQ(got, 1) << "the run printed no progress before it ended";
-    const RunResult r = runMetavol({"mesh", data("fig3-five-balls.json"), "--resolution", "24", "--out", out, "--quiet"});
+    const RunResult r =
+        runMetavol({"mesh", data("fig3-five-balls.json"), "--resolution", "24", "--out", out, "--quiet"});
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"m.vtp"});
 }
@@ -234,18 +235,18 @@ TEST(MultiFile, AnExportStoppedByAFullDiskLeavesNoFinishedLookingSeries)
     REQUIRE_MESH();
     TempDir dir;
     const std::string folder = dir.file("out");
-    RunResult r = runMetavol({"animate", data("fig6b.json"), "--frames", "2", "--export", folder,
-                              "--export-resolution", "16", "--quiet"});
+    RunResult r = runMetavol(
+        {"animate", data("fig6b.json"), "--frames", "2", "--export", folder, "--export-resolution", "16", "--quiet"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     ASSERT_TRUE(std::filesystem::exists(folder + "/metavol.pvd"));
     std::signal(SIGXFSZ, SIG_IGN);
-    rlimit old {};
+    rlimit old{};
     ::getrlimit(RLIMIT_FSIZE, &old);
     rlimit small = old;
     small.rlim_cur = 20000; // a frame's scene fits, its 64-cell mesh does not
     ::setrlimit(RLIMIT_FSIZE, &small);
-    r = runMetavol({"animate", data("fig6b.json"), "--frames", "3", "--export", folder, "--export-resolution", "64",
-                    "--quiet"});
+    r = runMetavol(
+        {"animate", data("fig6b.json"), "--frames", "3", "--export", folder, "--export-resolution", "64", "--quiet"});
     ::setrlimit(RLIMIT_FSIZE, &old);
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_FALSE(std::filesystem::exists(folder + "/metavol.pvd"));

@@ -104,7 +104,8 @@ TEST(SpatialIndex, BoxQueryFindsEveryOverlappingSphereOnce)
         for (size_t j = 0; j < balls.size(); ++j) {
             const Box sphereBox{balls[j].center - Vec3::Constant(balls[j].radius),
                                 balls[j].center + Vec3::Constant(balls[j].radius)};
-            const bool meets = (sphereBox.lo.array() <= box.hi.array()).all() && (box.lo.array() <= sphereBox.hi.array()).all();
+            const bool meets =
+                (sphereBox.lo.array() <= box.hi.array()).all() && (box.lo.array() <= sphereBox.hi.array()).all();
             if (meets)
                 EXPECT_EQ(found[j], 1) << j;
             else

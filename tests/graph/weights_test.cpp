@@ -44,8 +44,8 @@ TEST(Weights, WalkCountsOnAPathMatchHandCounts)
 // d = 4 [1,0,0,0] + 4 [0,1,1,0] + 2 [2,1,1,1] + [2,3,4,1] = [10, 9, 10, 3].
 TEST(Weights, WalkCountsOnATriangleWithATail)
 {
-    std::vector<Ball> balls = {Ball{Vec3(0, 0, 0), 1, 1}, Ball{Vec3(1.5, 0, 0), 1, 1},
-                               Ball{Vec3(0.75, 1.2, 0), 1, 1}, Ball{Vec3(0.75, 2.7, 0), 1, 1}};
+    std::vector<Ball> balls = {Ball{Vec3(0, 0, 0), 1, 1}, Ball{Vec3(1.5, 0, 0), 1, 1}, Ball{Vec3(0.75, 1.2, 0), 1, 1},
+                               Ball{Vec3(0.75, 2.7, 0), 1, 1}};
     const MetaballGraph g = buildMetaballGraph(balls);
     ASSERT_EQ(g.edges.size(), 4u);
     std::vector<char> moving(4, 0);

@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -79,15 +79,14 @@ TEST_P(DataScene, ClosedMeshAgreesWithSubdivisionAt128)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Data, DataScene, ::testing::ValuesIn(dataScenes()),
-                         [](const auto& info) {
-                             std::string name = info.param;
-                             name = name.substr(0, name.find('.'));
-                             for (char& ch : name)
-                                 if (ch == '-')
-                                     ch = '_';
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Data, DataScene, ::testing::ValuesIn(dataScenes()), [](const auto& info) {
+    std::string name = info.param;
+    name = name.substr(0, name.find('.'));
+    for (char& ch : name)
+        if (ch == '-')
+            ch = '_';
+    return name;
+});
 
 // A mesh that is not closed is reported, never measured.
 TEST(CrossCheck, OpenMeshIsReportedNotMeasured)

@@ -2,12 +2,12 @@
 // (paper Sect. 2: one ball alone is a sphere of radius s0 R; docs/method.md).
 #include "test_support.h"
 
+#include "bench/baselines/vtk_pipeline_volume.h"
 #include "error.h"
 #include "field/kernel.h"
 #include "mesh/cgal_mesh_check.h"
 #include "mesh/isosurface.h"
 #include "mesh/mass_properties.h"
-#include "bench/baselines/vtk_pipeline_volume.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

@@ -413,8 +413,8 @@ void pieceBounds(const RayField& field, const std::vector<RayBall>& balls, doubl
             const Vec q1 = {o.center[0] + o.halfAxis[0], o.center[1] + o.halfAxis[1], o.center[2] + o.halfAxis[2]};
             dMin = segmentSegmentDistance2({field.x, field.y, a}, {field.x, field.y, b}, q0, q1);
         } else {
-            const double rho2 = (field.x - o.center[0]) * (field.x - o.center[0]) +
-                                (field.y - o.center[1]) * (field.y - o.center[1]);
+            const double rho2 =
+                (field.x - o.center[0]) * (field.x - o.center[0]) + (field.y - o.center[1]) * (field.y - o.center[1]);
             const double dz = std::max(0.0, std::max(a - o.center[2], o.center[2] - b));
             dMin = rho2 + dz * dz;
         }
@@ -460,8 +460,7 @@ void adaptivePiece(const RayField& field, const std::vector<RayBall>& balls, dou
     adaptivePiece(field, active, m, b, out, depth + 1);
 }
 
-RayLength castRay(const OracleScene& scene, Kind kind, double x, double y,
-                  const std::vector<const OracleBall*>& balls)
+RayLength castRay(const OracleScene& scene, Kind kind, double x, double y, const std::vector<const OracleBall*>& balls)
 {
     RayLength out;
     out.maxBound = -scene.threshold; // where no ball reaches, F = -T0
@@ -565,8 +564,8 @@ double unionLength(std::vector<std::pair<double, double>> intervals)
 
 // Integral over [a, b] of a function whose behaviour is like sqrt(y - a) at a (when singularA) and like
 // sqrt(b - y) at b (singularB), smooth otherwise: each singular end is removed by y = end +- t^2.
-Quadrature integratePiece(const std::function<double(double)>& g, double a, double b, bool singularA,
-                          bool singularB, double density)
+Quadrature integratePiece(const std::function<double(double)>& g, double a, double b, bool singularA, bool singularB,
+                          double density)
 {
     auto plain = [&](double lo, double hi) {
         return adaptive(
@@ -615,7 +614,9 @@ double kernelSlopeBound(Kind kind)
 
 class Integrator {
 public:
-    Integrator(const OracleScene& scene) : scene_(scene), kind_(kindOf(scene.kernel)), slope_(kernelSlopeBound(kind_)) {}
+    Integrator(const OracleScene& scene) : scene_(scene), kind_(kindOf(scene.kernel)), slope_(kernelSlopeBound(kind_))
+    {
+    }
 
     // Integral over y of the ray length along the line x, to absolute error about tolerance.
     Quadrature line(double x, double tolerance)
@@ -659,8 +660,8 @@ public:
                 if (hi[j] > a && lo[j] < b)
                     lipschitz += onLine[j]->density * slope_ / onLine[j]->radius;
             for (const auto& [s0, s1, singular0, singular1] : smoothSpans(ray, a, b, smallest, lipschitz)) {
-                const Quadrature q = integratePiece([&](double y) { return ray(y).length; }, s0, s1, singular0,
-                                                    singular1, density);
+                const Quadrature q =
+                    integratePiece([&](double y) { return ray(y).length; }, s0, s1, singular0, singular1, density);
                 total.value += q.value;
                 total.error += q.error;
             }

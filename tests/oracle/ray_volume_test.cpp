@@ -49,13 +49,15 @@ TEST(Oracle, FindsTinyAndDistantLiquid)
 {
     const Kernel& k = kernelByName("murakami");
     const double tiny = test::singleBallVolume(k, 1, 1, 0.999);
-    EXPECT_NEAR(oracle::rayVolume(oracle::oracleScene("murakami", 0.999, {Ball{Vec3(0.1, 0.2, 0.3), 1, 1}}), 1e-8).volume,
-                tiny, 1e-6 * tiny);
+    EXPECT_NEAR(
+        oracle::rayVolume(oracle::oracleScene("murakami", 0.999, {Ball{Vec3(0.1, 0.2, 0.3), 1, 1}}), 1e-8).volume, tiny,
+        1e-6 * tiny);
     const double two = 2 * test::singleBallVolume(k, 1, 1, 0.5);
-    EXPECT_NEAR(oracle::rayVolume(oracle::oracleScene("murakami", 0.5, {Ball{Vec3::Zero(), 1, 1}, Ball{Vec3(1000, 3, 0), 1, 1}}),
-                                  1e-10)
-                    .volume,
-                two, 1e-10 * two);
+    EXPECT_NEAR(
+        oracle::rayVolume(
+            oracle::oracleScene("murakami", 0.5, {Ball{Vec3::Zero(), 1, 1}, Ball{Vec3(1000, 3, 0), 1, 1}}), 1e-10)
+            .volume,
+        two, 1e-10 * two);
 }
 
 } // namespace

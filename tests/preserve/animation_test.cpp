@@ -52,9 +52,9 @@ TEST(Animation, Drops38GlobalPreservesAndEndsWithEqualQ)
     expectEveryFrameReached(frames, scene.preserve.tolerance, "drops-38 global");
     EXPECT_LT(largestDrift(frames), 1e-3);
     const FrameResult& last = frames.back();
-    EXPECT_GE(last.sets.size(), 4u); // the sheet and three drops
+    EXPECT_GE(last.sets.size(), 4u);              // the sheet and three drops
     const double q0 = last.balls[0].ball.density; // a ball of the sheet
-    EXPECT_LT(q0, 0.999); // the sheet shrank
+    EXPECT_LT(q0, 0.999);                         // the sheet shrank
     for (const BallResult& b : last.balls) {
         EXPECT_NEAR(b.ball.density, q0, 1e-3 * q0);
         if (!b.moving && b.ball.center.z() == 0.0)
@@ -172,9 +172,8 @@ TEST(Animation, Fig3OnlyTheMovingSurfaceIsAdjusted)
 // Fig. 6a and 6b: the sets solved at the frame where V4 changes sides are the unions of docs/method.md.
 TEST(Animation, Fig6UnionsAtTheSwitchingFrame)
 {
-    for (const auto& [file, expected] :
-         {std::pair<const char*, Partition>{"fig6a.json", {{0, 1, 3}, {2, 4}}},
-          std::pair<const char*, Partition>{"fig6b.json", {{0, 1, 2, 3, 4}}}}) {
+    for (const auto& [file, expected] : {std::pair<const char*, Partition>{"fig6a.json", {{0, 1, 3}, {2, 4}}},
+                                         std::pair<const char*, Partition>{"fig6b.json", {{0, 1, 2, 3, 4}}}}) {
         const Scene scene = test::loadData(file);
         PreserveOptions o = optionsFor(scene, PreserveMode::Global);
         o.frames = 7;

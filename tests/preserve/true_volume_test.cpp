@@ -38,8 +38,8 @@ void expectTrueVolumesWithinTolerance(const Scene& scene, const std::vector<Fram
                 oracle::referenceVolume(oracle::oracleScene(scene.kernel, scene.threshold, setBalls(f, s)));
             worst = std::max(worst, std::fabs(truth - s.target) / s.target);
             EXPECT_LE(std::fabs(truth - s.target), tau * s.target)
-                << what << " frame " << k << ", a set of " << s.balls.size() << " balls: true " << truth
-                << ", target " << s.target;
+                << what << " frame " << k << ", a set of " << s.balls.size() << " balls: true " << truth << ", target "
+                << s.target;
         }
     }
     std::printf("%s: the worst true relative error of a set against its target is %.2e (tau %.0e)\n", what.c_str(),

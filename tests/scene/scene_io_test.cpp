@@ -25,7 +25,7 @@ TEST(SceneFormat, ReadsTheDocumentedExample)
       "animation": {"frames": 60, "tracks": [{"ball": 3, "keys": [{"frame": 0, "center": [1.2, 0, 0]},
                                                                {"frame": 59, "center": [4.0, 0, 0]}]}]},
       "preserve": {"mode": "local", "coefficients": [4, 4, 2, 0.2], "tolerance": 1e-4}})",
-                                 "example.json");
+                               "example.json");
     EXPECT_EQ(s.name, "five-balls");
     EXPECT_EQ(s.balls.size(), 4u);
     EXPECT_EQ(s.animation.frames, 60);
@@ -124,14 +124,17 @@ INSTANTIATE_TEST_SUITE_P(
     Rules, SceneRule,
     ::testing::Values(
         BadCase{"format required", R"({"version": 1})", "format: missing required key"},
-        BadCase{"format value", R"({"format": "other", "version": 1})", "format: must be \"metavol-scene\", got \"other\""},
+        BadCase{"format value", R"({"format": "other", "version": 1})",
+                "format: must be \"metavol-scene\", got \"other\""},
         BadCase{"version 1", R"({"format": "metavol-scene", "version": 2})",
                 "version: unsupported version 2 (this program reads version 1)"},
         BadCase{"kernel required", R"({"format": "metavol-scene", "version": 1, "threshold": 1, "balls": []})",
                 "kernel: missing required key"},
-        BadCase{"kernel known", R"({"format": "metavol-scene", "version": 1, "kernel": "blinn", "threshold": 1, "balls": []})",
+        BadCase{"kernel known",
+                R"({"format": "metavol-scene", "version": 1, "kernel": "blinn", "threshold": 1, "balls": []})",
                 "kernel: unknown kernel \"blinn\" (known: murakami, wyvill, nishimura, blender)"},
-        BadCase{"threshold > 0", R"({"format": "metavol-scene", "version": 1, "kernel": "murakami", "threshold": 0, "balls": []})",
+        BadCase{"threshold > 0",
+                R"({"format": "metavol-scene", "version": 1, "kernel": "murakami", "threshold": 0, "balls": []})",
                 "threshold: must be > 0, got 0"},
         BadCase{"center three numbers", withBall(R"({"center": [0, 0], "radius": 1, "density": 1})"),
                 "balls[0].center: must be an array of three numbers"},
@@ -145,21 +148,29 @@ INSTANTIATE_TEST_SUITE_P(
                 "balls[0].density: missing required key"},
         BadCase{"frames >= 1", withTop(R"(, "animation": {"frames": 0})"),
                 "animation.frames: must be an integer >= 1 (and at most 100000000), got 0"},
-        BadCase{"track ball in range", withTop(R"(, "animation": {"frames": 5, "tracks": [{"ball": 2, "keys": [{"frame": 0, "center": [0,0,0]}]}]})"),
-                "animation.tracks[0].ball: ball 2 is out of range (the scene has 2 balls)"},
-        BadCase{"one track per ball",
-                withTop(R"(, "animation": {"frames": 5, "tracks": [{"ball": 1, "keys": [{"frame": 0, "center": [0,0,0]}]},
+        BadCase{
+            "track ball in range",
+            withTop(
+                R"(, "animation": {"frames": 5, "tracks": [{"ball": 2, "keys": [{"frame": 0, "center": [0,0,0]}]}]})"),
+            "animation.tracks[0].ball: ball 2 is out of range (the scene has 2 balls)"},
+        BadCase{
+            "one track per ball",
+            withTop(R"(, "animation": {"frames": 5, "tracks": [{"ball": 1, "keys": [{"frame": 0, "center": [0,0,0]}]},
                                                                   {"ball": 1, "keys": [{"frame": 1, "center": [0,0,0]}]}]})"),
-                "animation.tracks[1].ball: ball 1 already has a track"},
-        BadCase{"keys strictly increasing",
-                withTop(R"(, "animation": {"frames": 5, "tracks": [{"ball": 0, "keys": [{"frame": 3, "center": [0,0,0]}, {"frame": 3, "center": [1,0,0]}]}]})"),
-                "animation.tracks[0].keys[1].frame: frames must be strictly increasing: 3 follows 3"},
+            "animation.tracks[1].ball: ball 1 already has a track"},
+        BadCase{
+            "keys strictly increasing",
+            withTop(
+                R"(, "animation": {"frames": 5, "tracks": [{"ball": 0, "keys": [{"frame": 3, "center": [0,0,0]}, {"frame": 3, "center": [1,0,0]}]}]})"),
+            "animation.tracks[0].keys[1].frame: frames must be strictly increasing: 3 follows 3"},
         BadCase{"mode", withTop(R"(, "preserve": {"mode": "some"})"),
                 "preserve.mode: must be none, global or local, got \"some\""},
         BadCase{"coefficients >= 0", withTop(R"(, "preserve": {"coefficients": [4, -1]})"),
                 "preserve.coefficients[1]: must be >= 0, got -1"},
-        BadCase{"c_0 > 0", withTop(R"(, "preserve": {"coefficients": [0, 1]})"), "preserve.coefficients[0]: c_0 must be > 0"},
-        BadCase{"tolerance > 0", withTop(R"(, "preserve": {"tolerance": 0})"), "preserve.tolerance: must be > 0, got 0"}));
+        BadCase{"c_0 > 0", withTop(R"(, "preserve": {"coefficients": [0, 1]})"),
+                "preserve.coefficients[0]: c_0 must be > 0"},
+        BadCase{"tolerance > 0", withTop(R"(, "preserve": {"tolerance": 0})"),
+                "preserve.tolerance: must be > 0, got 0"}));
 
 TEST(SceneFormat, MalformedJsonNamesLineAndColumn)
 {

@@ -7,29 +7,29 @@
 #include "scene/scene_io.h"
 #include "ui/balls_panel.h"
 #include "ui/criteria_view.h"
-#include "ui/lecture_mode.h"
 #include "ui/export_controller.h"
+#include "ui/lecture_mode.h"
 #include "ui/main_window.h"
-#include "ui/parameters_panel.h"
-#include "ui/screen_fit.h"
-#include "ui/scene_view.h"
 #include "ui/octree_panel.h"
+#include "ui/parameters_panel.h"
+#include "ui/scene_view.h"
+#include "ui/screen_fit.h"
 #include "ui/series_worker.h"
 #include "ui/volume_plot.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QFileInfo>
 #include <QLineEdit>
 #include <QMouseEvent>
 #include <QScreen>
 #include <QTableWidget>
-#include <QFileInfo>
 #include <QTemporaryDir>
 #include <QUndoStack>
 
-#include <gtest/gtest.h>
 #include <QVTKOpenGLNativeWidget.h>
+#include <gtest/gtest.h>
 #include <vtkRenderer.h>
 
 #include <algorithm>
@@ -120,8 +120,8 @@ TEST_F(MainWindowTest, FitsA1280x720ScreenAndOpensOnTheLiquid)
     fitToScreen(*window, false);
     QApplication::processEvents();
     const QRect available = window->screen()->availableGeometry();
-    EXPECT_TRUE(available.contains(window->frameGeometry())) << window->frameGeometry().width() << " x "
-                                                             << window->frameGeometry().height();
+    EXPECT_TRUE(available.contains(window->frameGeometry()))
+        << window->frameGeometry().width() << " x " << window->frameGeometry().height();
     EXPECT_GT(window->width(), available.width() / 2); // it uses the screen
     EXPECT_FALSE(window->view().layers()[Layer::Influence]);
     if (layerAction(Layer::Surface)->isEnabled())
@@ -258,7 +258,8 @@ TEST_F(MainWindowTest, DraggingABallReSolvesItsSetAndChangesTheVolumePlot)
     const double tolerance = window->scene().preserve.tolerance;
     const SetResult& set = r->sets[r->balls[ball].set];
     EXPECT_TRUE(set.solved);
-    EXPECT_LE(std::abs(set.relativeError()), tolerance * 1.0001) << "target " << set.target << " reached " << set.volume;
+    EXPECT_LE(std::abs(set.relativeError()), tolerance * 1.0001)
+        << "target " << set.target << " reached " << set.volume;
     window->endDrag();
     EXPECT_EQ(window->undoStack()->count(), 1);
 

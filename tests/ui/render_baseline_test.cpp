@@ -24,7 +24,10 @@ struct BaselineCase {
 };
 
 // ctest shows the scene, not the struct's bytes.
-void PrintTo(const BaselineCase& c, std::ostream* os) { *os << c.scene << " [" << c.layers << "]"; }
+void PrintTo(const BaselineCase& c, std::ostream* os)
+{
+    *os << c.scene << " [" << c.layers << "]";
+}
 
 // Pixels that may differ by more than kChannelTolerance in some channel.
 constexpr int kChannelTolerance = 48;
@@ -47,8 +50,8 @@ TEST_P(RenderBaseline, MatchesTheBaseline)
     const QImage baseline(QString(METAVOL_BASELINE_DIR) + "/" + c.baseline);
     ASSERT_FALSE(baseline.isNull()) << "missing baseline " << c.baseline << "; the render is " << out;
     const double differing = test::differingFraction(rendered, baseline, kChannelTolerance);
-    EXPECT_LE(differing, kMaxDifferingFraction) << c.scene << ": " << differing * 100 << "% of the pixels differ; see "
-                                                << out;
+    EXPECT_LE(differing, kMaxDifferingFraction)
+        << c.scene << ": " << differing * 100 << "% of the pixels differ; see " << out;
     if (differing <= kMaxDifferingFraction)
         QFile::remove(QString::fromStdString(out));
     // The test can fail: a different picture (another layer set) is far from this baseline.

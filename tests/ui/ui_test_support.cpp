@@ -3,9 +3,9 @@
 #include <QApplication>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QSurfaceFormat>
 
 #include <QVTKOpenGLNativeWidget.h>
 
@@ -37,9 +37,15 @@ void ensureApplication()
     app = new QApplication(argc, argv);
 }
 
-bool waitUntil(const std::function<bool()>& condition, int ms) { return QTest::qWaitFor(condition, ms); }
+bool waitUntil(const std::function<bool()>& condition, int ms)
+{
+    return QTest::qWaitFor(condition, ms);
+}
 
-QString dataFile(const std::string& name) { return QString::fromStdString(std::string(METAVOL_DATA_DIR) + "/" + name); }
+QString dataFile(const std::string& name)
+{
+    return QString::fromStdString(std::string(METAVOL_DATA_DIR) + "/" + name);
+}
 
 double differingFraction(const QImage& a, const QImage& b, int channelTolerance)
 {

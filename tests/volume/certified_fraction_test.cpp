@@ -88,7 +88,8 @@ TEST_P(CertifiedCells, PlaneModelsHoldPointwise)
     const Kernel& kernel = kernelByName(GetParam());
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-1, 1);
-    const std::vector<Ball> balls = {{Vec3(0, 0, 0), 1.0, 1.0}, {Vec3(0.9, 0.3, 0), 0.8, 1.2}, {Vec3(0.2, 0.9, 0.4), 1.1, 0.9}};
+    const std::vector<Ball> balls = {
+        {Vec3(0, 0, 0), 1.0, 1.0}, {Vec3(0.9, 0.3, 0), 0.8, 1.2}, {Vec3(0.2, 0.9, 0.4), 1.1, 0.9}};
     const Field field(balls, kernel, 0.35);
     const RoundingBound rounding = roundingBound(balls, balls, LatticeFrame{}, field.threshold());
     const std::vector<uint32_t> ids = {0, 1, 2};

@@ -15,7 +15,8 @@
 namespace mv {
 namespace {
 
-double oracleVolume(const std::string& kernel, double threshold, const std::vector<Ball>& balls, const std::string& name)
+double oracleVolume(const std::string& kernel, double threshold, const std::vector<Ball>& balls,
+                    const std::string& name)
 {
     return oracle::referenceVolume(oracle::oracleScene(kernel, threshold, balls), name);
 }

@@ -19,7 +19,8 @@ namespace {
 std::vector<Eigen::Matrix3d> cubeSymmetries()
 {
     std::vector<Eigen::Matrix3d> out;
-    const std::array<std::array<int, 3>, 6> perms = {{{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
+    const std::array<std::array<int, 3>, 6> perms = {
+        {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
     for (const auto& p : perms)
         for (int signs = 0; signs < 8; ++signs) {
             Eigen::Matrix3d m = Eigen::Matrix3d::Zero();

@@ -229,8 +229,8 @@ TEST(CullingSect3, SameNumbersAsBruteForce)
             const Field local(ballsInLattice(field.balls(), r.lattice), field.kernel(), field.threshold());
             double inside = 0, estimate = 0;
             uint64_t undetermined = 0;
-            bruteForce(local, Box{Vec3::Zero(), Vec3::Constant(r.lattice.rootEdge)}, 0, 6, leaf, all, inside,
-                       estimate, undetermined);
+            bruteForce(local, Box{Vec3::Zero(), Vec3::Constant(r.lattice.rootEdge)}, 0, 6, leaf, all, inside, estimate,
+                       undetermined);
             EXPECT_EQ(r.cells.undetermined, undetermined) << name;
             EXPECT_NEAR(r.cellsLower, inside, 1e-12 * inside) << name;
             EXPECT_NEAR(r.volume, estimate, 1e-12 * estimate) << name << " " << toString(leaf);

@@ -1,9 +1,9 @@
 // The uniform-sampling baseline the subdivision of Sect. 3 is compared with (issue 2's benchmark).
 #include "test_support.h"
 
+#include "bench/baselines/uniform_sampling.h"
 #include "error.h"
 #include "field/kernel.h"
-#include "bench/baselines/uniform_sampling.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>

@@ -13,8 +13,11 @@ public:
     static FieldImplicitFunction* New();
     vtkTypeMacro(FieldImplicitFunction, vtkImplicitFunction)
 
-    // The field must outlive every use of this function.
-    void setField(const Field* field) { field_ = field; }
+        // The field must outlive every use of this function.
+        void setField(const Field* field)
+    {
+        field_ = field;
+    }
 
     using vtkImplicitFunction::EvaluateFunction;
     double EvaluateFunction(double x[3]) override;

@@ -10,7 +10,7 @@ struct VtkPipelineVolume {
     double seconds = 0;       // the whole pipeline: sampling, contouring, measuring
     uint64_t evaluations = 0; // one per sample
     uint64_t triangles = 0;
-    double cellEdge = 0;      // scene units
+    double cellEdge = 0; // scene units
 };
 
 // The volume the plain VTK pipeline gives, a baseline for the subdivision (issue 2's benchmark):
