@@ -91,8 +91,8 @@ PreserveOptions optionsFrom(const AnimateOptions& o, const Scene& scene)
 int run(const AnimateOptions& o)
 {
     ThreadLimit limit(o.common.threads);
+    const Scene scene = loadScene(o.common); // before the job: its progress counts kernel terms, not parsing
     MeteredJob job(o.termBudget, "animate", o.quiet);
-    const Scene scene = loadScene(o.common);
     PreserveOptions options = optionsFrom(o, scene);
     options.meter = &job.meter;
     const auto start = std::chrono::steady_clock::now();

@@ -130,8 +130,8 @@ int run(MeshOptions& o)
 {
     const MeshFormat format = meshFormatOf(o.outPath); // a bad ending is refused before any work
     ThreadLimit limit(o.common.threads);
+    const Scene scene = loadScene(o.common); // before the job: its progress counts kernel terms, not parsing
     MeteredJob job(o.termBudget, "mesh", o.quiet);
-    const Scene scene = loadScene(o.common);
     const Field field = fieldAtFrame(scene, o.common.frame);
 
     IsosurfaceOptions iso;

@@ -158,8 +158,8 @@ int run(VolumeOptions& o)
     if (chosen == 0)
         o.relError = kDefaultRelError;
     ThreadLimit limit(o.common.threads);
+    const Scene scene = loadScene(o.common); // before the job: its progress counts kernel terms, not parsing
     MeteredJob job(o.termBudget, "volume", o.quiet);
-    const Scene scene = loadScene(o.common);
     const Field field = fieldAtFrame(scene, o.common.frame);
     SubdivisionOptions s;
     s.criterion = *fromString<Criterion>(o.criterion);

@@ -112,4 +112,16 @@ void CriteriaView::setFrame(const Scene& scene, int frame, const std::vector<Bal
     widget_->renderWindow()->Render();
 }
 
+CriteriaView* raiseCriteriaWindow(QWidget* parent, QPointer<CriteriaView>& window)
+{
+    if (!window) {
+        window = new CriteriaView(parent);
+        window->setWindowFlag(Qt::Window);
+        window->setAttribute(Qt::WA_DeleteOnClose);
+    }
+    window->show();
+    window->raise();
+    return window;
+}
+
 } // namespace mv::ui

@@ -4,6 +4,7 @@
 #include "ui/section_plane.h"
 #include "ui/view_parameters.h"
 
+#include <QPointer>
 #include <QWidget>
 
 #include <array>
@@ -55,5 +56,9 @@ CriteriaText fillCriteriaViews(std::array<std::unique_ptr<SceneView>, 3>& views,
 
 // The counts per level as lines of columns: level, inside, undetermined (finest), split, outside.
 std::string levelTable(const std::vector<LevelCounts>& levels);
+
+// The criteria as a window of their own over parent: created on first use, raised after; `window` turns null
+// when the user closes it.
+CriteriaView* raiseCriteriaWindow(QWidget* parent, QPointer<CriteriaView>& window);
 
 } // namespace mv::ui

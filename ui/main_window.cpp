@@ -16,6 +16,7 @@
 #include "ui/parameters_panel.h"
 #include "ui/recent_files.h"
 #include "ui/scene_edit_command.h"
+#include "ui/scene_file_dialogs.h"
 #include "ui/series_progress.h"
 #include "ui/series_worker.h"
 #include "ui/timeline.h"
@@ -26,9 +27,6 @@
 
 #include <QAction>
 #include <QCloseEvent>
-#include <QFileDialog>
-#include <QFileInfo>
-#include <QMessageBox>
 #include <QStatusBar>
 #include <QTimer>
 #include <QUndoStack>
@@ -332,10 +330,7 @@ void MainWindow::computeFrame()
         shownResult_ = drag_.resultAt(frame_);
     if (preserve_ && !shownResult_ && series_ && size_t(frame_) < series_->preserved.size())
         shownResult_ = &series_->preserved[size_t(frame_)];
-    std::vector<Ball> adjusted;
-    if (shownResult_)
-        for (const BallResult& b : shownResult_->balls)
-            adjusted.push_back(b.ball);
+    const std::vector<Ball> adjusted = shownResult_ ? adjustedBalls(*shownResult_) : std::vector<Ball>{};
     const ViewParameters& p = parameters_;
     snapshot_ = computeSnapshot(scene_, frame_, previewing() ? previewParameters(p, view_.layers().octree()) : p,
                                 shownResult_ ? &adjusted : nullptr);
@@ -343,10 +338,7 @@ void MainWindow::computeFrame()
 
 void MainWindow::showFrame()
 {
-    std::vector<double> weights;
-    if (shownResult_)
-        for (const BallResult& b : shownResult_->balls)
-            weights.push_back(b.weight);
+    const std::vector<double> weights = ballWeights(shownResult_);
     view_.setSnapshot(scene_, snapshot_);
     lecture_->decorate(view_, scene_, snapshot_, shownResult_);
     panels_.balls->setSnapshot(snapshot_, weights);
@@ -370,8 +362,7 @@ void MainWindow::showFrame()
 
 void MainWindow::updateTitle()
 {
-    const QString name = path_.isEmpty() ? QString("untitled") : QFileInfo(path_).fileName();
-    setWindowTitle(name + "[*] - MetaVol");
+    setWindowTitle(windowTitleFor(path_));
     setWindowModified(!undo_->isClean());
 }
 
@@ -379,21 +370,17 @@ bool MainWindow::maybeSave()
 {
     if (undo_->isClean() || errors_.quiet())
         return true;
-    const auto answer =
-        QMessageBox::warning(this, "MetaVol", "The scene has unsaved changes. Save them?",
-                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-    if (answer == QMessageBox::Save)
+    const UnsavedAnswer answer = askAboutUnsavedChanges(this);
+    if (answer == UnsavedAnswer::Save)
         return save();
-    return answer == QMessageBox::Discard;
+    return answer == UnsavedAnswer::Discard;
 }
 
 void MainWindow::open()
 {
     if (!maybeSave())
         return;
-    const QString dir = path_.isEmpty() ? QString() : QFileInfo(path_).absolutePath();
-    const QString path =
-        QFileDialog::getOpenFileName(this, "Open scene", dir, "MetaVol scenes (*.json);;All files (*)");
+    const QString path = askOpenPath(this, path_);
     if (!path.isEmpty())
         openScene(path);
 }
@@ -405,8 +392,7 @@ bool MainWindow::save()
 
 bool MainWindow::saveAs()
 {
-    const QString path = QFileDialog::getSaveFileName(this, "Save scene", path_.isEmpty() ? "scene.json" : path_,
-                                                      "MetaVol scenes (*.json)");
+    const QString path = askSavePath(this, path_);
     return !path.isEmpty() && saveSceneAs(path);
 }
 
@@ -448,14 +434,7 @@ void MainWindow::setPreserve(bool on)
 
 CriteriaView* MainWindow::showCriteria()
 {
-    if (!criteria_) {
-        criteria_ = new CriteriaView(this);
-        criteria_->setWindowFlag(Qt::Window);
-        criteria_->setAttribute(Qt::WA_DeleteOnClose);
-        connect(criteria_, &QObject::destroyed, this, [this] { criteria_ = nullptr; });
-    }
-    criteria_->show();
-    criteria_->raise();
+    raiseCriteriaWindow(this, criteria_);
     updateCriteria();
     return criteria_;
 }
@@ -495,11 +474,6 @@ void MainWindow::startSeries()
 bool MainWindow::previewing() const
 {
     return drag_.active() || timeline_->playing();
-}
-
-void MainWindow::beginDrag()
-{
-    drag_.begin(snapshot_.balls);
 }
 
 void MainWindow::endDrag()

@@ -9,6 +9,7 @@
 #include "ui/view_parameters.h"
 
 #include <QMainWindow>
+#include <QPointer>
 
 #include <memory>
 
@@ -52,7 +53,7 @@ public:
     void selectCell(int cell);
     // A drag as the handle does it: beginDrag, moveBall for each mouse move, endDrag (one undo step; the
     // series is then computed again for the edited scene).
-    void beginDrag();
+    void beginDrag() { drag_.begin(snapshot_.balls); }
     void endDrag();
 
     // Preservation on: frames come from the preserved series and drags are re-solved (Sect. 2).
@@ -136,7 +137,7 @@ private:
     SeriesProgress* progress_ = nullptr;
     ExportController* exports_ = nullptr;
     LectureMode* lecture_ = nullptr;
-    CriteriaView* criteria_ = nullptr; // a window of its own, while open
+    QPointer<CriteriaView> criteria_; // a window of its own, while open
 
     SeriesWorker* worker_ = nullptr;
     QTimer* seriesTimer_ = nullptr;

@@ -169,10 +169,7 @@ MatricesPanel::MatricesPanel(QWidget* parent) : QWidget(parent), tabs_(new QTabW
 void MatricesPanel::setFrame(const FrameSnapshot& snapshot, const std::vector<double>& coefficients,
                              const FrameResult* result)
 {
-    std::vector<double> weights;
-    if (result)
-        for (const BallResult& b : result->balls)
-            weights.push_back(b.weight);
+    const std::vector<double> weights = ballWeights(result);
     // The tables only change with the graph, the coefficients or the weights (not on every drag step).
     if (snapshot.graph.edges == edges_ && snapshot.balls.size() == balls_ && weights == weights_ &&
         coefficients == coefficients_)

@@ -24,14 +24,6 @@ namespace {
 // Theora's quality from 0 (smallest) to 2 (best): slides want the best.
 constexpr int kTheoraQuality = 2;
 
-std::vector<Ball> adjustedBalls(const FrameResult& frame)
-{
-    std::vector<Ball> balls;
-    for (const BallResult& b : frame.balls)
-        balls.push_back(b.ball);
-    return balls;
-}
-
 } // namespace
 
 bool writeVideo(const Scene& scene, const std::vector<FrameResult>& frames, const VideoRequest& request,

@@ -107,10 +107,7 @@ std::string FrameSeriesExporter::csvPath() const
 const FrameCrossCheck& FrameSeriesExporter::addPreservedFrame(const FrameResult& frame, double latticeEdge,
                                                               double relativeError)
 {
-    std::vector<Ball> balls;
-    balls.reserve(frame.balls.size());
-    for (const BallResult& b : frame.balls)
-        balls.push_back(b.ball);
+    const std::vector<Ball> balls = adjustedBalls(frame);
     SubdivisionOptions lattice;
     lattice.eps = latticeEdge;
     lattice.leaf = LeafRule::Half; // the leaf rule does not change the bounds: the cheapest serves

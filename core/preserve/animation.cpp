@@ -277,6 +277,24 @@ struct PreservingAnimation::State {
     }
 };
 
+std::vector<Ball> adjustedBalls(const FrameResult& frame)
+{
+    std::vector<Ball> balls;
+    balls.reserve(frame.balls.size());
+    for (const BallResult& b : frame.balls)
+        balls.push_back(b.ball);
+    return balls;
+}
+
+std::vector<double> ballWeights(const FrameResult* frame)
+{
+    std::vector<double> weights;
+    if (frame)
+        for (const BallResult& b : frame->balls)
+            weights.push_back(b.weight);
+    return weights;
+}
+
 PreservingAnimation::PreservingAnimation(const Scene& scene, PreserveOptions options)
     : state_(std::make_unique<State>(scene, std::move(options)))
 {

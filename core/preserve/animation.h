@@ -84,6 +84,10 @@ struct FrameResult {
     double seconds = 0; // wall time of the frame's stepping (graph, union, weights, solves)
 };
 
+// A frame's balls as adjusted (centre, R and q), and each ball's weight (empty for no frame), in ball order.
+std::vector<Ball> adjustedBalls(const FrameResult& frame);
+std::vector<double> ballWeights(const FrameResult* frame);
+
 // Steps a scene's animation with volume preservation (paper Sect. 2 Steps 2 to 4): each frame moves the balls
 // along their tracks, classifies them (Sect. 4.1), unites the partition with the previous one (Appendix),
 // weighs (Sect. 4.2) and solves mu per set; then re-classifies and, where grown radii joined sets that were
