@@ -11,11 +11,6 @@
 namespace mv::test {
 namespace {
 
-std::string data(const std::string& name)
-{
-    return std::string(METAVOL_DATA_DIR) + "/" + name;
-}
-
 std::vector<std::string> lines(const std::string& path)
 {
     std::ifstream in(path);

@@ -20,6 +20,17 @@ RunResult runMetavol(const std::vector<std::string>& args, const std::vector<std
 // Whether this build's metavol has the subcommand (mesh and render need the GUI build, for instance).
 bool hasSubcommand(const std::string& name);
 
+// A bundled scene of data/, by file name.
+inline std::string data(const std::string& name)
+{
+    return std::string(METAVOL_DATA_DIR) + "/" + name;
+}
+
+// Skips a test of `metavol mesh` in a build without the mesh module.
+#define REQUIRE_MESH()                                                                                                 \
+    if (!hasSubcommand("mesh"))                                                                                        \
+    GTEST_SKIP() << "this metavol has no mesh module"
+
 // A fresh directory under the system's temporary directory, removed with everything in it at the end.
 class TempDir {
 public:

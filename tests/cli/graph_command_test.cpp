@@ -8,11 +8,6 @@
 namespace mv::test {
 namespace {
 
-std::string data(const std::string& name)
-{
-    return std::string(METAVOL_DATA_DIR) + "/" + name;
-}
-
 TEST(GraphCommand, Fig3JsonHasTheContractKeysAndThePaperMatrices)
 {
     const RunResult r = runMetavol({"graph", data("fig3-five-balls.json"), "--json"});

@@ -12,15 +12,6 @@
 namespace mv::test {
 namespace {
 
-std::string data(const std::string& name)
-{
-    return std::string(METAVOL_DATA_DIR) + "/" + name;
-}
-
-#define REQUIRE_MESH()                                                                                                 \
-    if (!hasSubcommand("mesh"))                                                                                        \
-    GTEST_SKIP() << "this metavol has no mesh module"
-
 // The JSON keys of the contract, a closed mesh and the Fig. 3 counts.
 TEST(MeshCommand, Fig3JsonHasTheContractKeys)
 {

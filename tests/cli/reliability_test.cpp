@@ -20,15 +20,6 @@
 namespace mv::test {
 namespace {
 
-std::string data(const std::string& name)
-{
-    return std::string(METAVOL_DATA_DIR) + "/" + name;
-}
-
-#define REQUIRE_MESH()                                                                                                 \
-    if (!hasSubcommand("mesh"))                                                                                        \
-    GTEST_SKIP() << "this metavol has no mesh module"
-
 // n Murakami balls of radius R at the origin: every cell of a subdivision holds every ball.
 std::string coincidentScene(int n, double radius = 1.0, double threshold = 0.25)
 {

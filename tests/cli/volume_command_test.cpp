@@ -12,11 +12,6 @@
 namespace mv::test {
 namespace {
 
-std::string data(const std::string& name)
-{
-    return std::string(METAVOL_DATA_DIR) + "/" + name;
-}
-
 std::string murakamiScene(double threshold, const std::string& balls)
 {
     char t0[32];
