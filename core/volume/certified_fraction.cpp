@@ -59,20 +59,30 @@ struct CellModel {
     uint32_t* boxes;
 };
 
-// The fraction of the box centre + e + [-half, half] where F > 0, from F's value and gradient at the box's
-// centre and the enclosure of its Hessian over the box; the box is widened by the rounding of its centre.
-Range boxFraction(const CellModel& m, const Vec3& e, const Vec3& half, int level)
+// The box centre + e + [-half, half] widened by the rounding of its centre (reach), and F's value, gradient
+// and Hessian enclosure there.
+TermSums boxSums(const Field& field, const uint32_t* ids, size_t count, const Vec3& centre, const Vec3& e,
+                 const Vec3& half, Vec3& reach)
 {
     double p[3], lo[3], hi[3];
-    Vec3 reach;
     for (int a = 0; a < 3; ++a) {
-        p[a] = m.centre[a] + e[a];
+        p[a] = centre[a] + e[a];
         reach[a] = half[a] + 4 * kEps * std::fabs(p[a]);
         lo[a] = p[a] - reach[a] * (1 + 2 * kEps);
         hi[a] = p[a] + reach[a] * (1 + 2 * kEps);
     }
     TermSums sums;
-    m.field.kernel().termSums(p, lo, hi, m.field.arrays().view(), m.ids, m.count, sums, nullptr);
+    field.kernel().termSums(p, lo, hi, field.arrays().view(), ids, count, sums, nullptr);
+    return sums;
+}
+
+Range boxFraction(const CellModel& m, const Vec3& e, const Vec3& half, int level);
+
+// The fraction of the box centre + e + [-half, half] where F > 0, from F's value and gradient at the box's
+// centre and the enclosure of its Hessian over the box (sums, over the box widened to reach).
+Range fractionFrom(const CellModel& m, const TermSums& sums, const Vec3& e, const Vec3& half, const Vec3& reach,
+                   int level)
+{
     ++*m.boxes;
     const double value = sums.value - m.field.threshold();
     const Vec3 gradient(sums.gradient[0], sums.gradient[1], sums.gradient[2]);
@@ -102,6 +112,13 @@ Range boxFraction(const CellModel& m, const Vec3& e, const Vec3& half, int level
             std::min(1.0, planeCutFraction(high, gradient, edge) + kFractionRounding)};
 }
 
+Range boxFraction(const CellModel& m, const Vec3& e, const Vec3& half, int level)
+{
+    Vec3 reach;
+    const TermSums sums = boxSums(m.field, m.ids, m.count, m.centre, e, half, reach);
+    return fractionFrom(m, sums, e, half, reach, level);
+}
+
 } // namespace
 
 Range certifiedFraction(const Field& field, const Box& cell, const uint32_t* ids, size_t count,
@@ -113,19 +130,16 @@ Range certifiedFraction(const Field& field, const Box& cell, const uint32_t* ids
     Vec3 half;
     for (int a = 0; a < 3; ++a)
         half[a] = std::max(c[a] - cell.lo[a], cell.hi[a] - c[a]) * (1 + 4 * kEps);
-    // Rounding, bounded over the whole cell: F and its gradient at a box's centre, the Hessian enclosure's
-    // sums ((n + 64) eps of their terms, whose sizes over a box are at most those over the cell) and the
-    // forms' own arithmetic.
-    const double lo[3] = {cell.lo.x(), cell.lo.y(), cell.lo.z()};
-    const double hi[3] = {cell.hi.x(), cell.hi.y(), cell.hi.z()};
-    const double p[3] = {c.x(), c.y(), c.z()};
-    const Vec3 reach = half * (1 + 1e-10);
-    TermSums sizes;
-    field.kernel().termSums(p, lo, hi, field.arrays().view(), ids, count, sizes, nullptr);
-    const double hessianSize = formSize(sizes.magnitude, reach);
-    const double slack =
-        rounding.value(count) + rounding.gradient(count) * reach.sum() + (double(count) + 128) * kEps * hessianSize;
-    const Range r = boxFraction(CellModel{field, ids, count, c, slack, refinement, &counted}, Vec3::Zero(), half, 0);
+    // The cell's own box: its sums serve both its interval and the rounding bound. Rounding, bounded over
+    // the whole cell: F and its gradient at a box's centre, the Hessian enclosure's sums ((n + 64) eps of their
+    // terms, whose sizes over a box are at most those over the cell) and the forms' own arithmetic.
+    Vec3 reach;
+    const TermSums sums = boxSums(field, ids, count, c, Vec3::Zero(), half, reach);
+    const double hessianSize = formSize(sums.magnitude, reach * (1 + 1e-10));
+    const double slack = rounding.value(count) + rounding.gradient(count) * reach.sum() * (1 + 1e-10) +
+                         (double(count) + 128) * kEps * hessianSize;
+    const CellModel m{field, ids, count, c, slack, refinement, &counted};
+    const Range r = fractionFrom(m, sums, Vec3::Zero(), half, reach, 0);
     if (boxes)
         *boxes += counted;
     return r;
