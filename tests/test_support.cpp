@@ -4,6 +4,7 @@
 #include "graph/metaball_graph.h"
 #include "graph/weights.h"
 #include "scene/scene_io.h"
+#include "volume/error_control.h"
 
 #include <cmath>
 #include <numbers>
@@ -56,6 +57,15 @@ std::vector<int> hopsFromTrackedBalls(const Scene& scene)
     for (uint32_t i = 0; i < all.size(); ++i)
         all[i] = i;
     return hopDistances(buildMetaballGraph(scene.ballsAtFrame(0)), all, moving);
+}
+
+VolumeResult splitAsCertified(const Field& field, SubdivisionOptions options, double relError)
+{
+    options.refinement = {};
+    const VolumeResult unsplit = subdivisionVolume(field, options);
+    options.refinement =
+        certifiedRefinement(relError, unsplit.lower, double(unsplit.cells.undetermined), unsplit.leafEdge);
+    return subdivisionVolume(field, options);
 }
 
 } // namespace mv::test

@@ -1,6 +1,7 @@
 #pragma once
 #include "field/field.h"
 #include "scene/scene.h"
+#include "volume/octree_volume.h"
 
 #include <sstream>
 #include <string>
@@ -34,5 +35,9 @@ double singleBallVolume(const Kernel& kernel, double radius, double density, dou
 
 // Each ball's hop distance, on frame 0's metaball graph, from the balls the scene's tracks move (Sect. 4.2).
 std::vector<int> hopsFromTrackedBalls(const Scene& scene);
+
+// The pass --certified runs at options' depth to prove relError: an unsplit pass there, then a pass that
+// splits the cells still too wide for their share (certifiedRefinement).
+VolumeResult splitAsCertified(const Field& field, SubdivisionOptions options, double relError = 1e-3);
 
 } // namespace mv::test

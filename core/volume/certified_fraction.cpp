@@ -93,10 +93,12 @@ Range fractionFrom(const CellModel& m, const TermSums& sums, const Vec3& e, cons
         return {1, 1};
     if (high + spread <= 0)
         return {0, 0};
-    // Where the two planes lie far apart for the box's size, the eight half-size sub-boxes (which tile it
-    // exactly: offsets and sizes are halvings) do better: the quadratic term shrinks with the box.
-    const double slab = (high - low) / (2 * (gradient.cwiseAbs().cwiseProduct(half)).maxCoeff());
-    if (level < m.refinement.levels && !(slab <= m.refinement.width)) {
+    // Where the two plane cuts leave more of the cell undecided than the box's share, the eight half-size
+    // sub-boxes (which tile it exactly: offsets and sizes are halvings) do better: the quadratic term
+    // shrinks with the box.
+    const Vec3 edge = 2 * reach;
+    const double cutLo = planeCutFraction(low, gradient, edge), cutHi = planeCutFraction(high, gradient, edge);
+    if (level < m.refinement.levels && !((cutHi - cutLo) * std::ldexp(1.0, -3 * level) <= m.refinement.width)) {
         const Vec3 quarter = 0.5 * half;
         double sumLo = 0, sumHi = 0;
         for (int o = 0; o < 8; ++o) {
@@ -107,9 +109,7 @@ Range fractionFrom(const CellModel& m, const TermSums& sums, const Vec3& e, cons
         }
         return {std::max(0.0, sumLo / 8 - kFractionRounding), std::min(1.0, sumHi / 8 + kFractionRounding)};
     }
-    const Vec3 edge = 2 * reach;
-    return {std::max(0.0, planeCutFraction(low, gradient, edge) - kFractionRounding),
-            std::min(1.0, planeCutFraction(high, gradient, edge) + kFractionRounding)};
+    return {std::max(0.0, cutLo - kFractionRounding), std::min(1.0, cutHi + kFractionRounding)};
 }
 
 Range boxFraction(const CellModel& m, const Vec3& e, const Vec3& half, int level)

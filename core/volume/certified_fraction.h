@@ -4,12 +4,13 @@
 
 namespace mv {
 
-// How far certifiedFraction splits a cell where its interval is wide: a box is split in eight while its two
-// planes lie more than `width` of its size apart, down to 2^-levels of the cell's edge. Level 0 is the one
-// plane pair of the whole cell; each level costs up to eight more Hessian enclosures where it splits.
+// How far certifiedFraction splits a cell where its interval is wide: a box is split in eight while the part
+// of the cell its two plane cuts leave undecided (its fraction interval's width times its share of the
+// cell's volume) is more than `width`, down to 2^-levels of the cell's edge. Level 0 is the one plane pair
+// of the whole cell; each level costs up to eight more Hessian enclosures where it splits.
 struct BoxRefinement {
     int levels = 0;
-    double width = 0.05;
+    double width = 1;
 };
 
 // A certified enclosure [lo, hi] of the fraction of the cell where F > 0 (issue 14, docs/method.md

@@ -13,6 +13,8 @@ namespace {
 // The two unrelated general lattices error control compares.
 constexpr int kFirstLattice = 0;
 constexpr int kSecondLattice = 1;
+// How many levels below its finest cells a certified pass may split a cell.
+constexpr int kSplitLevels = 3;
 // The noise (the part of the error that depends on where the lattice lies) is taken to fall at least this
 // much per level when a coarser level's spread stands in for the finest one's; it falls 8 to 15 times on
 // the benchmark's scenes once the cells resolve the surface.
@@ -71,6 +73,13 @@ void refuseFirstDepthOverBudget(const Field& field, SubdivisionOptions options, 
 
 } // namespace
 
+BoxRefinement certifiedRefinement(double relError, double volume, double cells, double leafEdge)
+{
+    if (!(volume > 0) || !(cells > 0))
+        return {};
+    return {kSplitLevels, 2 * relError * volume / (cells * leafEdge * leafEdge * leafEdge)};
+}
+
 int resolutionDepth(const Field& field, const LatticePlacement& placement)
 {
     if (field.balls().empty())
@@ -128,11 +137,10 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
     if (resolving > control.maxDepth)
         throw InputError(unresolvable(field, resolving, control.maxDepth));
     int depth = std::clamp(std::max(control.startDepth, resolving), 2, control.maxDepth);
-    // Certified bounds need one lattice and no coarser levels: a bound holds on any lattice.
-    if (control.certified) {
+    // Certified bounds need one lattice and no coarser levels: a bound holds on any lattice. The first pass
+    // does not split: it tells how wide the cells are and where the liquid is.
+    if (control.certified)
         options.successiveDepths = false;
-        options.refinement = kCertifiedRefinement;
-    }
     const double growth = options.criterion == Criterion::Range ? 8.0 : 4.5;
     refuseFirstDepthOverBudget(field, options, depth, control.certified ? 1 : 2, growth);
     for (;;) {
@@ -171,11 +179,17 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
         }
         // Jump to the depth the convergence order predicts (the bounds' width falls 4 times per level), one
         // level at a time while nothing is seen under a positive upper bound.
+        // Certified passes then split the cells that are still too wide, down to kSplitLevels more levels,
+        // and the lattice deepens only by the levels splitting cannot make up. Where one level is predicted
+        // to do, it does, unsplit: splitting costs more than a level of the lattice for the same width.
         int levels = 1;
+        bool split = false;
         if (scale > 0) {
             const double ratio = e.estimatedError / (control.relError * scale);
             const double fall = control.certified ? 4.0 : std::ldexp(1.0, convergenceOrder(options.leaf));
-            levels = std::clamp(int(std::ceil(std::log(ratio) / std::log(fall))), 1, 3);
+            const int predicted = int(std::ceil(std::log(ratio) / std::log(fall)));
+            split = control.certified && predicted > 1;
+            levels = std::clamp(split ? predicted - kSplitLevels : predicted, 1, 3);
         }
         const int next = depth + levels;
         if (next > control.maxDepth) {
@@ -200,6 +214,11 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
             meter->setExpected(double(meter->terms()) + terms);
         }
         depth = next;
+        options.refinement = {};
+        if (split)
+            options.refinement = certifiedRefinement(control.relError, e.lower,
+                                                     double(a.cells.undetermined) * std::ldexp(1.0, 2 * levels),
+                                                     std::ldexp(a.leafEdge, -levels));
     }
     if (!out.converged && out.estimate.volume == 0 && out.estimate.upper > 0)
         out.stopReason += "; no liquid was seen, but up to " + number(out.estimate.upper) + " may be there";

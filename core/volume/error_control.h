@@ -6,10 +6,12 @@
 
 namespace mv {
 
-// How --certified splits wide finest cells: boxes down to an eighth of the cell's edge, while their two
-// planes lie more than 0.05 of their size apart. Per unit of width gained that costs about half what a
-// deeper lattice does (on blob-1000 at depth 8: 239x narrower than the paper's enclosure for 8x the time).
-constexpr BoxRefinement kCertifiedRefinement{3, 0.05};
+// How --certified splits wide finest cells on a pass whose finest cells have edge leafEdge, `cells` of them
+// undetermined, around a liquid of about `volume`: boxes down to an eighth of the cell's edge, while what a
+// box leaves undecided is more than each cell's share of the width the target allows, 2 E V / (cells
+// leafEdge^3). Cells already narrow enough cost nothing more, so a pass spends its work where the width is.
+// A volume of 0 (nothing seen yet) gives no split.
+BoxRefinement certifiedRefinement(double relError, double volume, double cells, double leafEdge);
 
 struct ErrorControlOptions {
     double relError = 1e-4; // target relative error of the volume

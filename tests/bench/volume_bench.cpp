@@ -93,14 +93,12 @@ void benchWidth(const Field& field)
     for (const bool split : {false, true}) {
         SubdivisionOptions o;
         o.placement = generalPlacement(0);
-        if (split)
-            o.refinement = kCertifiedRefinement;
-        const VolumeResult r = subdivisionVolume(field, o);
+        const VolumeResult r = split ? test::splitAsCertified(field, o) : subdivisionVolume(field, o);
         std::printf("%sat the default depth %d%s: certified width %.4g, the paper's enclosure %.4g, %.0fx narrower, "
                     "%.3f s\n%s",
-                    split ? "" : "\n", r.depth, split ? ", cells split as --certified does" : "", r.upper - r.lower,
-                    r.cellsUpper - r.cellsLower, (r.cellsUpper - r.cellsLower) / (r.upper - r.lower), r.seconds,
-                    split ? "\n" : "");
+                    split ? "" : "\n", r.depth, split ? ", cells split as --certified 1e-3 does" : "",
+                    r.upper - r.lower, r.cellsUpper - r.cellsLower, (r.cellsUpper - r.cellsLower) / (r.upper - r.lower),
+                    r.seconds, split ? "\n" : "");
     }
 }
 

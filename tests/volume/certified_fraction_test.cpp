@@ -147,12 +147,11 @@ TEST(CertifiedBoundsSect3, HoldTheOracleAtEveryDepthAndNarrowAtOrderTwo)
                     widths.push_back(r.upper - r.lower);
                 }
             }
-            // Wide cells split down to an eighth of their edge (what --certified does): the bounds still hold
+            // Wide cells split down to an eighth of their edge (as --certified 1e-3 does): the bounds still hold
             // the oracle's volume and are never wider, and
             // narrower where the cells are still coarse (over 1.5 times at depths 4 to 6).
             o.placement = generalPlacement(0);
-            o.refinement = kCertifiedRefinement;
-            const VolumeResult split = subdivisionVolume(field, o);
+            const VolumeResult split = test::splitAsCertified(field, o);
             EXPECT_LE(split.lower, truth) << file << " depth " << depth << " split";
             EXPECT_GE(split.upper, truth) << file << " depth " << depth << " split";
             const double own = unsplitWidth(field, depth);
@@ -165,13 +164,11 @@ TEST(CertifiedBoundsSect3, HoldTheOracleAtEveryDepthAndNarrowAtOrderTwo)
 }
 
 // Issue 14's goal for the bounds --certified computes: at the default depth, with wide cells split, they
-// are over fifty times narrower than the paper's enclosure on sheet-38 (100x measured).
+// are over fifty times narrower than the paper's enclosure on sheet-38 (145x measured).
 TEST(CertifiedBoundsSect3, SplitCellsFiftyTimesNarrowerThanThePapersOnTheSheet)
 {
     const Field field = test::fieldOf(test::loadData("sheet-38.json"));
-    SubdivisionOptions o;
-    o.refinement = kCertifiedRefinement;
-    const VolumeResult r = subdivisionVolume(field, o);
+    const VolumeResult r = test::splitAsCertified(field, SubdivisionOptions{});
     EXPECT_GT((r.cellsUpper - r.cellsLower) / (r.upper - r.lower), 50);
 }
 
