@@ -45,7 +45,7 @@ Action addGuiCommand(CLI::App& app)
     cmd->add_flag("--no-preserve", o->noPreserve, "start with volume preservation off");
     cmd->add_option("--frame", o->frame, "frame shown first")->check(CLI::NonNegativeNumber);
     cmd->add_option("--layers", o->layers, "layers shown (as for metavol render --layers)");
-    return [o, cmd] {
+    return [o] {
         ui::GuiOptions g;
         g.scenePath = o->scenePath.empty() ? defaultScenePath() : o->scenePath;
         g.measureDragSteps = o->measureDrag;

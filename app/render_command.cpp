@@ -32,6 +32,7 @@ int renderVideo(const Scene& scene, const ui::RenderRequest& picture, const std:
 {
     PreservingAnimation animation(scene, preserveOptionsOf(scene));
     std::vector<FrameResult> frames;
+    frames.reserve(size_t(animation.frames()));
     for (int k = 0; k < animation.frames(); ++k)
         frames.push_back(animation.next());
     ui::VideoRequest request;

@@ -38,6 +38,7 @@ template <typename E>
 std::vector<std::string> enumNames()
 {
     std::vector<std::string> out;
+    out.reserve(EnumNames<E>::names.size());
     for (const auto& entry : EnumNames<E>::names)
         out.emplace_back(entry.second);
     return out;

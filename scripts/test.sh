@@ -7,6 +7,8 @@ bash scripts/setup.sh
 bash scripts/lint.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMETAVOL_STRICT_WARNINGS=ON
 cmake --build build -j2
+# Static checks over core/ and app/ (.clang-tidy), on the build's compile_commands.json.
+bash scripts/lint.sh --tidy
 (
   cd build
   # The window's tests need a display: Xvfb on Mesa's llvmpipe.

@@ -62,12 +62,12 @@ CriteriaText fillCriteriaViews(std::array<std::unique_ptr<SceneView>, 3>& views,
     return text;
 }
 
-std::string levelTable(const std::vector<LevelCounts>& levels)
+std::string levelTable(const std::vector<RecordedLevel>& levels)
 {
     std::string table = "level  inside  undet.   split  outside";
     char row[96];
     for (size_t l = 0; l < levels.size(); ++l) {
-        const LevelCounts& c = levels[l];
+        const RecordedLevel& c = levels[l];
         std::snprintf(row, sizeof row, "\n%5zu %7llu %7llu %7llu %8llu", l, static_cast<unsigned long long>(c.inside),
                       static_cast<unsigned long long>(c.undetermined), static_cast<unsigned long long>(c.split),
                       static_cast<unsigned long long>(c.outside));

@@ -55,7 +55,7 @@ CriteriaText fillCriteriaViews(std::array<std::unique_ptr<SceneView>, 3>& views,
                                bool resetCameras, const SectionPlane& section = {});
 
 // The counts per level as lines of columns: level, inside, undetermined (finest), split, outside.
-std::string levelTable(const std::vector<LevelCounts>& levels);
+std::string levelTable(const std::vector<RecordedLevel>& levels);
 
 // The criteria as a window of their own over parent: created on first use, raised after; `window` turns null
 // when the user closes it.

@@ -43,52 +43,18 @@ FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameter
     s.setOf = blockIndex(s.sets, s.balls.size());
 
     const Field field(s.balls, kernelByName(scene.kernel), scene.threshold);
-    SubdivisionOptions recorded = parameters.subdivision;
-    if (!parameters.recordOctree)
-        recorded.depth = 0; // the root cube alone: the cube layer and the camera still need it
-    else if (parameters.relError <= 0)
-        recorded.depth = std::min(recorded.depth, parameters.maxRecordedDepth);
-    else
-        recorded.depth = std::min(6, parameters.maxRecordedDepth);
-    recorded.eps = 0;
-    recorded.placement = paperPlacement();
+    const SubdivisionOptions recorded = pictureOptions(parameters.subdivision, parameters.recordOctree,
+                                                       parameters.relError > 0, parameters.maxRecordedDepth);
     s.leaf = recorded.leaf;
-    if (!s.balls.empty()) {
-        s.octree = recordOctree(field, recorded, parameters.maxRecordedCells);
-        moveToScene(s.octree);
-        s.octreeRoot = sceneRoot(s.octree.result.lattice);
-    }
+    OctreePicture picture = recordPicture(field, recorded, parameters.maxRecordedCells);
+    s.octree = std::move(picture.octree);
+    s.octreeRoot = picture.root;
+    s.levels = std::move(picture.levels);
 
-    if (s.balls.empty()) {
-        s.volume = {};
-    } else if (parameters.relError > 0) {
-        ErrorControlOptions control;
-        control.relError = parameters.relError;
-        const ControlledVolume c = refineToRelativeError(field, parameters.subdivision, control);
-        s.volume = c.result;
-        s.volume.volume = c.estimate.volume;
-        s.volume.lower = c.estimate.lower;
-        s.volume.upper = c.estimate.upper;
-        s.estimatedError = c.estimate.estimatedError;
-    } else {
-        s.volume = subdivisionVolume(field, parameters.subdivision);
-    }
+    const ReportedVolume reported = reportedVolume(field, parameters.subdivision, parameters.relError);
+    s.volume = reported.result;
+    s.estimatedError = reported.estimatedError;
 
-    int deepest = 0;
-    for (const OctreeCell& c : s.octree.cells)
-        deepest = std::max(deepest, c.level);
-    s.levels.assign(s.octree.cells.empty() ? 0 : size_t(deepest) + 1, {});
-    for (const OctreeCell& c : s.octree.cells) {
-        LevelCounts& l = s.levels[size_t(c.level)];
-        if (c.split)
-            ++l.split;
-        else if (c.state == CellState::Inside)
-            ++l.inside;
-        else if (c.state == CellState::Outside)
-            ++l.outside;
-        else
-            ++l.undetermined;
-    }
 #ifdef METAVOL_WITH_MESH
     if (parameters.surface && !s.balls.empty()) {
         const auto surfaceStart = std::chrono::steady_clock::now();

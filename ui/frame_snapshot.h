@@ -2,7 +2,7 @@
 #include "graph/metaball_graph.h"
 #include "scene/scene.h"
 #include "ui/view_parameters.h"
-#include "volume/octree_volume.h"
+#include "volume/octree_picture.h"
 
 #include <array>
 #include <optional>
@@ -10,30 +10,21 @@
 
 namespace mv::ui {
 
-// Cells recorded at one octree level, by the state the subdivision gave them there.
-struct LevelCounts {
-    uint64_t inside = 0;
-    uint64_t outside = 0;
-    uint64_t undetermined = 0; // finest undetermined cells
-    uint64_t split = 0;        // undetermined above the finest level: subdivided further
-};
-
 // Everything the view and the panels draw for one frame: core results only, as plain structs, so a
 // picture can be redrawn without recomputing.
 struct FrameSnapshot {
     int frame = 0;
     std::vector<Ball> balls;
     MetaballGraph graph;
-    Partition sets;              // connected components (Sect. 4.1)
-    std::vector<uint32_t> setOf; // ball -> index in sets
-    VolumeResult volume;         // at the parameters' depth or relative error (volume, lower and upper: the
-                                 // error control's estimate and certified bounds)
-    double estimatedError = -1;  // with a relative error target; -1 otherwise
-    OctreeRecord octree;         // recorded at min(depth, maxRecordedDepth) on the paper's axis-aligned lattice,
-                                 // with the cells' boxes in scene coordinates
-    Box octreeRoot;              // the recorded octree's root cube, in scene coordinates
+    Partition sets;                      // connected components (Sect. 4.1)
+    std::vector<uint32_t> setOf;         // ball -> index in sets
+    VolumeResult volume;                 // at the parameters' depth or relative error (volume, lower and upper: the
+                                         // error control's estimate and certified bounds)
+    double estimatedError = -1;          // with a relative error target; -1 otherwise
+    OctreeRecord octree;                 // as pictureOptions records it, with the cells' boxes in scene coordinates
+    Box octreeRoot;                      // the recorded octree's root cube, in scene coordinates
     LeafRule leaf = LeafRule::Quadratic; // the rule behind the octree's leaf fractions
-    std::vector<LevelCounts> levels;
+    std::vector<RecordedLevel> levels;
     double seconds = 0; // computing this snapshot
 
     // The isosurface {F = 0} when asked for and the mesh module is built: triangles as plain arrays.

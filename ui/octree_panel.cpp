@@ -108,9 +108,9 @@ void OctreePanel::setSnapshot(const FrameSnapshot& snapshot)
 {
     const auto& levels = snapshot.levels;
     table_->setRowCount(int(levels.size()) + 1);
-    LevelCounts total;
+    RecordedLevel total;
     for (size_t l = 0; l < levels.size(); ++l) {
-        const LevelCounts& c = levels[l];
+        const RecordedLevel& c = levels[l];
         setCount(table_, int(l), 0, l);
         setCount(table_, int(l), 1, c.inside);
         setCount(table_, int(l), 2, c.undetermined);

@@ -46,6 +46,7 @@ const Kernel& kernelByName(const std::string& name)
 std::vector<std::string> kernelNameList()
 {
     std::vector<std::string> names;
+    names.reserve(kKernels.size());
     for (auto get : kKernels)
         names.emplace_back(get()->name());
     return names;

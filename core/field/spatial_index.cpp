@@ -47,7 +47,7 @@ SpatialIndex::SpatialIndex(const std::vector<Ball>& balls)
         for (int k = lo[2]; k <= hi[2]; ++k)
             for (int j = lo[1]; j <= hi[1]; ++j)
                 for (int i = lo[0]; i <= hi[0]; ++i)
-                    binLists_[size_t((k * dims_[1] + j) * dims_[0] + i)].push_back(id);
+                    binLists_[binIndex(i, j, k)].push_back(id);
     }
     stamp_.assign(balls.size(), 0u);
 }
@@ -69,7 +69,7 @@ const std::vector<uint32_t>& SpatialIndex::candidatesAt(const Vec3& p) const
         if (!(t >= 0) || t >= dims_[a] + 1e-9)
             return empty_;
     }
-    return binLists_[size_t((binOf(p.z(), 2) * dims_[1] + binOf(p.y(), 1)) * dims_[0] + binOf(p.x(), 0))];
+    return binLists_[binIndex(binOf(p.x(), 0), binOf(p.y(), 1), binOf(p.z(), 2))];
 }
 
 } // namespace mv

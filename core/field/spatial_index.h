@@ -25,6 +25,11 @@ public:
 
 private:
     int binOf(double x, int axis) const;
+    // The bins are stored x fastest; indices are non-negative once binOf clamped them.
+    size_t binIndex(int i, int j, int k) const
+    {
+        return (size_t(k) * size_t(dims_[1]) + size_t(j)) * size_t(dims_[0]) + size_t(i);
+    }
 
     Vec3 origin_ = Vec3::Zero();
     double binSize_ = 1;
@@ -52,7 +57,7 @@ void SpatialIndex::forEachInBox(const Box& box, Fn&& fn) const
     for (int k = lo[2]; k <= hi[2]; ++k)
         for (int j = lo[1]; j <= hi[1]; ++j)
             for (int i = lo[0]; i <= hi[0]; ++i)
-                for (uint32_t b : binLists_[(size_t(k) * size_t(dims_[1]) + size_t(j)) * size_t(dims_[0]) + size_t(i)])
+                for (uint32_t b : binLists_[binIndex(i, j, k)])
                     if (stamp_[b] != epoch_) {
                         stamp_[b] = epoch_;
                         fn(b);

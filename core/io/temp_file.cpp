@@ -54,7 +54,9 @@ int removeStaleTemporaries(const std::string& folder)
         if (pid == 0 || alive(pid))
             continue;
         struct stat st {};
-        const std::string path = folder + "/" + name;
+        std::string path = folder;
+        path += '/';
+        path += name;
         if (::lstat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_uid == ::geteuid() &&
             ::unlink(path.c_str()) == 0)
             ++removed;

@@ -47,6 +47,7 @@ public:
     {
     }
 
+    // NOLINTBEGIN(readability-identifier-naming): the names nlohmann's SAX interface calls
     bool null() { return value() && (countOnly_ || dom_.null()); }
     bool boolean(bool v) { return value() && (countOnly_ || dom_.boolean(v)); }
     bool number_integer(json::number_integer_t v) { return value() && (countOnly_ || dom_.number_integer(v)); }
@@ -109,6 +110,7 @@ public:
             reason += " (JSON has no NaN or Infinity)";
         throw InputError(source_ + ": " + lineAndColumn(text_, byte) + ": malformed JSON: " + reason);
     }
+    // NOLINTEND(readability-identifier-naming)
 
 private:
     struct Frame {

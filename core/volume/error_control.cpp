@@ -228,4 +228,24 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
     return out;
 }
 
+ReportedVolume reportedVolume(const Field& field, const SubdivisionOptions& options, double relError)
+{
+    ReportedVolume out;
+    if (field.balls().empty())
+        return out;
+    if (!(relError > 0)) {
+        out.result = subdivisionVolume(field, options);
+        return out;
+    }
+    ErrorControlOptions control;
+    control.relError = relError;
+    const ControlledVolume c = refineToRelativeError(field, options, control);
+    out.result = c.result;
+    out.result.volume = c.estimate.volume;
+    out.result.lower = c.estimate.lower;
+    out.result.upper = c.estimate.upper;
+    out.estimatedError = c.estimate.estimatedError;
+    return out;
+}
+
 } // namespace mv

@@ -62,4 +62,13 @@ ControlledVolume refineToRelativeError(
     const Field& field, SubdivisionOptions options, const ErrorControlOptions& control,
     const std::function<void(const VolumeResult&, const DepthEstimate&)>& progress = {});
 
+// The volume a view reports for a field: with relError > 0, error control's estimate, bounds and estimated
+// error (in result's volume, lower and upper; its cells and depth are the last pass's); otherwise one pass
+// of options, with estimatedError -1. A field without balls gives zeros.
+struct ReportedVolume {
+    VolumeResult result;
+    double estimatedError = -1;
+};
+ReportedVolume reportedVolume(const Field& field, const SubdivisionOptions& options, double relError);
+
 } // namespace mv

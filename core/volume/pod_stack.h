@@ -21,7 +21,7 @@ public:
         reserve(n);
         size_ = n;
     }
-    void push_back(const T& v)
+    void push_back(const T& v) // NOLINT(readability-identifier-naming): std::vector's name
     {
         reserve(size_ + 1);
         data_[size_++] = v;
