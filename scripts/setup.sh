@@ -14,6 +14,7 @@ packages=(
   clang libclang-rt-14-dev           # libFuzzer and sanitizers
   dpkg-dev file                      # cpack -G DEB: dpkg-shlibdeps finds the runtime dependencies
   clang-format clang-tidy            # scripts/lint.sh: style (CI) and static checks
+  blender                            # the Blender round trip's test (tests/blender), headless
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -63,6 +63,17 @@ target_link_libraries(metavol_fuzz_replay PRIVATE metavol_core)
 add_test(NAME fuzz_corpus_replay COMMAND metavol_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
 set_tests_properties(fuzz_corpus_replay PROPERTIES LABELS core TIMEOUT 60)
 
+# The Blender round trip (scripts/blender) with Debian's blender, run headless. scripts/setup.sh installs it;
+# a configuration without it says so and leaves the test out.
+find_program(METAVOL_BLENDER blender)
+if(METAVOL_BLENDER AND TARGET metavol)
+  add_test(NAME blender_round_trip
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/round_trip.sh $<TARGET_FILE:metavol> ${METAVOL_BLENDER})
+  set_tests_properties(blender_round_trip PROPERTIES LABELS blender TIMEOUT 600)
+else()
+  message(STATUS "blender not found: the Blender round trip test is left out (apt install blender)")
+endif()
+
 # Not run by ctest: drops-38 for 10,000 frames, resident memory and volume drift (tests/soak/soak.cpp).
 add_executable(metavol_soak ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.cpp)
 target_link_libraries(metavol_soak PRIVATE metavol_core)
