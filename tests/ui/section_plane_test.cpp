@@ -12,9 +12,9 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
-#include <QDir>
 #include <QImage>
 #include <QSlider>
+#include <QTemporaryDir>
 
 #include <gtest/gtest.h>
 
@@ -75,7 +75,8 @@ TEST(SectionPlane, ShowsTheInsideCellsTheShellHid)
         window.findChild<QAction*>(name)->setChecked(false);
     window.findChild<QAction*>("layer_octree")->setChecked(true);
     QApplication::processEvents();
-    const QString out = QDir::current().filePath("section-");
+    const QTemporaryDir pictures;
+    const QString out = pictures.filePath("section-");
     ASSERT_TRUE(window.exports().viewScreenshotTo(out + "none.png"));
     auto* panel = window.findChild<OctreePanel*>("octreePanel");
     panel->findChild<QComboBox*>("sectionAxis")->setCurrentText("z");
@@ -109,7 +110,8 @@ TEST(SectionPlane, CriteriaSideBySideUseTheSameSectionAndListTheLevels)
     ASSERT_TRUE(window.openScene(test::dataFile("fig3-five-balls.json")));
     CriteriaView* criteria = window.showCriteria();
     criteria->resize(1500, 560);
-    const QString out = QDir::current().filePath("section-criteria-");
+    const QTemporaryDir pictures;
+    const QString out = pictures.filePath("section-criteria-");
     ASSERT_TRUE(window.exports().widgetScreenshotTo(criteria, out + "none.png"));
     auto* panel = window.findChild<OctreePanel*>("octreePanel");
     panel->findChild<QComboBox*>("sectionAxis")->setCurrentText("z");
