@@ -85,6 +85,9 @@ int main(int argc, char** argv)
         for (auto& [cmd, action] : commands)
             if (cmd->parsed())
                 return action();
+    } catch (const mv::BudgetError& e) { // a valid request, but too much work for its budget: not bad input
+        std::cerr << "metavol: " << e.what() << "\n";
+        return kExitFailure;
     } catch (const mv::InputError& e) {
         std::cerr << "metavol: " << e.what() << "\n";
         return kExitBadInput;

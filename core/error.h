@@ -16,7 +16,9 @@ public:
     using Error::Error;
 };
 
-// A job that would pass a cell or memory budget (exit code 2: the request is too large).
+// A job refused up front because it would pass a cell, memory, work or edge budget (exit code 1: the request
+// is valid, and a larger budget would run it). It is an InputError to everything but the exit code: the
+// job was asked for with options that do not fit.
 class BudgetError : public InputError {
 public:
     using InputError::InputError;

@@ -92,8 +92,8 @@ LatticeFrame latticeFrame(const std::vector<Ball>& balls, const LatticePlacement
         }
         char text[64];
         std::snprintf(text, sizeof text, "%g", asked);
-        throw BudgetError("eps " + std::string(text) + " is too small for the scene: it would need more than " +
-                          std::to_string(maxDepth) + " levels");
+        throw InputError("eps " + std::string(text) + " is too small for the scene: it would need more than " +
+                         std::to_string(maxDepth) + " levels");
     }
     if (placement.centred) {
         frame.rootEdge = exactLatticeEdge(extent);

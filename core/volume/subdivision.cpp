@@ -64,8 +64,8 @@ struct CellKey {
 LatticeFrame frameFor(const Field& field, const SubdivisionOptions& options, int& depth)
 {
     if (options.eps <= 0 && (options.depth < 0 || options.depth > kMaxDepth))
-        throw BudgetError("depth " + std::to_string(options.depth) + " is out of range (0 to " +
-                          std::to_string(kMaxDepth) + ")");
+        throw InputError("depth " + std::to_string(options.depth) + " is out of range (0 to " +
+                         std::to_string(kMaxDepth) + ")");
     depth = options.depth;
     return latticeFrame(field.balls(), options.placement, options.eps, depth, kMaxDepth);
 }

@@ -269,7 +269,7 @@ std::vector<BadInput> cases()
         {"DepthPastBudget",
          valid,
          {"volume", "{scene}", "--depth", "30"},
-         2,
+         1,
          "metavol: {scene}: this subdivision would visit about {N} cells, past the budget of 1000000000 "
          "(--cell-budget); use a smaller --depth, a larger --eps or --rel-error\n"},
         {"EpsPastBudget",
@@ -280,7 +280,7 @@ std::vector<BadInput> cases()
         {"EpsPastSmallBudget",
          valid,
          {"volume", "{scene}", "--eps", "0.001", "--cell-budget", "100000"},
-         2,
+         1,
          "metavol: {scene}: this subdivision would visit about {N} cells, past the budget of 100000 "
          "(--cell-budget); use a smaller --depth, a larger --eps or --rel-error\n"},
 
@@ -368,7 +368,7 @@ std::vector<BadInput> cases()
         {"AnimateEpsPastBudget",
          valid,
          {"animate", "{scene}", "--eps", "1e-9", "--csv", "{dir}/sets.csv", "--quiet"},
-         2,
+         1,
          "metavol: a lattice of leaf edge 1e-09 would visit about {N} cells to measure frame 0, past the budget of "
          "1000000000 cells; use a larger eps\n"},
         {"AnimateEpsTooFine",
@@ -423,7 +423,7 @@ std::vector<BadInput> cases()
         {"MeshPastMemoryBudget",
          valid,
          {"mesh", "{scene}", "--resolution", "4096", "--out", "{dir}/m.vtp"},
-         2,
+         1,
          "metavol: isosurface: a grid of 4096 x 2561 x 2561 cells needs about 276675 MB, past the budget of 2000 MB; "
          "use a smaller resolution\n",
          "",

@@ -70,7 +70,7 @@ TEST(MeshCommand, RefusesBadEndingsBudgetsAndUnwritableOutputs)
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("fig3.xyz"), std::string::npos) << r.err;
     r = runMetavol({"mesh", data("fig3-five-balls.json"), "--resolution", "4000", "--out", dir.file("big.vtp")});
-    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("budget"), std::string::npos) << r.err;
     r = runMetavol({"mesh", data("fig3-five-balls.json"), "--frame", "3", "--out", dir.file("f.vtp")});
     EXPECT_EQ(r.exitCode, 2);

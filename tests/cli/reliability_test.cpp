@@ -59,7 +59,7 @@ TEST(Budget, CoincidentBallsAreRefusedOrStoppedAtTheTermBudgetNamingIt)
     TempDir dir;
     const std::string scene = dir.write("coincident.json", coincidentScene(1000));
     RunResult r = runMetavol({"volume", scene, "--term-budget", "1e6", "--threads", "2"});
-    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_NE(r.err.find("the first depth (5) would sum about"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("raise --term-budget to at least"), std::string::npos) << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
@@ -74,7 +74,7 @@ TEST(Budget, AFixedPassPredictedPastTheTermBudgetIsRefusedWithTheFigure)
     TempDir dir;
     const std::string scene = dir.write("coincident.json", coincidentScene(200));
     const RunResult r = runMetavol({"volume", scene, "--depth", "10", "--term-budget", "1e9"});
-    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_NE(r.err.find("this subdivision would sum about"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("raise --term-budget to at least"), std::string::npos) << r.err;
 }
@@ -85,7 +85,7 @@ TEST(Budget, MeshRefusesAnExtractionPastTheTermBudgetBeforeWriting)
     TempDir dir;
     const std::string scene = dir.write("coincident.json", coincidentScene(1000));
     const RunResult r = runMetavol({"mesh", scene, "--out", dir.file("m.vtp"), "--term-budget", "1e8"});
-    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_NE(r.err.find("the extraction on a grid of 128 x 128 x 128 cells would sum about"), std::string::npos)
         << r.err;
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"coincident.json"});
@@ -96,7 +96,7 @@ TEST(Budget, GraphOfCoincidentBallsIsRefusedAtTheEdgeBudgetWithTheCount)
     TempDir dir;
     const std::string scene = dir.write("coincident.json", coincidentScene(2000));
     RunResult r = runMetavol({"graph", scene, "--edge-budget", "100000"});
-    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_NE(r.err.find("the metaball graph has 1999000 edges"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("--edge-budget"), std::string::npos) << r.err;
     // Under the default budget (10^7) the same graph is printed.
