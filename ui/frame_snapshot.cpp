@@ -1,5 +1,6 @@
 #include "ui/frame_snapshot.h"
 
+#include "error.h"
 #include "field/field.h"
 #include "field/kernel.h"
 #include "volume/error_control.h"
@@ -38,8 +39,17 @@ FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameter
     FrameSnapshot s;
     s.frame = std::clamp(frame, 0, std::max(0, scene.animation.frames - 1));
     s.balls = balls ? *balls : scene.ballsAtFrame(s.frame);
-    s.graph = buildMetaballGraph(s.balls);
-    s.sets = connectedComponents(s.graph);
+    try {
+        s.graph = buildMetaballGraph(s.balls);
+        s.sets = connectedComponents(s.graph);
+    } catch (const BudgetError& e) {
+        // Too many overlaps to draw (thousands of coincident balls): the frame goes on without edges, with
+        // its sets found without storing any, and says why.
+        s.graph.balls = s.balls.size();
+        s.graph.neighbours.assign(s.balls.size(), {});
+        s.sets = connectedComponents(s.balls);
+        s.notice = std::string("graph edges not drawn: ") + e.what();
+    }
     s.setOf = blockIndex(s.sets, s.balls.size());
 
     const Field field(s.balls, kernelByName(scene.kernel), scene.threshold);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace mv::ui {
@@ -26,6 +27,7 @@ struct FrameSnapshot {
     LeafRule leaf = LeafRule::Quadratic; // the rule behind the octree's leaf fractions
     std::vector<RecordedLevel> levels;
     double seconds = 0; // computing this snapshot
+    std::string notice; // what the frame left out and why (e.g. a graph past its edge budget); empty if nothing
 
     // The isosurface {F = 0} when asked for and the mesh module is built: triangles as plain arrays.
     bool hasSurface = false;

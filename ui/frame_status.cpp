@@ -12,13 +12,16 @@ namespace mv::ui {
 
 FrameStatus::FrameStatus(QStatusBar* bar)
     : volume_(new QLabel(bar)), preserve_(new QLabel(bar)), sets_(new QLabel(bar)), time_(new QLabel(bar)),
+      notice_(new QLabel(bar)),
       preview_(
           new QLabel("<b>preview</b> while it moves: linear leaf rule, coarse surface; full frame when it stops", bar))
 {
     volume_->setObjectName("statusVolume");
     preview_->setObjectName("statusPreview");
     preview_->hide();
-    for (QLabel* l : {preview_, volume_, preserve_, sets_, time_})
+    notice_->setObjectName("statusNotice");
+    notice_->hide();
+    for (QLabel* l : {notice_, preview_, volume_, preserve_, sets_, time_})
         bar->addPermanentWidget(l);
 }
 
@@ -48,6 +51,11 @@ void FrameStatus::show(const FrameSnapshot& snapshot, const FrameResult* result,
     preserve_->setVisible(!extra.isEmpty());
     sets_->setText(QString("%1 set%2").arg(snapshot.sets.size()).arg(snapshot.sets.size() == 1 ? "" : "s"));
     time_->setText(QString("frame time %1 ms").arg(frameSeconds * 1e3, 0, 'f', 1));
+    // What the frame left out stays in view while that frame does; the whole reason is in the tooltip.
+    const QString notice = QString::fromStdString(snapshot.notice);
+    notice_->setText("<b>" + notice.section(':', 0, 0) + "</b>");
+    notice_->setToolTip(notice);
+    notice_->setVisible(!notice.isEmpty());
 }
 
 } // namespace mv::ui

@@ -8,7 +8,8 @@ class QStatusBar;
 namespace mv::ui {
 
 // The status bar's permanent fields for the frame shown: the volume with its certified bounds, the mesh's
-// volume and the preservation's worst error, the number of sets and the time the frame took.
+// volume and the preservation's worst error, the number of sets, the time the frame took, and what the frame
+// left out (FrameSnapshot::notice).
 class FrameStatus {
 public:
     explicit FrameStatus(QStatusBar* bar);
@@ -22,6 +23,7 @@ private:
     QLabel* preserve_;
     QLabel* sets_;
     QLabel* time_;
+    QLabel* notice_; // FrameSnapshot::notice, when there is one
     QLabel* preview_;
 };
 

@@ -146,11 +146,11 @@ int runWindow(const GuiOptions& options)
     MainWindow window;
     window.setBatch(batch);
     if (!options.scenePath.empty()) {
-        // A batch run must not wait on a message box; the error goes to stderr instead.
+        // A batch run must never wait on a message box (here or when a frame fails later): errors go to
+        // stderr instead.
         window.setQuietErrors(batch);
         if (!window.openScene(QString::fromStdString(options.scenePath)) && batch)
             throw InputError(window.lastError().toStdString());
-        window.setQuietErrors(false);
     }
     window.show();
     fitToScreen(window, true);

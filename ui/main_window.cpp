@@ -159,7 +159,7 @@ void MainWindow::connectSeries()
         refresh();
     });
     connect(worker_, &SeriesWorker::failed, this,
-            [this](const QString& message) { statusBar()->showMessage("Preservation failed: " + message, 10000); });
+            [this](const QString& message) { statusBar()->showMessage("Preservation failed: " + message); });
 }
 
 void MainWindow::setBatch(bool batch)

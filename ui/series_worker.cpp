@@ -1,5 +1,7 @@
 #include "ui/series_worker.h"
 
+#include "error.h"
+
 #include <QMetaObject>
 #include <QPointer>
 #include <QThread>
@@ -16,15 +18,18 @@ SeriesWorker::~SeriesWorker()
     wait();
 }
 
-void SeriesWorker::start(const Scene& scene, const PreserveOptions& options)
+void SeriesWorker::start(const Scene& scene, const PreserveOptions& options, uint64_t termBudget)
 {
     cancel();
     wait();
-    auto cancelFlag = std::make_shared<std::atomic<bool>>(false);
-    cancel_ = cancelFlag;
+    // The run's work budget, as the command line's (--term-budget): a scene too costly to animate, such as
+    // thousands of coincident balls, fails with the budget's message instead of running for hours. Cancelling
+    // asks the meter to stop, which ends the frame in progress too.
+    auto meter = std::make_shared<WorkMeter>(termBudget, "metavol animate --term-budget");
+    meter_ = meter;
     const int generation = ++generation_;
     QPointer<SeriesWorker> self(this);
-    thread_ = QThread::create([scene, options, cancelFlag, generation, self] {
+    thread_ = QThread::create([scene, options, meter, generation, self] {
         // Results go back through the owner's event loop; a stale run's are dropped there.
         auto post = [&](auto fn) {
             if (self)
@@ -39,13 +44,14 @@ void SeriesWorker::start(const Scene& scene, const PreserveOptions& options)
         try {
             auto series = std::make_shared<FrameSeries>();
             series->options = options;
+            series->options.meter = meter.get();
             PreserveOptions none = series->options;
             none.mode = PreserveMode::None;
             PreservingAnimation preserved(scene, series->options);
             PreservingAnimation unpreserved(scene, none);
             const int total = preserved.frames();
             for (int f = 0; f < total; ++f) {
-                if (cancelFlag->load()) {
+                if (meter->stopRequested()) {
                     post([](SeriesWorker* w) { emit w->cancelled(); });
                     return;
                 }
@@ -57,6 +63,8 @@ void SeriesWorker::start(const Scene& scene, const PreserveOptions& options)
             }
             std::shared_ptr<const FrameSeries> done = series;
             post([done](SeriesWorker* w) { emit w->finished(done); });
+        } catch (const Interrupted&) {
+            post([](SeriesWorker* w) { emit w->cancelled(); });
         } catch (const std::exception& e) {
             const QString message = QString::fromStdString(e.what());
             post([message](SeriesWorker* w) { emit w->failed(message); });
@@ -67,8 +75,8 @@ void SeriesWorker::start(const Scene& scene, const PreserveOptions& options)
 
 void SeriesWorker::cancel()
 {
-    if (cancel_)
-        cancel_->store(true);
+    if (meter_)
+        meter_->requestStop();
 }
 
 bool SeriesWorker::running() const

@@ -1,6 +1,7 @@
 #pragma once
 #include "preserve/animation.h"
 #include "scene/scene.h"
+#include "work_meter.h"
 
 #include <QObject>
 
@@ -29,8 +30,9 @@ public:
     explicit SeriesWorker(QObject* parent = nullptr);
     ~SeriesWorker() override;
 
-    // Runs the scene with these options, and with mode none for comparison.
-    void start(const Scene& scene, const PreserveOptions& options);
+    // Runs the scene with these options, and with mode none for comparison, within termBudget kernel terms
+    // for both (past it, failed() says so, naming the budget).
+    void start(const Scene& scene, const PreserveOptions& options, uint64_t termBudget = kDefaultTermBudget);
     void cancel();
     bool running() const;
     // Blocks until the run in progress ends (tests, shutdown).
@@ -44,7 +46,7 @@ signals:
 
 private:
     QThread* thread_ = nullptr;
-    std::shared_ptr<std::atomic<bool>> cancel_;
+    std::shared_ptr<WorkMeter> meter_; // the run in progress's; its stop request is the cancel
     int generation_ = 0;
 };
 

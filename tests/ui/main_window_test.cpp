@@ -21,6 +21,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QFileInfo>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMouseEvent>
 #include <QScreen>
@@ -213,6 +214,50 @@ TEST_F(MainWindowTest, ABadFileIsReportedAndLeavesTheSceneUntouched)
     EXPECT_EQ(sceneToJson(window->scene()), before);
     EXPECT_TRUE(window->scenePath().endsWith("fig3-five-balls.json"));
     EXPECT_EQ(window->snapshot().balls.size(), 5u);
+}
+
+// Issue 15: 4,500 coincident balls have 10.1 million overlapping pairs, past the graph's edge budget. The
+// frame is still drawn, with its one set found without edges, and the status bar says what was left out.
+TEST_F(MainWindowTest, AGraphPastTheEdgeBudgetLeavesOutTheEdgesAndSaysSo)
+{
+    const QString path = dir.filePath("coincident.json");
+    {
+        std::ofstream out(path.toStdString());
+        out << R"({"format": "metavol-scene", "version": 1, "kernel": "murakami", "threshold": 0.25, "balls": [)";
+        for (int i = 0; i < 4500; ++i)
+            out << (i ? "," : "") << R"({"center": [0, 0, 0], "radius": 1, "density": 1})";
+        out << "]}";
+    }
+    window->setLayer(Layer::Surface, false);
+    window->setPreserve(false);
+    ASSERT_TRUE(window->openScene(path)) << window->lastError().toStdString();
+    EXPECT_EQ(window->snapshot().balls.size(), 4500u);
+    EXPECT_EQ(window->snapshot().sets.size(), 1u);
+    EXPECT_TRUE(window->snapshot().graph.edges.empty());
+    EXPECT_NE(window->snapshot().notice.find("past the edge budget"), std::string::npos) << window->snapshot().notice;
+    auto* notice = find<QLabel>("statusNotice");
+    EXPECT_FALSE(notice->isHidden());
+    EXPECT_TRUE(notice->text().contains("graph edges not drawn")) << notice->text().toStdString();
+    EXPECT_TRUE(notice->toolTip().contains("--edge-budget")) << notice->toolTip().toStdString();
+    EXPECT_GT(window->snapshot().volume.volume, 0);
+}
+
+// Issue 15: the window's preservation runs on a work budget like the command line's. Past it the worker
+// fails with the budget's message (the window shows it) instead of running on.
+TEST(SeriesWorkerBudget, PastTheTermBudgetTheRunFailsNamingIt)
+{
+    test::ensureApplication();
+    SeriesWorker worker;
+    QString message;
+    bool finished = false;
+    QObject::connect(&worker, &SeriesWorker::failed, [&](const QString& m) { message = m; });
+    QObject::connect(&worker, &SeriesWorker::finished, [&] { finished = true; });
+    const Scene scene = readScene(test::dataFile("fig3-animation.json").toStdString());
+    worker.start(scene, preserveOptionsFor(scene, ViewParameters{}), 100000);
+    ASSERT_TRUE(test::waitUntil([&] { return !message.isEmpty() || finished; }));
+    EXPECT_FALSE(finished);
+    EXPECT_TRUE(message.contains("work budget of 100000")) << message.toStdString();
+    EXPECT_TRUE(message.contains("--term-budget")) << message.toStdString();
 }
 
 TEST_F(MainWindowTest, SaveToAnUnwritablePlaceIsReported)
