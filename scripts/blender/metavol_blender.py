@@ -10,6 +10,7 @@ elements, against the object's threshold. A scene exported here samples the obje
 centres at every frame; R and q (radius and stiffness) must hold still in the input, since they are what
 MetaVol adjusts.
 """
+import argparse
 import csv
 import json
 import math
@@ -258,6 +259,15 @@ def save_new_file(path):
 
 
 # --- command line -------------------------------------------------------------------------------------
+
+
+def argument_parser(prog, description, object_help, out_help):
+    """The options both scripts take: the object, the file written and the frame range."""
+    parser = argparse.ArgumentParser(prog=prog, description=description)
+    parser.add_argument("--object", required=True, help=object_help)
+    parser.add_argument("--out", required=True, help=out_help)
+    parser.add_argument("--frames", help="A:B, both included (default: the scene's frame range)")
+    return parser
 
 
 def script_arguments():

@@ -8,7 +8,6 @@ centres sampled at every frame from A to B (default: the scene's frame range) as
 Elements other than positive balls are refused, naming them; nothing is written unless the whole scene is.
 Bad input: a message on stderr and exit code 2.
 """
-import argparse
 import os
 import sys
 
@@ -19,11 +18,8 @@ import metavol_blender as mvb  # noqa: E402
 
 
 def main():
-    parser = argparse.ArgumentParser(prog="metavol_export.py",
-                                     description="Write a MetaVol scene from a Blender metaball object.")
-    parser.add_argument("--object", required=True, help="the metaball object")
-    parser.add_argument("--out", required=True, help="the scene file to write (JSON)")
-    parser.add_argument("--frames", help="A:B, both included (default: the scene's frame range)")
+    parser = mvb.argument_parser("metavol_export.py", "Write a MetaVol scene from a Blender metaball object.",
+                                 "the metaball object", "the scene file to write (JSON)")
     args = parser.parse_args(mvb.script_arguments())
     scene = bpy.context.scene
     first, last = mvb.frame_range(args.frames, scene)

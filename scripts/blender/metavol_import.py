@@ -9,7 +9,6 @@ frame range) with its adjusted R, over the object's scale, and q. The table must
 element and frame of A..B; anything else is refused before a file is written. FILE.blend is never
 overwritten. Bad input: a message on stderr and exit code 2.
 """
-import argparse
 import os
 import sys
 
@@ -20,12 +19,10 @@ import metavol_blender as mvb  # noqa: E402
 
 
 def main():
-    parser = argparse.ArgumentParser(prog="metavol_import.py",
-                                     description="Key a metaball object's R and q from metavol animate --params.")
-    parser.add_argument("--object", required=True, help="the metaball object the scene was exported from")
+    parser = mvb.argument_parser("metavol_import.py", "Key a metaball object's R and q from metavol animate --params.",
+                                 "the metaball object the scene was exported from",
+                                 "the .blend file to write (never the open one)")
     parser.add_argument("--params", required=True, help="the table metavol animate --params wrote")
-    parser.add_argument("--out", required=True, help="the .blend file to write (never the open one)")
-    parser.add_argument("--frames", help="A:B, both included (default: the scene's frame range)")
     args = parser.parse_args(mvb.script_arguments())
     scene = bpy.context.scene
     first, last = mvb.frame_range(args.frames, scene)
