@@ -1,5 +1,6 @@
 // metavol animate: the scene's animation with volume preservation (paper Sect. 2 Steps 2 to 4, Sect. 4).
 #include "animate_outputs.h"
+#include "animate_report.h"
 #include "command_common.h"
 #include "commands.h"
 #include "graph/duty_coefficients.h"
@@ -88,6 +89,25 @@ PreserveOptions optionsFrom(const AnimateOptions& o, const Scene& scene)
     return p;
 }
 
+#ifdef METAVOL_WITH_MESH
+// Writes a preserved frame's mesh and scene, and warns when its mesh volume is off what the models allow.
+void exportFrame(FrameSeriesExporter& exporter, const FrameResult& f, const PreservingAnimation& animation,
+                 ExportReport& report)
+{
+    // Frame 0's estimated relative error stands for every frame's.
+    const FrameCrossCheck& c = exporter.addPreservedFrame(f, animation.leafEdge(), animation.latticeError());
+    if (c.withinExpectedError)
+        return;
+    ++report.misses;
+    std::cerr << "metavol animate: warning: frame " << f.frame << ": the mesh "
+              << (c.closed
+                      ? "volume " + human(*c.volumeCgal) + " differs from the frame's volume " + human(f.totalVolume) +
+                            " by more than the " + human(c.allowedDifference) + " the error models allow"
+                      : std::string("is not closed; its volume is not measured"))
+              << "\n";
+}
+#endif
+
 int run(const AnimateOptions& o)
 {
     ThreadLimit limit(o.common.threads);
@@ -97,6 +117,7 @@ int run(const AnimateOptions& o)
     options.meter = &job.meter;
     const auto start = std::chrono::steady_clock::now();
     PreservingAnimation animation(scene, options);
+    ExportReport exported;
 #ifdef METAVOL_WITH_MESH
     std::unique_ptr<FrameSeriesExporter> exporter;
     if (!o.exportDir.empty()) {
@@ -105,7 +126,6 @@ int run(const AnimateOptions& o)
         exporter = std::make_unique<FrameSeriesExporter>(o.exportDir, scene, exportOptions);
     }
     const StoppedRunReport stopped([&] { return exporter ? exporter->leftBehind() : std::string(); });
-    long exportMisses = 0;
 #else
     if (!o.exportDir.empty())
         throw InputError("--export: this metavol was built without the mesh module (VTK and CGAL)");
@@ -113,51 +133,13 @@ int run(const AnimateOptions& o)
 
     std::string setsCsv = setsCsvHeader();
     std::string ballsCsv = ballsCsvHeader();
-    double firstTotal = 0, lastTotal = 0, maxDrift = 0, solveSeconds = 0, worstSetError = 0;
-    long evaluations = 0, setCount = 0, solvedSets = 0, solvedEvaluations = 0, unreached = 0;
+    AnimateTotals totals;
     while (!animation.finished()) {
         const FrameResult f = animation.next();
-        if (f.frame == 0)
-            firstTotal = f.totalVolume;
-        lastTotal = f.totalVolume;
-        if (firstTotal > 0)
-            maxDrift = std::max(maxDrift, std::fabs(f.totalVolume - firstTotal) / firstTotal);
-        if (f.frame > 0) {
-            solveSeconds += f.seconds;
-            evaluations += f.evaluations;
-            setCount += long(f.sets.size());
-        }
-        for (size_t s = 0; s < f.sets.size(); ++s) {
-            const SetResult& r = f.sets[s];
-            if (f.frame > 0 && r.solved) {
-                ++solvedSets;
-                solvedEvaluations += r.evaluations;
-            }
-            if (f.frame > 0 && options.mode != PreserveMode::None)
-                worstSetError = std::max(worstSetError, std::fabs(r.relativeError()));
-            if (!r.reached && options.mode != PreserveMode::None) {
-                ++unreached;
-                std::cerr << "metavol animate: warning: frame " << f.frame << ", set " << s << " (balls "
-                          << joinedIndices(r.balls) << "): the target " << human(r.target)
-                          << " cannot be reached with --control " << o.control << "; best mu " << human(r.mu)
-                          << " gives " << human(r.volume) << ", a gap of " << human(r.target - r.volume) << " ("
-                          << human(-r.relativeError()) << " relative)\n";
-            }
-        }
+        totals.add(f, options.mode, o.control);
 #ifdef METAVOL_WITH_MESH
-        if (exporter) {
-            // Frame 0's estimated relative error stands for every frame's.
-            const FrameCrossCheck& c = exporter->addPreservedFrame(f, animation.leafEdge(), animation.latticeError());
-            if (!c.withinExpectedError) {
-                ++exportMisses;
-                std::cerr << "metavol animate: warning: frame " << f.frame << ": the mesh "
-                          << (c.closed ? "volume " + human(*c.volumeCgal) + " differs from the frame's volume " +
-                                             human(f.totalVolume) + " by more than the " + human(c.allowedDifference) +
-                                             " the error models allow"
-                                       : std::string("is not closed; its volume is not measured"))
-                          << "\n";
-            }
-        }
+        if (exporter)
+            exportFrame(*exporter, f, animation, exported);
 #endif
         if (!o.csvPath.empty())
             appendSetRows(setsCsv, f);
@@ -167,69 +149,23 @@ int run(const AnimateOptions& o)
         job.meter.setExpected(double(job.meter.terms()) * animation.frames() / (f.frame + 1));
         job.meter.throwIfStopped();
     }
+    bool exportedAny = false;
 #ifdef METAVOL_WITH_MESH
-    if (exporter)
+    if (exporter) {
         exporter->finish();
+        exported = {o.exportDir, exporter->frames().size(), exporter->seriesPath(), exported.misses};
+        exportedAny = true;
+    }
 #endif
     writeAnimationTables(o.csvPath, setsCsv, o.paramsPath, ballsCsv);
 
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const int stepped = animation.frames() - 1;
-    if (o.common.json) {
-        nlohmann::json j;
-        j["frames"] = animation.frames();
-        j["mode"] = toString(options.mode);
-        j["weights"] = options.mode == PreserveMode::Global ? "equal" : toString(options.localWeights);
-        j["control"] = toString(options.solver.control);
-        j["solver"] = toString(options.solver.method);
-        j["target_rule"] = toString(options.target);
-        j["tolerance"] = options.solver.tolerance;
-        j["leaf_edge"] = animation.leafEdge();
-        j["lattice_rel_error"] = animation.latticeError();
-        if (std::isnan(animation.trueVolumeBound()))
-            j["true_volume_bound"] = nullptr;
-        else
-            j["true_volume_bound"] = animation.trueVolumeBound();
-        j["volume_first"] = firstTotal;
-        j["volume_last"] = lastTotal;
-        j["drift_last"] = firstTotal > 0 ? (lastTotal - firstTotal) / firstTotal : 0.0;
-        j["drift_max"] = maxDrift;
-        j["worst_set_rel_error"] = worstSetError;
-        j["unreached"] = unreached;
-#ifdef METAVOL_WITH_MESH
-        if (exporter)
-            j["export"] = {{"folder", o.exportDir},
-                           {"frames", exporter->frames().size()},
-                           {"series", exporter->seriesPath()},
-                           {"outside_expected_error", exportMisses}};
-#endif
-        j["evaluations"] = evaluations;
-        j["evaluations_per_solved_set"] = solvedSets > 0 ? double(solvedEvaluations) / double(solvedSets) : 0.0;
-        j["seconds_per_frame"] = stepped > 0 ? solveSeconds / stepped : 0.0;
-        j["seconds"] = seconds;
-        std::cout << j.dump(2) << "\n";
-    } else {
-        std::cout << "scene " << o.common.scenePath << ": " << scene.balls.size() << " balls, " << animation.frames()
-                  << " frame(s); mode " << toString(options.mode) << ", weights "
-                  << (options.mode == PreserveMode::Global ? "equal" : toString(options.localWeights)) << ", control "
-                  << toString(options.solver.control) << ", solver " << toString(options.solver.method) << ", targets "
-                  << toString(options.target) << ", tolerance " << human(options.solver.tolerance) << "\n";
-        std::cout << "lattice leaf edge " << human(animation.leafEdge()) << " (frame 0's estimated relative error "
-                  << human(animation.latticeError()) << ")\n";
-        if (std::isnan(animation.trueVolumeBound()))
-            std::cout << "each set's true volume: no bound (the lattice was given with --eps, so nothing estimates its "
-                         "error)\n";
-        else
-            std::cout << "each set's true volume stays within " << human(animation.trueVolumeBound())
-                      << " (relative) of its target\n";
-        std::cout << "total volume: frame 0 " << human(firstTotal) << ", last frame " << human(lastTotal) << "; drift "
-                  << human(firstTotal > 0 ? (lastTotal - firstTotal) / firstTotal : 0) << " (largest "
-                  << human(maxDrift) << ")\n";
-        std::cout << setCount << " set-frames, " << solvedSets << " solved, " << evaluations << " volume evaluations ("
-                  << human(solvedSets ? double(solvedEvaluations) / double(solvedSets) : 0) << " per solved set), "
-                  << human(stepped > 0 ? 1000 * solveSeconds / stepped : 0) << " ms per frame; " << unreached
-                  << " set-frame(s) missed the target\n";
-    }
+    const AnimateRun report{scene,  o.common.scenePath, options, animation, totals, exportedAny ? &exported : nullptr,
+                            seconds};
+    if (o.common.json)
+        std::cout << animateJson(report).dump(2) << "\n";
+    else
+        printAnimateSummary(report, std::cout);
     return 0;
 }
 
