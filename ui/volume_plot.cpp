@@ -82,73 +82,70 @@ const std::vector<VolumePlot::Line>& VolumePlot::lines() const
     return d_->lines;
 }
 
-void VolumePlot::rebuild()
+namespace {
+
+// One plotted series: its name and values, and how it is drawn.
+struct Spec {
+    VolumePlot::Line line;
+    Rgb colour;
+    float width;
+    int style;
+};
+
+// The total target, the preserved total and the unpreserved one, per frame.
+std::vector<Spec> totalSpecs(const FrameSeries& s)
 {
-    d_->chart->ClearPlots();
-    d_->lines.clear();
-    const FrameSeries* s = d_->series.get();
-    if (!s || s->preserved.empty()) {
-        d_->window->Render();
-        return;
-    }
-    const size_t n = s->preserved.size();
-    struct Spec {
-        Line line;
-        Rgb colour;
-        float width;
-        int style;
-    };
-    std::vector<Spec> specs;
     Spec target{{"target (sum of sets)", {}}, {0.1, 0.1, 0.1}, 2.0f, vtkPen::DASH_LINE};
-    Spec reached{{std::string("reached, ") + toString(s->options.mode) + " preservation", {}},
+    Spec reached{{std::string("reached, ") + toString(s.options.mode) + " preservation", {}},
                  {0.16, 0.42, 0.80},
                  2.5f,
                  vtkPen::SOLID_LINE};
     Spec none{{"without preservation", {}}, {0.85, 0.25, 0.2}, 2.0f, vtkPen::SOLID_LINE};
-    for (size_t f = 0; f < n; ++f) {
-        target.line.y.push_back(s->preserved[f].totalTarget);
-        reached.line.y.push_back(s->preserved[f].totalVolume);
-        none.line.y.push_back(f < s->unpreserved.size() ? s->unpreserved[f].totalVolume : 0.0);
+    for (size_t f = 0; f < s.preserved.size(); ++f) {
+        target.line.y.push_back(s.preserved[f].totalTarget);
+        reached.line.y.push_back(s.preserved[f].totalVolume);
+        none.line.y.push_back(f < s.unpreserved.size() ? s.unpreserved[f].totalVolume : 0.0);
     }
-    specs.push_back(target);
-    specs.push_back(reached);
-    specs.push_back(none);
-    // Sets of the shown frame, named by their smallest ball and followed through the frames by it.
-    const size_t frame = size_t(std::clamp(d_->frame, 0, int(n) - 1));
-    const auto& shownSets = s->preserved[frame].sets;
-    if (shownSets.size() > 1) {
-        for (size_t k = 0; k < shownSets.size() && k < 6; ++k) {
-            const uint32_t key = shownSets[k].balls.front();
-            Spec set{{"set of ball " + std::to_string(key), {}}, setColour(k), 1.5f, vtkPen::SOLID_LINE};
-            for (size_t f = 0; f < n; ++f) {
-                const auto& fr = s->preserved[f];
-                double v = 0;
-                if (key < fr.balls.size())
-                    v = fr.sets[fr.balls[key].set].volume;
-                set.line.y.push_back(v);
-            }
-            specs.push_back(set);
-        }
+    return {target, reached, none};
+}
+
+// The sets of the shown frame (up to six), named by their smallest ball and followed through the frames by it.
+void addSetSpecs(const FrameSeries& s, size_t frame, std::vector<Spec>& specs)
+{
+    const auto& shownSets = s.preserved[frame].sets;
+    if (shownSets.size() <= 1)
+        return;
+    for (size_t k = 0; k < shownSets.size() && k < 6; ++k) {
+        const uint32_t key = shownSets[k].balls.front();
+        Spec set{{"set of ball " + std::to_string(key), {}}, setColour(k), 1.5f, vtkPen::SOLID_LINE};
+        for (const FrameResult& fr : s.preserved)
+            set.line.y.push_back(key < fr.balls.size() ? fr.sets[fr.balls[key].set].volume : 0.0);
+        specs.push_back(set);
     }
-    vtkNew<vtkTable> table;
+}
+
+// Column 0: the frame; column i + 1: specs[i]'s values.
+void fillTable(vtkTable* table, const std::vector<Spec>& specs, size_t frames)
+{
     vtkNew<vtkDoubleArray> x;
     x->SetName("frame");
     table->AddColumn(x);
-    for (size_t i = 0; i < specs.size(); ++i) {
+    for (const Spec& spec : specs) {
         vtkNew<vtkDoubleArray> column;
-        column->SetName(specs[i].line.name.c_str());
+        column->SetName(spec.line.name.c_str());
         table->AddColumn(column);
     }
-    table->SetNumberOfRows(vtkIdType(n));
-    for (size_t f = 0; f < n; ++f) {
+    table->SetNumberOfRows(vtkIdType(frames));
+    for (size_t f = 0; f < frames; ++f) {
         table->SetValue(vtkIdType(f), 0, double(f));
         for (size_t i = 0; i < specs.size(); ++i)
             table->SetValue(vtkIdType(f), vtkIdType(i + 1), specs[i].line.y[f]);
     }
-    // A scene of one frame has one value per series: a point each (a line needs two).
-    const int kind = n >= 2 ? vtkChart::LINE : vtkChart::POINTS;
-    // The frame axis spans the frames; one frame gets a unit either side instead of VTK's +-1e-7.
-    vtkAxis* frames = d_->chart->GetAxis(vtkAxis::BOTTOM);
+}
+
+// The frame axis spans the frames; one frame gets a unit either side instead of VTK's +-1e-7.
+void setFrameAxis(vtkAxis* frames, size_t n)
+{
     if (n >= 2) {
         frames->SetBehavior(vtkAxis::AUTO);
         frames->SetNumberOfTicks(-1);
@@ -157,16 +154,11 @@ void VolumePlot::rebuild()
         frames->SetRange(-1, 1);
         frames->SetNumberOfTicks(3);
     }
-    for (size_t i = 0; i < specs.size(); ++i) {
-        vtkPlot* line = d_->chart->AddPlot(kind);
-        line->SetInputData(table, 0, vtkIdType(i + 1));
-        const Rgb& c = specs[i].colour;
-        line->SetColor(c[0], c[1], c[2]);
-        line->SetWidth(specs[i].width);
-        line->GetPen()->SetLineType(specs[i].style);
-        d_->lines.push_back(specs[i].line);
-    }
-    // The shown frame, as a vertical bar from the lowest to the highest value.
+}
+
+// The shown frame, as a vertical bar from the lowest to the highest value of every series.
+void addFrameMarker(vtkChartXY* chart, const std::vector<Spec>& specs, size_t frame)
+{
     double lo = 1e300, hi = -1e300;
     for (const Spec& sp : specs)
         for (double v : sp.line.y) {
@@ -184,10 +176,42 @@ void VolumePlot::rebuild()
     marker->SetValue(1, 0, double(frame));
     marker->SetValue(0, 1, lo);
     marker->SetValue(1, 1, hi);
-    vtkPlot* bar = d_->chart->AddPlot(vtkChart::LINE);
+    vtkPlot* bar = chart->AddPlot(vtkChart::LINE);
     bar->SetInputData(marker, 0, 1);
     bar->SetColor(0.5, 0.5, 0.5);
     bar->SetWidth(1.0);
+}
+
+} // namespace
+
+void VolumePlot::rebuild()
+{
+    d_->chart->ClearPlots();
+    d_->lines.clear();
+    const FrameSeries* s = d_->series.get();
+    if (!s || s->preserved.empty()) {
+        d_->window->Render();
+        return;
+    }
+    const size_t n = s->preserved.size();
+    const size_t frame = size_t(std::clamp(d_->frame, 0, int(n) - 1));
+    std::vector<Spec> specs = totalSpecs(*s);
+    addSetSpecs(*s, frame, specs);
+    vtkNew<vtkTable> table;
+    fillTable(table, specs, n);
+    setFrameAxis(d_->chart->GetAxis(vtkAxis::BOTTOM), n);
+    // A scene of one frame has one value per series: a point each (a line needs two).
+    const int kind = n >= 2 ? vtkChart::LINE : vtkChart::POINTS;
+    for (size_t i = 0; i < specs.size(); ++i) {
+        vtkPlot* line = d_->chart->AddPlot(kind);
+        line->SetInputData(table, 0, vtkIdType(i + 1));
+        const Rgb& c = specs[i].colour;
+        line->SetColor(c[0], c[1], c[2]);
+        line->SetWidth(specs[i].width);
+        line->GetPen()->SetLineType(specs[i].style);
+        d_->lines.push_back(specs[i].line);
+    }
+    addFrameMarker(d_->chart, specs, frame);
     d_->window->Render();
 }
 
