@@ -16,18 +16,13 @@ constexpr int kExitFailure = 1;
 // A job stopped by Ctrl+C or SIGTERM: the shells' 128 + SIGINT, so a script tells it from a failure.
 constexpr int kExitInterrupted = 130;
 
-} // namespace
+using Commands = std::vector<std::pair<CLI::App*, mv::app::Action>>;
 
-int main(int argc, char** argv)
+// Every subcommand this build has, each with the action that runs it once parsed.
+Commands addCommands(CLI::App& app)
 {
     using namespace mv::app;
-    if (argc == 1)
-        return runDefault(argc, argv);
-
-    CLI::App app{"MetaVol: volume-preserving metaball liquids (Tong, Kaneda and Yamashita 2002)", "metavol"};
-    app.require_subcommand(1);
-    app.set_help_all_flag("--help-all", "help for every subcommand");
-    std::vector<std::pair<CLI::App*, Action>> commands;
+    Commands commands;
     auto add = [&](Action (*factory)(CLI::App&)) {
         const size_t before = app.get_subcommands({}).size();
         Action action = factory(app);
@@ -47,42 +42,39 @@ int main(int argc, char** argv)
                "are not in it.");
 #endif
 
-    // CLI11 answers a mistyped subcommand with "A subcommand is required"; name it and the known ones.
-    if (argv[1][0] != '-') {
-        std::string known;
-        bool found = false;
-        for (const CLI::App* sub : app.get_subcommands({})) {
-            found = found || sub->get_name() == argv[1];
-            known += (known.empty() ? "" : ", ") + sub->get_name();
-        }
+    return commands;
+}
+
+// CLI11 answers a mistyped subcommand with "A subcommand is required"; this names it and the known ones.
+// Returns true when name is a subcommand of this build.
+bool knownSubcommand(const CLI::App& app, const std::string& name)
+{
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+        found = found || sub->get_name() == name;
+        known += (known.empty() ? "" : ", ") + sub->get_name();
+    }
 #ifndef METAVOL_WITH_GUI
-        if (!found && (std::string(argv[1]) == "gui" || std::string(argv[1]) == "render")) {
-            std::cerr << "metavol: '" << argv[1] << "' needs the window, which this build leaves out "
-                      << "(configured with -DMETAVOL_GUI=OFF); rebuild with -DMETAVOL_GUI=ON\n";
-            return kExitBadInput;
-        }
+    if (!found && (name == "gui" || name == "render")) {
+        std::cerr << "metavol: '" << name << "' needs the window, which this build leaves out "
+                  << "(configured with -DMETAVOL_GUI=OFF); rebuild with -DMETAVOL_GUI=ON\n";
+        return false;
+    }
 #endif
-        if (!found) {
-            std::cerr << "metavol: unknown subcommand '" << argv[1] << "' (known: " << known << ")\n";
-            std::cerr << "Run 'metavol --help' for the subcommands, 'metavol SUBCOMMAND --help' for their options.\n";
-            return kExitBadInput;
-        }
-    }
-
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::cerr << "metavol: " << e.what() << "\n";
+    if (!found) {
+        std::cerr << "metavol: unknown subcommand '" << name << "' (known: " << known << ")\n";
         std::cerr << "Run 'metavol --help' for the subcommands, 'metavol SUBCOMMAND --help' for their options.\n";
-        return kExitBadInput;
+        return false;
     }
+    return true;
+}
 
+// Runs the parsed subcommand; every failure becomes one line on stderr and the contract's exit code.
+int runParsed(const Commands& commands)
+{
     try {
-        for (auto& [cmd, action] : commands)
+        for (const auto& [cmd, action] : commands)
             if (cmd->parsed())
                 return action();
     } catch (const mv::BudgetError& e) { // a valid request, but too much work for its budget: not bad input
@@ -105,4 +97,33 @@ int main(int argc, char** argv)
         return kExitFailure;
     }
     return kExitFailure;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    using namespace mv::app;
+    if (argc == 1)
+        return runDefault(argc, argv);
+
+    CLI::App app{"MetaVol: volume-preserving metaball liquids (Tong, Kaneda and Yamashita 2002)", "metavol"};
+    app.require_subcommand(1);
+    app.set_help_all_flag("--help-all", "help for every subcommand");
+    const Commands commands = addCommands(app);
+    if (argv[1][0] != '-' && !knownSubcommand(app, argv[1]))
+        return kExitBadInput;
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "metavol: " << e.what() << "\n";
+        std::cerr << "Run 'metavol --help' for the subcommands, 'metavol SUBCOMMAND --help' for their options.\n";
+        return kExitBadInput;
+    }
+
+    return runParsed(commands);
 }
