@@ -67,7 +67,7 @@ TEST(GraphCommand, BigConnectionEntriesStayExact)
     const std::string exact = c01.str();
     EXPECT_GT(exact.size(), 55u);
     EXPECT_NE(r.out.find("[" + c00.str() + ", " + exact + ", "), std::string::npos) << exact;
-    EXPECT_NO_THROW(nlohmann::json::parse(r.out)); // still JSON
+    EXPECT_TRUE(nlohmann::json::accept(r.out)); // still JSON
 }
 
 TEST(GraphCommand, MissingSceneIsBadInput)
