@@ -32,6 +32,9 @@ struct TermSums {
     double hessian[6] = {};
     Range hessianRange[6] = {};
     double magnitude[6] = {};
+    // The balls whose [u_min, u_max] on the box holds 1 or one of the kernel's joins, where f'' jumps: their
+    // terms keep [H] wide however small the box is.
+    uint32_t kinks = 0;
 };
 
 // A metaball density function f(s), s = r / R (paper Sect. 2, Fig. 1): f(0) = 1, f(1) = 0,
@@ -72,12 +75,10 @@ public:
     virtual Range naturalRangeSq(double uLo, double uHi) const = 0;
     // Exact ranges of gradientFactorSq and of gradientFactorSlopeSq over u in [uLo, uHi] (both 0 for u >= 1).
     virtual void factorRangesSq(double uLo, double uHi, Range& factor, Range& slope) const = 0;
-    // The sums over the balls ids[0..n) that the certified bounds build their Taylor model from (TermSums).
-    // With kinked non-null, a ball whose [u_min, u_max] on the box [lo, hi] holds 1 or one of the kernel's
-    // joins, where f'' jumps, is left out of the sums and its id written to kinked; the number of those is
-    // returned. p should lie in the box.
-    virtual size_t termSums(const double p[3], const double lo[3], const double hi[3], const BallView& balls,
-                            const uint32_t* ids, size_t n, TermSums& out, uint32_t* kinked) const = 0;
+    // The sums over the balls ids[0..n) that the certified bounds build their Taylor model from (TermSums),
+    // for p in the box [lo, hi].
+    virtual void termSums(const double p[3], const double lo[3], const double hi[3], const BallView& balls,
+                          const uint32_t* ids, size_t n, TermSums& out) const = 0;
 
     double value(double s) const { return s >= 1 ? 0.0 : valueSq(s * s); }
     double derivative(double s) const { return s >= 1 ? 0.0 : gradientFactorSq(s * s) * s; }

@@ -56,13 +56,12 @@ public:
                 return true;
         return false;
     }
-    size_t termSums(const double p[3], const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids,
-                    size_t n, TermSums& out, uint32_t* kinked) const final
+    void termSums(const double p[3], const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids,
+                  size_t n, TermSums& out) const final
     {
         // The Hessian of q f(|d| / R) is q / R^2 (g I + 2 / R^2 dg d d^T), d = p - c (kernel.h).
         TermSums s;
         double eLo[6] = {}, eHi[6] = {};
-        size_t kinks = 0;
         for (size_t k = 0; k < n; ++k) {
             const uint32_t i = ids[k];
             const double c[3] = {b.x[i], b.y[i], b.z[i]};
@@ -81,10 +80,8 @@ public:
             uHi *= inv;
             if (uLo >= 1)
                 continue; // the box misses the influence sphere: the term is 0 there
-            if (kinked && kinkedOn(uLo, uHi)) {
-                kinked[kinks++] = i;
-                continue;
-            }
+            if (kinkedOn(uLo, uHi))
+                ++s.kinks;
             const double q = b.density[i];
             const double d[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
             const double u = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * inv;
@@ -129,7 +126,6 @@ public:
         for (int e = 0; e < 6; ++e)
             s.hessianRange[e] = {eLo[e], eHi[e]};
         out = s;
-        return kinks;
     }
     double valueSq(double u) const final { return Derived::f(u); }
     double gradientFactorSq(double u) const final { return Derived::g(u); }

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <vector>
+#include <optional>
 
 namespace mv {
 
@@ -59,27 +59,65 @@ struct CellModel {
     uint32_t* boxes;
 };
 
-// The box centre + e + [-half, half] widened by the rounding of its centre (reach), and F's value, gradient
-// and Hessian enclosure there.
-TermSums boxSums(const Field& field, const uint32_t* ids, size_t count, const Vec3& centre, const Vec3& e,
-                 const Vec3& half, Vec3& reach)
-{
+// The box centre + e + [-half, half], widened by the rounding of its centre: p, the reach from p, and the
+// corners the enclosures are taken over.
+struct BoxFrame {
     double p[3], lo[3], hi[3];
+    Vec3 reach;
+};
+
+BoxFrame frameOf(const Vec3& centre, const Vec3& e, const Vec3& half)
+{
+    BoxFrame f;
     for (int a = 0; a < 3; ++a) {
-        p[a] = centre[a] + e[a];
-        reach[a] = half[a] + 4 * kEps * std::fabs(p[a]);
-        lo[a] = p[a] - reach[a] * (1 + 2 * kEps);
-        hi[a] = p[a] + reach[a] * (1 + 2 * kEps);
+        f.p[a] = centre[a] + e[a];
+        f.reach[a] = half[a] + 4 * kEps * std::fabs(f.p[a]);
+        f.lo[a] = f.p[a] - f.reach[a] * (1 + 2 * kEps);
+        f.hi[a] = f.p[a] + f.reach[a] * (1 + 2 * kEps);
     }
+    return f;
+}
+
+// F's value, gradient and Hessian enclosure over the box, from every ball's terms.
+TermSums ownSums(const CellModel& m, const BoxFrame& f)
+{
     TermSums sums;
-    field.kernel().termSums(p, lo, hi, field.arrays().view(), ids, count, sums, nullptr);
+    m.field.kernel().termSums(f.p, f.lo, f.hi, m.field.arrays().view(), m.ids, m.count, sums);
     return sums;
 }
 
-Range boxFraction(const CellModel& m, const Vec3& e, const Vec3& half, int level);
+// A sub-box's model. Where no ball's f'' jumps on the outer box (TermSums::kinks), the outer enclosure is
+// narrow and holds on the sub-box too, and F's value and gradient at the sub-box's centre complete the model
+// at a fraction of the cost. Where some ball's does, the sub-box encloses every term over itself: most of it
+// is clear of the jump.
+TermSums subBoxSums(const CellModel& m, const BoxFrame& f, const TermSums& outer)
+{
+    if (outer.kinks > 0)
+        return ownSums(m, f);
+    TermSums sums = outer;
+    sums.value = m.field.kernel().sampleSum(f.p, m.field.arrays().view(), m.ids, m.count, sums.gradient);
+    return sums;
+}
+
+// A sub-box (offset from its box's centre, half-size) on one side of both of its box's planes lies wholly in or
+// out of {F > 0}: the box's model holds on all of it, so it needs no model of its own.
+std::optional<Range> decidedByPlanes(double low, double high, const Vec3& gradient, const Vec3& offset,
+                                     const Vec3& half)
+{
+    const double shift = gradient.dot(offset), spread = gradient.cwiseAbs().dot(half);
+    const double rounding =
+        8 * kEps * (std::fabs(low) + std::fabs(high) + gradient.cwiseAbs().dot(offset.cwiseAbs()) + spread);
+    if (low + shift - spread * (1 + 1e-12) - rounding > 0)
+        return Range{1, 1};
+    if (high + shift + spread * (1 + 1e-12) + rounding <= 0)
+        return Range{0, 0};
+    return std::nullopt;
+}
+
+Range subBoxFraction(const CellModel& m, const Vec3& e, const Vec3& half, int level, const TermSums& outer);
 
 // The fraction of the box centre + e + [-half, half] where F > 0, from F's value and gradient at the box's
-// centre and the enclosure of its Hessian over the box (sums, over the box widened to reach).
+// centre and the enclosure of its Hessian over the box (widened to reach).
 Range fractionFrom(const CellModel& m, const TermSums& sums, const Vec3& e, const Vec3& half, const Vec3& reach,
                    int level)
 {
@@ -96,27 +134,28 @@ Range fractionFrom(const CellModel& m, const TermSums& sums, const Vec3& e, cons
     // Where the two plane cuts leave more of the cell undecided than the box's share, the eight half-size
     // sub-boxes (which tile it exactly: offsets and sizes are halvings) do better: the quadratic term
     // shrinks with the box.
-    const Vec3 edge = 2 * reach;
-    const double cutLo = planeCutFraction(low, gradient, edge), cutHi = planeCutFraction(high, gradient, edge);
-    if (level < m.refinement.levels && !((cutHi - cutLo) * std::ldexp(1.0, -3 * level) <= m.refinement.width)) {
-        const Vec3 quarter = 0.5 * half;
+    const Range cut = planeCutRange(low, high, gradient, 2 * reach);
+    if (level < m.refinement.levels && !((cut.hi - cut.lo) * std::ldexp(1.0, -3 * level) <= m.refinement.width)) {
+        const Vec3 quarter = 0.5 * half, quarterReach = 0.5 * reach;
         double sumLo = 0, sumHi = 0;
         for (int o = 0; o < 8; ++o) {
             const Vec3 sign(o & 1 ? 1 : -1, o & 2 ? 1 : -1, o & 4 ? 1 : -1);
-            const Range child = boxFraction(m, e + sign.cwiseProduct(quarter), quarter, level + 1);
+            const std::optional<Range> decided =
+                decidedByPlanes(low, high, gradient, sign.cwiseProduct(quarterReach), quarterReach);
+            const Range child =
+                decided ? *decided : subBoxFraction(m, e + sign.cwiseProduct(quarter), quarter, level + 1, sums);
             sumLo += child.lo;
             sumHi += child.hi;
         }
         return {std::max(0.0, sumLo / 8 - kFractionRounding), std::min(1.0, sumHi / 8 + kFractionRounding)};
     }
-    return {std::max(0.0, cutLo - kFractionRounding), std::min(1.0, cutHi + kFractionRounding)};
+    return {std::max(0.0, cut.lo - kFractionRounding), std::min(1.0, cut.hi + kFractionRounding)};
 }
 
-Range boxFraction(const CellModel& m, const Vec3& e, const Vec3& half, int level)
+Range subBoxFraction(const CellModel& m, const Vec3& e, const Vec3& half, int level, const TermSums& outer)
 {
-    Vec3 reach;
-    const TermSums sums = boxSums(m.field, m.ids, m.count, m.centre, e, half, reach);
-    return fractionFrom(m, sums, e, half, reach, level);
+    const BoxFrame f = frameOf(m.centre, e, half);
+    return fractionFrom(m, subBoxSums(m, f, outer), e, half, f.reach, level);
 }
 
 } // namespace
@@ -130,16 +169,16 @@ Range certifiedFraction(const Field& field, const Box& cell, const uint32_t* ids
     Vec3 half;
     for (int a = 0; a < 3; ++a)
         half[a] = std::max(c[a] - cell.lo[a], cell.hi[a] - c[a]) * (1 + 4 * kEps);
+    CellModel m{field, ids, count, c, 0, refinement, &counted};
     // The cell's own box: its sums serve both its interval and the rounding bound. Rounding, bounded over
     // the whole cell: F and its gradient at a box's centre, the Hessian enclosure's sums ((n + 64) eps of their
     // terms, whose sizes over a box are at most those over the cell) and the forms' own arithmetic.
-    Vec3 reach;
-    const TermSums sums = boxSums(field, ids, count, c, Vec3::Zero(), half, reach);
-    const double hessianSize = formSize(sums.magnitude, reach * (1 + 1e-10));
-    const double slack = rounding.value(count) + rounding.gradient(count) * reach.sum() * (1 + 1e-10) +
-                         (double(count) + 128) * kEps * hessianSize;
-    const CellModel m{field, ids, count, c, slack, refinement, &counted};
-    const Range r = fractionFrom(m, sums, Vec3::Zero(), half, reach, 0);
+    const BoxFrame f = frameOf(c, Vec3::Zero(), half);
+    const TermSums sums = ownSums(m, f);
+    const double hessianSize = formSize(sums.magnitude, f.reach * (1 + 1e-10));
+    m.slack = rounding.value(count) + rounding.gradient(count) * f.reach.sum() * (1 + 1e-10) +
+              (double(count) + 128) * kEps * hessianSize;
+    const Range r = fractionFrom(m, sums, Vec3::Zero(), half, f.reach, 0);
     if (boxes)
         *boxes += counted;
     return r;

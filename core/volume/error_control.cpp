@@ -139,8 +139,11 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
     int depth = std::clamp(std::max(control.startDepth, resolving), 2, control.maxDepth);
     // Certified bounds need one lattice and no coarser levels: a bound holds on any lattice. The first pass
     // does not split: it tells how wide the cells are and where the liquid is.
-    if (control.certified)
+    // Their volume is the bounds' midpoint, so no leaf rule is evaluated.
+    if (control.certified) {
         options.successiveDepths = false;
+        options.leaf = LeafRule::Half;
+    }
     const double growth = options.criterion == Criterion::Range ? 8.0 : 4.5;
     refuseFirstDepthOverBudget(field, options, depth, control.certified ? 1 : 2, growth);
     for (;;) {

@@ -3,6 +3,7 @@
 #include "volume/certified_fraction.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace mv {
@@ -124,36 +125,71 @@ double planeSectionQuadraticIntegral(double a, const Vec3& g, const Eigen::Matri
            t1.dot(h2) * mst + 0.5 * t2.dot(h2) * mtt;
 }
 
-double cubeHalfspaceFraction(Vec3 n, double alpha)
+namespace {
+
+// Fractions of the unit cube where n . u < alpha, for several alpha and one n: the reflection, scaling and
+// sort are shared.
+template <size_t K>
+std::array<double, K> cubeHalfspaceFractions(Vec3 n, std::array<double, K> alpha)
 {
     // Reflect axes so that every n_i >= 0 (u_i -> 1 - u_i moves n_i into alpha).
+    double shift = 0;
     for (int a = 0; a < 3; ++a)
         if (n[a] < 0) {
-            alpha -= n[a];
+            shift -= n[a];
             n[a] = -n[a];
         }
     const double sum = n.sum();
-    if (!(sum > 0))
-        return alpha > 0 ? 1.0 : 0.0;
+    std::array<double, K> out{};
+    if (!(sum > 0)) {
+        for (size_t k = 0; k < K; ++k)
+            out[k] = alpha[k] + shift > 0 ? 1.0 : 0.0;
+        return out;
+    }
     n /= sum;
-    alpha /= sum;
-    if (alpha <= 0)
-        return 0;
-    if (alpha >= 1)
-        return 1;
     std::sort(n.data(), n.data() + 3);
     // Volume = (1 / n3) * integral over t in [alpha - n3, alpha] of the square's area A(t); n3 >= 1/3.
     const double n1 = n[0], n2 = n[1], n3 = n[2];
-    const double v = (squareAreaAntiderivative(n1, n2, alpha) - squareAreaAntiderivative(n1, n2, alpha - n3)) / n3;
-    return std::clamp(v, 0.0, 1.0);
+    for (size_t k = 0; k < K; ++k) {
+        const double a = (alpha[k] + shift) / sum;
+        if (a <= 0)
+            out[k] = 0;
+        else if (a >= 1)
+            out[k] = 1;
+        else
+            out[k] = std::clamp((squareAreaAntiderivative(n1, n2, a) - squareAreaAntiderivative(n1, n2, a - n3)) / n3,
+                                0.0, 1.0);
+    }
+    return out;
+}
+
+// In cell coordinates u in [0,1]^3, value + edge * gradient . (u - 1/2) > 0 reads n . u < alpha.
+template <size_t K>
+std::array<double, K> planeCutFractions(std::array<double, K> value, const Vec3& gradient, const Vec3& edge)
+{
+    const Vec3 n = -(edge.array() * gradient.array()).matrix();
+    const double centre = 0.5 * (edge.array() * gradient.array()).sum();
+    for (double& v : value)
+        v -= centre;
+    return cubeHalfspaceFractions(n, value);
+}
+
+} // namespace
+
+double cubeHalfspaceFraction(Vec3 n, double alpha)
+{
+    return cubeHalfspaceFractions<1>(n, {alpha})[0];
 }
 
 double planeCutFraction(double value, const Vec3& gradient, const Vec3& edge)
 {
-    // In cell coordinates u in [0,1]^3, value + edge * gradient . (u - 1/2) > 0 reads n . u < alpha.
-    const Vec3 n = -(edge.array() * gradient.array()).matrix();
-    const double alpha = value - 0.5 * (edge.array() * gradient.array()).sum();
-    return cubeHalfspaceFraction(n, alpha);
+    return planeCutFractions<1>({value}, gradient, edge)[0];
+}
+
+Range planeCutRange(double low, double high, const Vec3& gradient, const Vec3& edge)
+{
+    const std::array<double, 2> cut = planeCutFractions<2>({low, high}, gradient, edge);
+    return {cut[0], cut[1]};
 }
 
 namespace {

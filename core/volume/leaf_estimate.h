@@ -36,6 +36,8 @@ double planeSectionQuadraticIntegral(double a, const Vec3& g, const Eigen::Matri
 // Fraction of a cell of the given edges where value + gradient . x > 0, x from the cell's centre: the exact
 // plane cut.
 double planeCutFraction(double value, const Vec3& gradient, const Vec3& edge);
+// planeCutFraction at two values, low <= high, sharing the work that depends on the gradient only.
+Range planeCutRange(double low, double high, const Vec3& gradient, const Vec3& edge);
 
 // What a finest undetermined cell contributes: the rule's fraction of the cell counted as liquid and, when
 // certified, an interval that provably holds the true fraction (certified_fraction.h). The linear and

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace mv {
 namespace {
@@ -134,7 +135,7 @@ TEST_P(KernelFig1, HessianEnclosureHoldsTheHessianOverTheBox)
         const double lo[3] = {0.05, -0.1, 0.0}, hi[3] = {0.05 + edge, -0.1 + edge, edge};
         const double centre[3] = {lo[0] + edge / 2, lo[1] + edge / 2, lo[2] + edge / 2};
         TermSums sums;
-        EXPECT_EQ(k.termSums(centre, lo, hi, balls, ids, 3, sums, nullptr), 0u);
+        k.termSums(centre, lo, hi, balls, ids, 3, sums);
         const Range* h = sums.hessianRange;
         const double* magnitude = sums.magnitude;
         for (int i = 0; i <= 12; ++i)
@@ -150,6 +151,29 @@ TEST_P(KernelFig1, HessianEnclosureHoldsTheHessianOverTheBox)
                     }
                 }
     }
+}
+
+// A box counts the balls whose f'' jumps on it (u = 1, or a join of the kernel's formula) and only those: the
+// certified bounds re-enclose their terms on sub-boxes and reuse the others' enclosure.
+TEST_P(KernelFig1, TermSumsCountTheBallsKinkedOnTheBox)
+{
+    const Kernel& k = kernelByName(GetParam());
+    const double x[2] = {0, 3}, y[2] = {0, 0}, z[2] = {0, 0}, one[2] = {1, 1};
+    const BallView balls{x, y, z, one, one, one};
+    const uint32_t ids[2] = {0, 1};
+    const auto kinks = [&](double from, double to) {
+        const double lo[3] = {from, -0.01, -0.01}, hi[3] = {to, 0.01, 0.01};
+        const double p[3] = {0.5 * (from + to), 0, 0};
+        TermSums sums;
+        k.termSums(p, lo, hi, balls, ids, 2, sums);
+        return sums.kinks;
+    };
+    EXPECT_EQ(kinks(0.95, 1.05), 1u); // across ball 0's influence sphere
+    EXPECT_EQ(kinks(1.95, 2.05), 1u); // across ball 1's
+    EXPECT_EQ(kinks(1.2, 1.3), 0u);   // outside both
+    EXPECT_EQ(kinks(0.5, 0.6), 0u);   // inside ball 0, clear of every join (u in [0.25, 0.36])
+    const bool joinAtOneThird = std::string(k.name()) == "nishimura"; // u = 1/9
+    EXPECT_EQ(kinks(0.3, 0.36), joinAtOneThird ? 1u : 0u);
 }
 
 } // namespace
