@@ -15,6 +15,7 @@ constexpr int kFirstLattice = 0;
 constexpr int kSecondLattice = 1;
 // How many levels below its finest cells a certified pass may split a cell.
 constexpr int kSplitLevels = 3;
+constexpr double kFirstSplitCost = 4;
 // The noise (the part of the error that depends on where the lattice lies) is taken to fall at least this
 // much per level when a coarser level's spread stands in for the finest one's; it falls 8 to 15 times on
 // the benchmark's scenes once the cells resolve the surface.
@@ -69,6 +70,59 @@ void refuseFirstDepthOverBudget(const Field& field, SubdivisionOptions options, 
     const double predicted = double(probe.terms()) * growth * growth * passes;
     meter->setExpected(double(meter->terms()) + predicted);
     meter->refuseIfPredictedOver(predicted, "the first depth (" + std::to_string(depth) + ")");
+}
+
+// The pass after one that missed the target.
+struct NextPass {
+    int levels = 1;     // how much deeper the lattice goes
+    bool split = false; // whether its finest cells are split (certified control)
+    // Its cost over the last pass's: growth per level and, for the first split pass, the split boxes, which
+    // can cost several times what the lattice's growth predicts. Later split passes grow like the lattice.
+    double passCost(double growth, bool splitBefore) const
+    {
+        return std::pow(growth, levels) * (split && !splitBefore ? kFirstSplitCost : 1.0);
+    }
+};
+
+// Jump to the depth the convergence order predicts (the bounds' width falls 4 times per level), one level at a
+// time while nothing is seen under a positive upper bound. Certified passes then split the cells that are still
+// too wide, down to kSplitLevels more levels, and the lattice deepens only by the levels splitting cannot make
+// up. Where one level is predicted to do, it does, unsplit: splitting costs more than a level of the lattice
+// for the same width. After a split pass every pass splits: an unsplit one would be wider than the pass before.
+NextPass planNextPass(const ErrorControlOptions& control, const DepthEstimate& e, double scale, LeafRule leaf,
+                      bool splitBefore)
+{
+    NextPass next;
+    next.split = control.certified && splitBefore;
+    if (!(scale > 0))
+        return next;
+    const double ratio = e.estimatedError / (control.relError * scale);
+    const double fall = control.certified ? 4.0 : std::ldexp(1.0, convergenceOrder(leaf));
+    const int predicted = int(std::ceil(std::log(ratio) / std::log(fall)));
+    next.split = control.certified && (predicted > 1 || splitBefore);
+    next.levels = std::clamp(next.split ? predicted - kSplitLevels : predicted, 1, 3);
+    return next;
+}
+
+// Why the pass at depth `next`, costing `cost` times the last passes (a, b), would break a budget; empty when
+// it would not. The work meter is told what to expect.
+std::string passOverBudget(const SubdivisionOptions& options, const VolumeResult& a, const VolumeResult& b,
+                           int next, double cost)
+{
+    const double cells = double(std::max(a.cells.visited, b.cells.visited)) * cost;
+    if (cells > double(options.cellBudget))
+        return "depth " + std::to_string(next) + " would visit about " + number(cells) +
+               " cells, past the cell budget of " + std::to_string(options.cellBudget);
+    WorkMeter* meter = options.meter;
+    if (!meter)
+        return {};
+    const double terms = double(a.ballTerms + b.ballTerms) * cost;
+    if (double(meter->terms()) + terms > double(meter->budget()))
+        return "depth " + std::to_string(next) + " would sum about " + number(terms) +
+               " more kernel terms, past the work budget of " + number(double(meter->budget())) + " (" +
+               meter->option() + "; about " + number(1.2 * (double(meter->terms()) + terms)) + " would do)";
+    meter->setExpected(double(meter->terms()) + terms);
+    return {};
 }
 
 } // namespace
@@ -180,48 +234,21 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
             out.certified = control.certified;
             break;
         }
-        // Jump to the depth the convergence order predicts (the bounds' width falls 4 times per level), one
-        // level at a time while nothing is seen under a positive upper bound.
-        // Certified passes then split the cells that are still too wide, down to kSplitLevels more levels,
-        // and the lattice deepens only by the levels splitting cannot make up. Where one level is predicted
-        // to do, it does, unsplit: splitting costs more than a level of the lattice for the same width.
-        int levels = 1;
-        bool split = false;
-        if (scale > 0) {
-            const double ratio = e.estimatedError / (control.relError * scale);
-            const double fall = control.certified ? 4.0 : std::ldexp(1.0, convergenceOrder(options.leaf));
-            const int predicted = int(std::ceil(std::log(ratio) / std::log(fall)));
-            split = control.certified && predicted > 1;
-            levels = std::clamp(split ? predicted - kSplitLevels : predicted, 1, 3);
-        }
-        const int next = depth + levels;
+        const NextPass plan = planNextPass(control, e, scale, options.leaf, options.refinement.levels > 0);
+        const int next = depth + plan.levels;
         if (next > control.maxDepth) {
             out.stopReason = "reached the deepest level allowed (" + std::to_string(control.maxDepth) + ")";
             break;
         }
-        const double predicted = double(std::max(a.cells.visited, b.cells.visited)) * std::pow(growth, levels);
-        if (predicted > double(options.cellBudget)) {
-            out.stopReason = "depth " + std::to_string(next) + " would visit about " + number(predicted) +
-                             " cells, past the cell budget of " + std::to_string(options.cellBudget);
+        out.stopReason = passOverBudget(options, a, b, next, plan.passCost(growth, options.refinement.levels > 0));
+        if (!out.stopReason.empty())
             break;
-        }
-        if (WorkMeter* meter = options.meter) {
-            const double terms = double(a.ballTerms + b.ballTerms) * std::pow(growth, levels);
-            if (double(meter->terms()) + terms > double(meter->budget())) {
-                out.stopReason = "depth " + std::to_string(next) + " would sum about " + number(terms) +
-                                 " more kernel terms, past the work budget of " + number(double(meter->budget())) +
-                                 " (" + meter->option() + "; about " + number(1.2 * (double(meter->terms()) + terms)) +
-                                 " would do)";
-                break;
-            }
-            meter->setExpected(double(meter->terms()) + terms);
-        }
         depth = next;
         options.refinement = {};
-        if (split)
+        if (plan.split)
             options.refinement = certifiedRefinement(control.relError, e.lower,
-                                                     double(a.cells.undetermined) * std::ldexp(1.0, 2 * levels),
-                                                     std::ldexp(a.leafEdge, -levels));
+                                                     double(a.cells.undetermined) * std::ldexp(1.0, 2 * plan.levels),
+                                                     std::ldexp(a.leafEdge, -plan.levels));
     }
     if (!out.converged && out.estimate.volume == 0 && out.estimate.upper > 0)
         out.stopReason += "; no liquid was seen, but up to " + number(out.estimate.upper) + " may be there";

@@ -7,6 +7,7 @@
 #include "oracle/reference_cache.h"
 #include "oracle/scene_oracle.h"
 #include "volume/error_control.h"
+#include "work_meter.h"
 
 #include <gtest/gtest.h>
 
@@ -138,6 +139,32 @@ TEST(CertifiedControlSect3, StopsOnBoundsThatHoldTheTruth)
         EXPECT_LE(v.estimate.lower, truth) << file;
         EXPECT_GE(v.estimate.upper, truth) << file;
         EXPECT_LE(std::fabs(v.estimate.volume - truth), 1e-3 * truth) << file;
+    }
+}
+
+// Budgets on real cost (issue 15) under certified control: every pass, split ones included, is predicted
+// before it starts, so a run under any term budget either converges or stops between passes with the reason,
+// never part-way through a pass.
+TEST(CertifiedControlSect3, ATermBudgetStopsBetweenPassesNeverInOne)
+{
+    for (const char* file : {"ten-balls-one-point.json", "drops-38.json"}) {
+        const Field field = test::fieldOf(test::loadData(file));
+        ErrorControlOptions c;
+        c.relError = 1e-3;
+        c.certified = true;
+        WorkMeter unlimited(uint64_t(1e15));
+        SubdivisionOptions o;
+        o.meter = &unlimited;
+        ASSERT_TRUE(refineToRelativeError(field, o, c).converged) << file;
+        const double whole = double(unlimited.terms());
+        for (double share : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+            WorkMeter meter(uint64_t(share * whole));
+            o.meter = &meter;
+            ControlledVolume v;
+            EXPECT_NO_THROW(v = refineToRelativeError(field, o, c)) << file << " " << share;
+            if (!v.converged)
+                EXPECT_NE(v.stopReason.find("work budget"), std::string::npos) << file << " " << share;
+        }
     }
 }
 
