@@ -106,8 +106,8 @@ NextPass planNextPass(const ErrorControlOptions& control, const DepthEstimate& e
 
 // Why the pass at depth `next`, costing `cost` times the last passes (a, b), would break a budget; empty when
 // it would not. The work meter is told what to expect.
-std::string passOverBudget(const SubdivisionOptions& options, const VolumeResult& a, const VolumeResult& b,
-                           int next, double cost)
+std::string passOverBudget(const SubdivisionOptions& options, const VolumeResult& a, const VolumeResult& b, int next,
+                           double cost)
 {
     const double cells = double(std::max(a.cells.visited, b.cells.visited)) * cost;
     if (cells > double(options.cellBudget))
