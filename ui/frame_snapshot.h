@@ -3,8 +3,10 @@
 #include "scene/scene.h"
 #include "ui/view_parameters.h"
 #include "volume/octree_picture.h"
+#include "work_meter.h"
 
 #include <array>
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,8 +28,10 @@ struct FrameSnapshot {
     Box octreeRoot;                      // the recorded octree's root cube, in scene coordinates
     LeafRule leaf = LeafRule::Quadratic; // the rule behind the octree's leaf fractions
     std::vector<RecordedLevel> levels;
-    double seconds = 0; // computing this snapshot
-    std::string notice; // what the frame left out and why (e.g. a graph past its edge budget); empty if nothing
+    double seconds = 0;      // computing this snapshot
+    bool volumeKnown = true; // false when the frame's budget or Cancel stopped the volume before it was known
+    // What the frame left out and why, a line each ("graph edges not drawn: ..."); empty if nothing.
+    std::string notice;
 
     // The isosurface {F = 0} when asked for and the mesh module is built: triangles as plain arrays.
     bool hasSurface = false;
@@ -51,9 +55,29 @@ inline bool layerAvailable(Layer layer)
 // graph and the cube; the influence spheres would hide it.
 LayerSet firstLayers();
 
+// A 25th of the command line's default (2e8 kernel terms): each part of a frame stays within a second or two.
+constexpr uint64_t kFrameTermBudget = kDefaultTermBudget / 25;
+
+// The work budget of one frame (issue 15): the octree picture, the volume and the isosurface each get their
+// own share of kernel terms, so that one costly part cannot leave the others without, and a stop request
+// (Cancel) reaches all three. A part its budget or Cancel stops is left out of the snapshot and named in its
+// notice; the frame is still drawn.
+class FrameWork {
+public:
+    explicit FrameWork(uint64_t termsPerPart = kFrameTermBudget);
+    void requestStop();
+    uint64_t terms() const { return picture.terms() + volume.terms() + surface.terms(); }
+
+    enum class Stage { Graph, Picture, Volume, Surface };
+    std::atomic<Stage> stage{Stage::Graph}; // what is being computed, for a progress dialog
+
+    WorkMeter picture, volume, surface;
+};
+
 // Computes a frame's snapshot of the scene; throws InputError on an unknown kernel. balls (may be null)
-// replaces the frame's keyframed balls, e.g. by the ones preservation adjusted.
+// replaces the frame's keyframed balls, e.g. by the ones preservation adjusted. Without work, nothing is
+// metered.
 FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameters& parameters,
-                              const std::vector<Ball>* balls = nullptr);
+                              const std::vector<Ball>* balls = nullptr, FrameWork* work = nullptr);
 
 } // namespace mv::ui

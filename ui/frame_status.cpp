@@ -4,6 +4,7 @@
 
 #include <QLabel>
 #include <QStatusBar>
+#include <QStringList>
 
 #include <algorithm>
 #include <cmath>
@@ -34,6 +35,8 @@ void FrameStatus::show(const FrameSnapshot& snapshot, const FrameResult* result,
         volume += QString(" est. rel. error %1").arg(human(snapshot.estimatedError / v.volume));
     else
         volume += QString(" depth %1").arg(v.depth);
+    if (!snapshot.volumeKnown)
+        volume = "V not computed (see the note beside)";
     volume_->setText(volume);
     QString extra;
     preview_->setVisible(preview);
@@ -53,7 +56,10 @@ void FrameStatus::show(const FrameSnapshot& snapshot, const FrameResult* result,
     time_->setText(QString("frame time %1 ms").arg(frameSeconds * 1e3, 0, 'f', 1));
     // What the frame left out stays in view while that frame does; the whole reason is in the tooltip.
     const QString notice = QString::fromStdString(snapshot.notice);
-    notice_->setText("<b>" + notice.section(':', 0, 0) + "</b>");
+    QStringList heads;
+    for (const QString& line : notice.split('\n', Qt::SkipEmptyParts))
+        heads << line.section(':', 0, 0);
+    notice_->setText("<b>" + heads.join(", ") + "</b>");
     notice_->setToolTip(notice);
     notice_->setVisible(!notice.isEmpty());
 }

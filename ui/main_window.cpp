@@ -32,6 +32,7 @@
 #include <QUndoStack>
 
 #include <chrono>
+#include <utility>
 
 namespace mv::ui {
 
@@ -309,6 +310,10 @@ void MainWindow::selectCell(int cell)
 
 void MainWindow::refresh()
 {
+    if (frameJob_.running()) {
+        refreshWaiting_ = true;
+        return;
+    }
     const auto start = std::chrono::steady_clock::now();
     try {
         computeFrame();
@@ -316,6 +321,8 @@ void MainWindow::refresh()
         errors_.report("Cannot compute the frame", QString::fromStdString(e.what()));
         return;
     }
+    if (std::exchange(refreshWaiting_, false))
+        QTimer::singleShot(0, this, &MainWindow::refresh);
     showFrame();
     lastFrameSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     status_->show(snapshot_, shownResult_, lastFrameSeconds_, previewing());
@@ -331,9 +338,10 @@ void MainWindow::computeFrame()
     if (preserve_ && !shownResult_ && series_ && size_t(frame_) < series_->preserved.size())
         shownResult_ = &series_->preserved[size_t(frame_)];
     const std::vector<Ball> adjusted = shownResult_ ? adjustedBalls(*shownResult_) : std::vector<Ball>{};
-    const ViewParameters& p = parameters_;
-    snapshot_ = computeSnapshot(scene_, frame_, previewing() ? previewParameters(p, view_.layers().octree()) : p,
-                                shownResult_ ? &adjusted : nullptr);
+    const bool preview = previewing();
+    snapshot_ =
+        frameJob_.run(scene_, frame_, preview ? previewParameters(parameters_, view_.layers().octree()) : parameters_,
+                      shownResult_ ? &adjusted : nullptr, preview);
 }
 
 void MainWindow::showFrame()
@@ -385,11 +393,6 @@ void MainWindow::open()
         openScene(path);
 }
 
-bool MainWindow::save()
-{
-    return path_.isEmpty() ? saveAs() : saveSceneAs(path_);
-}
-
 bool MainWindow::saveAs()
 {
     const QString path = askSavePath(this, path_);
@@ -399,11 +402,6 @@ bool MainWindow::saveAs()
 void MainWindow::redraw()
 {
     viewWidget_->redraw();
-}
-
-void MainWindow::toggleFullScreen()
-{
-    isFullScreen() ? showNormal() : showFullScreen();
 }
 
 void MainWindow::onBallEdited(int ball, int column, double value)

@@ -3,6 +3,7 @@
 #include "scene/scene.h"
 #include "ui/drag_session.h"
 #include "ui/error_report.h"
+#include "ui/frame_job.h"
 #include "ui/frame_snapshot.h"
 #include "ui/panel_docks.h"
 #include "ui/scene_view.h"
@@ -88,9 +89,9 @@ public:
 
     // The File and View menus' work, with their dialogs.
     void open();
-    bool save();
+    bool save() { return path_.isEmpty() ? saveAs() : saveSceneAs(path_); }
     bool saveAs();
-    void toggleFullScreen();
+    void toggleFullScreen() { isFullScreen() ? showNormal() : showFullScreen(); }
     // Renders the view on the next event-loop turn (once, however many changes came in).
     void redraw();
 
@@ -126,6 +127,8 @@ private:
     double lastFrameSeconds_ = 0;
 
     ErrorReport errors_{*this};
+    FrameJob frameJob_{this};
+    bool refreshWaiting_ = false; // a refresh came while frameJob_ ran: it runs when the job is done
     DragSession drag_;
     ViewWidget* viewWidget_ = nullptr;
     Timeline* timeline_ = nullptr;

@@ -5,7 +5,6 @@
 
 #include <QObject>
 
-#include <atomic>
 #include <memory>
 #include <vector>
 

@@ -275,6 +275,8 @@ ReportedVolume reportedVolume(const Field& field, const SubdivisionOptions& opti
     out.result.lower = c.estimate.lower;
     out.result.upper = c.estimate.upper;
     out.estimatedError = c.estimate.estimatedError;
+    out.converged = c.converged;
+    out.stopReason = c.stopReason;
     return out;
 }
 

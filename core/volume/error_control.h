@@ -68,6 +68,8 @@ ControlledVolume refineToRelativeError(
 struct ReportedVolume {
     VolumeResult result;
     double estimatedError = -1;
+    bool converged = true;  // under a relative error: whether the estimate met it
+    std::string stopReason; // when it did not: why refinement stopped
 };
 ReportedVolume reportedVolume(const Field& field, const SubdivisionOptions& options, double relError);
 

@@ -239,7 +239,11 @@ TEST_F(MainWindowTest, AGraphPastTheEdgeBudgetLeavesOutTheEdgesAndSaysSo)
     EXPECT_FALSE(notice->isHidden());
     EXPECT_TRUE(notice->text().contains("graph edges not drawn")) << notice->text().toStdString();
     EXPECT_TRUE(notice->toolTip().contains("--edge-budget")) << notice->toolTip().toStdString();
-    EXPECT_GT(window->snapshot().volume.volume, 0);
+    // Its volume is measured within the frame's budget, or named as left out.
+    if (window->snapshot().volumeKnown)
+        EXPECT_GT(window->snapshot().volume.volume, 0);
+    else
+        EXPECT_TRUE(notice->text().contains("volume not computed")) << notice->text().toStdString();
 }
 
 // Issue 15: the window's preservation runs on a work budget like the command line's. Past it the worker
