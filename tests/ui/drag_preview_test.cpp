@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 namespace mv::ui {
 namespace {
 
@@ -38,55 +40,63 @@ TEST(BigScenes, AClickOnABallsCentrePicksThatBall)
     EXPECT_EQ(window.view().pickBall(2, 2), -1); // the corner: nothing there
 }
 
-TEST(BigScenes, ADragShowsACheaperPictureAndSaysSoThenTheFullFrame)
+// fig3-animation open, its preserved series computed, and the status bar's preview label found.
+class PreviewTest : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        test::ensureApplication();
+        window = std::make_unique<MainWindow>();
+        window->setQuietErrors(true);
+        window->show();
+        ASSERT_TRUE(window->openScene(test::dataFile("fig3-animation.json")));
+        ASSERT_TRUE(test::waitUntil([&] { return window->series() != nullptr; }));
+        preview = window->findChild<QLabel*>("statusPreview");
+        ASSERT_NE(preview, nullptr);
+    }
+    void TearDown() override
+    {
+        if (window)
+            window->undoStack()->setClean();
+    }
+
+    std::unique_ptr<MainWindow> window;
+    QLabel* preview = nullptr;
+};
+
+TEST_F(PreviewTest, ADragShowsACheaperPictureAndSaysSoThenTheFullFrame)
 {
-    test::ensureApplication();
-    MainWindow window;
-    window.setQuietErrors(true);
-    window.show();
-    ASSERT_TRUE(window.openScene(test::dataFile("fig3-animation.json")));
-    ASSERT_TRUE(test::waitUntil([&] { return window.series() != nullptr; }));
-    auto* preview = window.findChild<QLabel*>("statusPreview");
-    ASSERT_NE(preview, nullptr);
     EXPECT_FALSE(preview->isVisible());
-    EXPECT_TRUE(window.snapshot().volume.certified);
-    const size_t cells = window.snapshot().octree.cells.size();
-    const Vec3 start = window.snapshot().balls[0].center;
-    window.beginDrag();
-    window.moveBall(0, start + Vec3(0.1, 0, 0.05));
+    EXPECT_TRUE(window->snapshot().volume.certified);
+    const size_t cells = window->snapshot().octree.cells.size();
+    const Vec3 start = window->snapshot().balls[0].center;
+    window->beginDrag();
+    window->moveBall(0, start + Vec3(0.1, 0, 0.05));
     EXPECT_TRUE(preview->isVisible());
-    EXPECT_FALSE(window.snapshot().volume.certified);
-    EXPECT_EQ(window.snapshot().octree.cells.size(), 1u); // no octree layer shown: its cells wait for the release
-    EXPECT_FALSE(window.snapshot().cgalVolume.has_value());
-    window.endDrag();
+    EXPECT_FALSE(window->snapshot().volume.certified);
+    EXPECT_EQ(window->snapshot().octree.cells.size(), 1u); // no octree layer shown: its cells wait for the release
+    EXPECT_FALSE(window->snapshot().cgalVolume.has_value());
+    window->endDrag();
     EXPECT_FALSE(preview->isVisible());
-    EXPECT_TRUE(window.snapshot().volume.certified);
-    EXPECT_GT(window.snapshot().octree.cells.size(), cells / 2);
-    if (window.findChild<QAction*>("layer_surface")->isChecked())
-        EXPECT_TRUE(window.snapshot().cgalVolume.has_value());
-    window.undoStack()->setClean();
+    EXPECT_TRUE(window->snapshot().volume.certified);
+    EXPECT_GT(window->snapshot().octree.cells.size(), cells / 2);
+    if (window->findChild<QAction*>("layer_surface")->isChecked())
+        EXPECT_TRUE(window->snapshot().cgalVolume.has_value());
 }
 
 // Playback takes the same cheaper picture while it runs, and the full frame when it stops.
-TEST(BigScenes, PlaybackPreviewsWhileItRunsAndShowsTheFullFrameWhenItStops)
+TEST_F(PreviewTest, PlaybackPreviewsWhileItRunsAndShowsTheFullFrameWhenItStops)
 {
-    test::ensureApplication();
-    MainWindow window;
-    window.setQuietErrors(true);
-    window.show();
-    ASSERT_TRUE(window.openScene(test::dataFile("fig3-animation.json")));
-    ASSERT_TRUE(test::waitUntil([&] { return window.series() != nullptr; }));
-    auto* timeline = window.findChild<Timeline*>("timeline");
-    auto* preview = window.findChild<QLabel*>("statusPreview");
+    auto* timeline = window->findChild<Timeline*>("timeline");
     QSignalSpy frames(timeline, &Timeline::frameRequested);
     timeline->setPlaying(true);
     ASSERT_TRUE(frames.wait(3000));
     EXPECT_TRUE(preview->isVisible());
-    EXPECT_FALSE(window.snapshot().volume.certified);
+    EXPECT_FALSE(window->snapshot().volume.certified);
     timeline->setPlaying(false);
     EXPECT_FALSE(preview->isVisible());
-    EXPECT_TRUE(window.snapshot().volume.certified);
-    EXPECT_GT(window.frame(), 0);
+    EXPECT_TRUE(window->snapshot().volume.certified);
+    EXPECT_GT(window->frame(), 0);
 }
 
 } // namespace
