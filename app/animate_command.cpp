@@ -132,7 +132,9 @@ int run(const AnimateOptions& o)
 #endif
 
     std::string setsCsv = setsCsvHeader();
-    std::string ballsCsv = ballsCsvHeader();
+    // The axis columns only for a scene with capsules: a point scene's table is as it always was.
+    const bool axes = scene.hasCapsules();
+    std::string ballsCsv = ballsCsvHeader(axes);
     AnimateTotals totals;
     while (!animation.finished()) {
         const FrameResult f = animation.next();
@@ -144,7 +146,7 @@ int run(const AnimateOptions& o)
         if (!o.csvPath.empty())
             appendSetRows(setsCsv, f);
         if (!o.paramsPath.empty())
-            appendBallRows(ballsCsv, f);
+            appendBallRows(ballsCsv, f, axes);
         // The frames left cost about what the frames so far did: that is the progress bar's whole.
         job.meter.setExpected(double(job.meter.terms()) * animation.frames() / (f.frame + 1));
         job.meter.throwIfStopped();
@@ -210,7 +212,9 @@ Action addAnimateCommand(CLI::App& app)
         ->check(positiveNumber());
     cmd->add_option("--csv", o->csvPath,
                     "per frame and set: frame,set,balls,target,volume,rel_error,mu,evaluations,seconds");
-    cmd->add_option("--params", o->paramsPath, "per frame and ball: frame,ball,x,y,z,radius,density,weight,set");
+    cmd->add_option("--params", o->paramsPath,
+                    "per frame and ball: frame,ball,x,y,z,radius,density,weight,set (and axis_x,axis_y,axis_z "
+                    "for a scene with capsules)");
     cmd->add_option("--export", o->exportDir,
                     "write into DIR one mesh per frame (frame_NNNN.vtp), the ParaView time series metavol.pvd, each "
                     "frame's scene with its adjusted R and q (frame_NNNN.json) and volumes.csv (each frame's volume "

@@ -11,12 +11,16 @@ import random
 DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data")
 
 
-def ball(c, r=1.0, q=1.0):
-    return {"center": [float(x) for x in c], "radius": float(r), "density": float(q)}
+def ball(c, r=1.0, q=1.0, axis=None):
+    b = {"center": [float(x) for x in c], "radius": float(r), "density": float(q)}
+    if axis:
+        b["axis"] = [float(x) for x in axis]
+    return b
 
 
 def scene(name, balls, kernel="murakami", threshold=0.25, animation=None, preserve=None):
-    s = {"format": "metavol-scene", "version": 1, "name": name, "kernel": kernel,
+    version = 2 if any("axis" in b for b in balls) else 1  # version 2: capsules
+    s = {"format": "metavol-scene", "version": version, "name": name, "kernel": kernel,
          "threshold": threshold, "balls": balls}
     if animation:
         s["animation"] = animation
@@ -111,6 +115,14 @@ def ten_merge():
     return balls, {"frames": 40, "tracks": tracks}
 
 
+def capsules():
+    """A bar and a post (capsules) and a drop that falls away from the bar, with Blender's kernel."""
+    balls = [ball([0, 0, 0], 1.0, 2.0, axis=[1.5, 0, 0]), ball([3.2, 0, 0.5], 0.8, 2.0, axis=[0, 0, 1.0]),
+             ball([0.5, 0, -0.3], 0.7, 2.0)]
+    keys = [{"frame": 0, "center": [0.5, 0.0, -0.3]}, {"frame": 39, "center": [0.5, 0.0, -3.0]}]
+    return balls, {"frames": 40, "tracks": [{"ball": 2, "keys": keys}]}
+
+
 def main():
     os.makedirs(DATA, exist_ok=True)
     for kernel in ["murakami", "wyvill", "nishimura"]:
@@ -130,6 +142,9 @@ def main():
     write("fig6b.json", scene("Fig. 6b: V4 jumps from S1 to S2; the union is all five", fig3(), animation=fig6b()))
     balls, anim = ten_merge()
     write("ten-merge.json", scene("ten separate balls move to one point", balls, animation=anim))
+    balls, anim = capsules()
+    write("capsules.json", scene("a bar and a post (capsules) and a falling drop", balls, kernel="blender",
+                                 threshold=0.6, animation=anim))
 
 
 if __name__ == "__main__":

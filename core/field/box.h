@@ -1,4 +1,5 @@
 #pragma once
+#include "field/segment_distance.h"
 #include "scene/scene.h"
 
 #include <algorithm>
@@ -27,7 +28,25 @@ inline double squaredDistance(const Box& box, const Vec3& p)
     return d2;
 }
 
-// Bounding box of the influence spheres; an empty box for no balls.
+// The box of a ball's influence region: its skeleton's box (the segment's, for a capsule) grown by R.
+inline Box influenceBox(const Ball& b)
+{
+    const Vec3 reach = b.axis.cwiseAbs() + Vec3::Constant(b.radius);
+    return Box{b.center - reach, b.center + reach};
+}
+
+// Whether the box meets the ball's influence region (within R of its skeleton). A capsule's distance is a
+// lower bound within 2^-40 (segment_distance.h), so a box that only grazes it may count as meeting.
+inline bool meetsInfluence(const Box& box, const Ball& b)
+{
+    if (!b.isCapsule())
+        return squaredDistance(box, b.center) < b.radius * b.radius;
+    const double lo[3] = {box.lo.x(), box.lo.y(), box.lo.z()}, hi[3] = {box.hi.x(), box.hi.y(), box.hi.z()};
+    const double c[3] = {b.center.x(), b.center.y(), b.center.z()}, a[3] = {b.axis.x(), b.axis.y(), b.axis.z()};
+    return boxSegmentMinSq(lo, hi, c, a) < b.radius * b.radius;
+}
+
+// Bounding box of the influence regions; an empty box for no balls.
 Box influenceBounds(const std::vector<Ball>& balls);
 
 } // namespace mv

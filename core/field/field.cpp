@@ -18,11 +18,31 @@ Field::Field(std::vector<Ball> balls, const Kernel& kernel, double threshold)
         arrays_.radiusSq[i] = b.radius * b.radius;
         arrays_.invRadiusSq[i] = 1.0 / (b.radius * b.radius);
         arrays_.density[i] = b.density;
+        arrays_.capsules = arrays_.capsules || b.isCapsule();
+    }
+    arrays_.reachSq = arrays_.radiusSq;
+    if (!arrays_.capsules)
+        return;
+    for (auto* v : {&arrays_.ax, &arrays_.ay, &arrays_.az, &arrays_.invAxisSq})
+        v->resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        const Ball& b = balls_[i];
+        arrays_.ax[i] = b.axis.x();
+        arrays_.ay[i] = b.axis.y();
+        arrays_.az[i] = b.axis.z();
+        arrays_.invAxisSq[i] = b.isCapsule() ? 1.0 / b.axis.squaredNorm() : 0.0;
+        if (!b.isCapsule())
+            continue;
+        // Widened past the roundings of the culling's distances: a box that meets the region is never dropped.
+        const double reach = (b.radius + b.axis.norm()) * (1 + 0x1p-40);
+        arrays_.reachSq[i] = reach * reach;
     }
 }
 
 double Field::valueOver(const Vec3& p, const uint32_t* ids, size_t count) const
 {
+    if (arrays_.capsules)
+        return sampleOver(p, ids, count).value;
     double sum = 0;
     for (size_t k = 0; k < count; ++k) {
         const uint32_t i = ids[k];

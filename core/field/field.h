@@ -13,11 +13,24 @@ struct BallArrays {
     std::vector<double> radiusSq;    // R^2
     std::vector<double> invRadiusSq; // 1 / R^2
     std::vector<double> density;     // q
+    // Filled only when some ball is a capsule (capsules true): half-axes and 1 / |a|^2 (0 for a point ball).
+    std::vector<double> ax, ay, az, invAxisSq;
+    // The culling sphere about each centre, squared: (R + |a|)^2, which holds the capsule's region; R^2 for a
+    // point ball, so point scenes cull exactly as before capsules.
+    std::vector<double> reachSq;
+    bool capsules = false;
 
     size_t size() const { return x.size(); }
     BallView view() const
     {
-        return {x.data(), y.data(), z.data(), invRadiusSq.data(), density.data(), radiusSq.data()};
+        BallView v{x.data(), y.data(), z.data(), invRadiusSq.data(), density.data(), radiusSq.data()};
+        if (capsules) {
+            v.ax = ax.data();
+            v.ay = ay.data();
+            v.az = az.data();
+            v.invAxisSq = invAxisSq.data();
+        }
+        return v;
     }
 };
 
@@ -33,7 +46,8 @@ struct SecondOrderSample {
     Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
 };
 
-// F(p) = sum_i q_i f(|p - c_i| / R_i) - T0 (paper Eq. 1); the liquid is {F > 0}.
+// F(p) = sum_i q_i f(|p - c_i| / R_i) - T0 (paper Eq. 1), with |p - c_i| the distance to the segment
+// c_i +- a_i for a capsule; the liquid is {F > 0}.
 // Immutable once built, so it may be shared by threads.
 class Field {
 public:

@@ -20,6 +20,12 @@ struct BallView {
     const double* invRadiusSq; // 1 / R^2
     const double* density;     // q
     const double* radiusSq;    // R^2
+    // Capsules' half-axes a and 1 / |a|^2 (0 for a point ball). All null when no ball is a capsule: the
+    // loops then take the point balls' own path, as fast as before capsules.
+    const double* ax = nullptr;
+    const double* ay = nullptr;
+    const double* az = nullptr;
+    const double* invAxisSq = nullptr;
 };
 
 // sum q f over some balls, near a box: value, gradient and Hessian (xx, yy, zz, xy, xz, yz) at a point p,

@@ -10,8 +10,9 @@ Box influenceBounds(const std::vector<Ball>& balls)
         return Box{Vec3::Ones(), Vec3::Zero()};
     Box box{balls[0].center, balls[0].center};
     for (const Ball& b : balls) {
-        box.lo = box.lo.cwiseMin(b.center - Vec3::Constant(b.radius));
-        box.hi = box.hi.cwiseMax(b.center + Vec3::Constant(b.radius));
+        const Box own = influenceBox(b);
+        box.lo = box.lo.cwiseMin(own.lo);
+        box.hi = box.hi.cwiseMax(own.hi);
     }
     return box;
 }
@@ -38,11 +39,12 @@ SpatialIndex::SpatialIndex(const std::vector<Ball>& balls)
         dims_[a] = int(std::floor(extent[a] / binSize_)) + 1;
     binLists_.assign(size_t(dims_[0]) * dims_[1] * dims_[2], {});
     for (uint32_t id = 0; id < balls.size(); ++id) {
-        const Ball& b = balls[id];
+        // A capsule is listed in every bin its region's box meets: the segment's box grown by R.
+        const Box own = influenceBox(balls[id]);
         int lo[3], hi[3];
         for (int a = 0; a < 3; ++a) {
-            lo[a] = binOf(b.center[a] - b.radius, a);
-            hi[a] = binOf(b.center[a] + b.radius, a);
+            lo[a] = binOf(own.lo[a], a);
+            hi[a] = binOf(own.hi[a], a);
         }
         for (int k = lo[2]; k <= hi[2]; ++k)
             for (int j = lo[1]; j <= hi[1]; ++j)

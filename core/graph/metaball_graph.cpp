@@ -13,21 +13,29 @@ namespace mv {
 
 namespace {
 
-// Calls fn(i, j) for every pair i < j whose influence spheres overlap, ball by ball in index order; stops
-// when fn returns false.
+// The squared distance between two balls' skeletons: centre to centre, or with the segment of a capsule.
+double skeletonDistanceSq(const Ball& a, const Ball& b)
+{
+    if (!a.isCapsule() && !b.isCapsule())
+        return (a.center - b.center).squaredNorm();
+    return segmentSegmentSq(a.center.data(), a.axis.data(), b.center.data(), b.axis.data());
+}
+
+// Calls fn(i, j) for every pair i < j whose influence regions overlap (Condition I: the skeletons are closer
+// than R_i + R_j), ball by ball in index order; stops when fn returns false.
 template <typename Fn>
 void forEachOverlap(const std::vector<Ball>& balls, const SpatialIndex& index, Fn&& fn)
 {
     for (uint32_t i = 0; i < balls.size(); ++i) {
         const Ball& a = balls[i];
-        // A ball j overlaps i only if j's sphere box meets i's sphere box.
-        const Box box{a.center - Vec3::Constant(a.radius), a.center + Vec3::Constant(a.radius)};
+        // A ball j overlaps i only if j's region box meets i's: the two regions share a point.
+        const Box box = influenceBox(a);
         bool go = true;
         index.forEachInBox(box, [&](uint32_t j) {
             if (!go || j <= i)
                 return;
             const double reach = a.radius + balls[j].radius;
-            if ((a.center - balls[j].center).squaredNorm() < reach * reach)
+            if (skeletonDistanceSq(a, balls[j]) < reach * reach)
                 go = fn(i, j);
         });
         if (!go)

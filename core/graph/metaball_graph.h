@@ -8,7 +8,8 @@
 namespace mv {
 
 // The metaball graph (paper Sect. 4.1): one vertex per ball, an edge where Condition I holds, i.e. the
-// influence spheres overlap, |c_i - c_j| < R_i + R_j.
+// influence regions overlap: the distance between the skeletons (centres, or capsules' segments) is below
+// R_i + R_j; for two point balls |c_i - c_j| < R_i + R_j.
 struct MetaballGraph {
     size_t balls = 0;
     std::vector<std::pair<uint32_t, uint32_t>> edges; // i < j, sorted

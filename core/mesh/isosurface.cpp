@@ -73,8 +73,7 @@ vtkSmartPointer<vtkImageData> sampleNarrowBand(const Field& field, const SampleG
                 }
                 kept.clear();
                 field.index().forEachInBox(b, [&](uint32_t id) {
-                    const Ball& ball = field.balls()[id];
-                    if (squaredDistance(b, ball.center) < ball.radius * ball.radius)
+                    if (meetsInfluence(b, field.balls()[id]))
                         kept.push_back(id);
                 });
                 state[(size_t(k) * by + j) * bx + i] =

@@ -18,14 +18,16 @@ SurfaceComponents matchSurfacesToGraph(const Field& field, const Partition& comp
     const BallArrays& balls = field.arrays();
     for (size_t s = 0; s < surfacePoint.size(); ++s) {
         const Vec3& p = surfacePoint[s];
-        // The nearest centre in units of R decides; any ball whose sphere holds p gives the same block. A surface
-        // point stored in single precision can fall just outside the sphere it lies on (a surface at the spheres
-        // themselves, as when T0 is tiny), so the nearest centre counts even when it is past R; a point whose
-        // grid bin lists no ball is matched against every ball.
+        // The nearest skeleton (centre or capsule segment) in units of R decides; any ball whose sphere holds p gives
+        // the same block. A surface point stored in single precision can fall just outside the sphere it lies on (a
+        // surface at the spheres themselves, as when T0 is tiny), so the nearest centre counts even when it is past R;
+        // a point whose grid bin lists no ball is matched against every ball.
         const auto units = [&](uint32_t i) {
-            return ((p.x() - balls.x[i]) * (p.x() - balls.x[i]) + (p.y() - balls.y[i]) * (p.y() - balls.y[i]) +
-                    (p.z() - balls.z[i]) * (p.z() - balls.z[i])) *
-                   balls.invRadiusSq[i];
+            const double d[3] = {p.x() - balls.x[i], p.y() - balls.y[i], p.z() - balls.z[i]};
+            if (!balls.capsules)
+                return (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * balls.invRadiusSq[i];
+            const double a[3] = {balls.ax[i], balls.ay[i], balls.az[i]};
+            return pointSegmentSq(d, a, balls.invAxisSq[i]) * balls.invRadiusSq[i];
         };
         uint32_t block = UINT32_MAX;
         double best = INFINITY;

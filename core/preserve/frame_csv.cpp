@@ -27,9 +27,9 @@ std::string setsCsvHeader()
     return "frame,set,balls,target,volume,rel_error,mu,evaluations,seconds\n";
 }
 
-std::string ballsCsvHeader()
+std::string ballsCsvHeader(bool axes)
 {
-    return "frame,ball,x,y,z,radius,density,weight,set\n";
+    return std::string("frame,ball,x,y,z,radius,density,weight,set") + (axes ? ",axis_x,axis_y,axis_z" : "") + '\n';
 }
 
 void appendSetRows(std::string& csv, const FrameResult& f)
@@ -42,14 +42,18 @@ void appendSetRows(std::string& csv, const FrameResult& f)
     }
 }
 
-void appendBallRows(std::string& csv, const FrameResult& f)
+void appendBallRows(std::string& csv, const FrameResult& f, bool axes)
 {
     for (size_t i = 0; i < f.balls.size(); ++i) {
         const BallResult& b = f.balls[i];
         csv += std::to_string(f.frame) + ',' + std::to_string(i) + ',' + exactNumber(b.ball.center.x()) + ',' +
                exactNumber(b.ball.center.y()) + ',' + exactNumber(b.ball.center.z()) + ',' +
                exactNumber(b.ball.radius) + ',' + exactNumber(b.ball.density) + ',' + exactNumber(b.weight) + ',' +
-               std::to_string(b.set) + '\n';
+               std::to_string(b.set);
+        if (axes)
+            csv += ',' + exactNumber(b.ball.axis.x()) + ',' + exactNumber(b.ball.axis.y()) + ',' +
+                   exactNumber(b.ball.axis.z());
+        csv += '\n';
     }
 }
 

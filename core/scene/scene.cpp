@@ -24,6 +24,14 @@ Vec3 centerOnTrack(const Track& track, int frame)
 
 } // namespace
 
+bool Scene::hasCapsules() const
+{
+    for (const Ball& b : balls)
+        if (b.isCapsule())
+            return true;
+    return false;
+}
+
 std::vector<Ball> Scene::ballsAtFrame(int frame) const
 {
     std::vector<Ball> result = balls;

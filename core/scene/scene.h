@@ -8,11 +8,15 @@ namespace mv {
 
 using Vec3 = Eigen::Vector3d;
 
-// One metaball: contributes density * f(|p - center| / radius) to the field.
+// One metaball: contributes density * f(dist(p, skeleton) / radius) to the field. The skeleton is the centre,
+// or for a capsule the segment center - axis .. center + axis (scene format version 2).
 struct Ball {
     Vec3 center = Vec3::Zero();
-    double radius = 1.0;  // R_i, influence radius (scene units)
-    double density = 1.0; // q_i, maximum density
+    double radius = 1.0;      // R_i, influence radius (scene units)
+    double density = 1.0;     // q_i, maximum density
+    Vec3 axis = Vec3::Zero(); // a_i, a capsule's half-axis (scene units); zero for a point ball
+
+    bool isCapsule() const { return axis != Vec3::Zero(); }
 };
 
 struct TrackKey {
@@ -54,6 +58,8 @@ struct Scene {
     Animation animation;
     PreserveSettings preserve;
 
+    // Whether some ball is a capsule: such a scene is written as version 2.
+    bool hasCapsules() const;
     // Centres of every ball at a frame, from the tracks (frame 0 is not always the file's centres:
     // a track's first key wins).
     std::vector<Ball> ballsAtFrame(int frame) const;

@@ -134,7 +134,10 @@ private:
     std::string source_;
 };
 
-void readBalls(const Reader& r, const json& doc, Scene& scene)
+// The format version that introduced a ball's half-axis (capsules).
+constexpr long long kCapsuleVersion = 2;
+
+void readBalls(const Reader& r, const json& doc, long long version, Scene& scene)
 {
     const json& balls = r.require(doc, "", "balls");
     r.expectArray(balls, "balls");
@@ -147,6 +150,15 @@ void readBalls(const Reader& r, const json& doc, Scene& scene)
         ball.center = r.point(r.require(b, path, "center"), path + ".center");
         ball.radius = r.positive(r.require(b, path, "radius"), path + ".radius");
         ball.density = r.positive(r.require(b, path, "density"), path + ".density");
+        if (auto a = b.find("axis"); a != b.end()) {
+            if (version < kCapsuleVersion)
+                r.fail(path + ".axis", "a capsule's axis needs \"version\": 2 (this file says version " +
+                                           std::to_string(version) + ")");
+            ball.axis = r.point(*a, path + ".axis");
+            // 1 / |a|^2 must stay a finite double; a zero axis is an ordinary ball.
+            if (ball.isCapsule() && !(ball.axis.norm() >= kMinPositive))
+                r.fail(path + ".axis", "must be [0, 0, 0] or at least " + human(kMinPositive) + " long");
+        }
         scene.balls.push_back(ball);
     }
 }
@@ -255,15 +267,15 @@ Scene parseScene(const std::string& text, const std::string& sourceName)
     if (format != "metavol-scene")
         r.fail("format", "must be \"metavol-scene\", got \"" + format + "\"");
     const long long version = r.integer(r.require(doc, "", "version"), "version");
-    if (version != 1)
-        r.fail("version", "unsupported version " + std::to_string(version) + " (this program reads version 1)");
+    if (version != 1 && version != kCapsuleVersion)
+        r.fail("version", "unsupported version " + std::to_string(version) + " (this program reads versions 1 and 2)");
     if (auto n = doc.find("name"); n != doc.end())
         scene.name = r.string(*n, "name");
     scene.kernel = r.string(r.require(doc, "", "kernel"), "kernel");
     if (!findKernel(scene.kernel))
         r.fail("kernel", "unknown kernel \"" + scene.kernel + "\" (known: " + kernelNames() + ")");
     scene.threshold = r.positive(r.require(doc, "", "threshold"), "threshold");
-    readBalls(r, doc, scene);
+    readBalls(r, doc, version, scene);
     readAnimation(r, doc, scene);
     readPreserve(r, doc, scene);
     return scene;
@@ -300,14 +312,19 @@ std::string sceneToJson(const Scene& scene)
 {
     json doc;
     doc["format"] = "metavol-scene";
-    doc["version"] = 1;
+    // Version 1 unless a ball needs the axis, so that point scenes are written as they always were.
+    doc["version"] = scene.hasCapsules() ? kCapsuleVersion : 1;
     if (!scene.name.empty())
         doc["name"] = scene.name;
     doc["kernel"] = scene.kernel;
     doc["threshold"] = scene.threshold;
     json balls = json::array();
-    for (const Ball& b : scene.balls)
-        balls.push_back({{"center", pointJson(b.center)}, {"radius", b.radius}, {"density", b.density}});
+    for (const Ball& b : scene.balls) {
+        json ball = {{"center", pointJson(b.center)}, {"radius", b.radius}, {"density", b.density}};
+        if (b.isCapsule())
+            ball["axis"] = pointJson(b.axis);
+        balls.push_back(std::move(ball));
+    }
     doc["balls"] = std::move(balls);
     if (scene.animation.frames > 1 || !scene.animation.tracks.empty()) {
         json tracks = json::array();

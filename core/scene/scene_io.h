@@ -23,7 +23,7 @@ constexpr double kMinPositive = 1e-100;
 // and the window's edits both ask here, so a value the window takes is one the file would take.
 std::string numberProblem(double value, bool positive);
 
-// Reads a metavol-scene version 1 file (docs/scene-format.md). Throws InputError with
+// Reads a metavol-scene version 1 or 2 file (docs/scene-format.md). Throws InputError with
 // "FILE: KEY.PATH: reason" for a file that breaks a rule.
 Scene readScene(const std::string& path);
 

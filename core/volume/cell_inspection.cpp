@@ -27,7 +27,7 @@ CellInspection inspectCell(const Field& field, const Box& box, Criterion criteri
     const BallArrays& a = field.arrays();
     // The same test as the subdivision's culling, so the list matches the cell's recorded count.
     for (size_t i = 0; i < a.size(); ++i)
-        if (squaredDistance(box, Vec3(a.x[i], a.y[i], a.z[i])) < a.radiusSq[i])
+        if (squaredDistance(box, Vec3(a.x[i], a.y[i], a.z[i])) < a.reachSq[i])
             c.balls.push_back(uint32_t(i));
     c.enclosure = inclusion(field, box, c.balls.data(), c.balls.size(), criterion);
     c.state = classify(c.enclosure);

@@ -35,8 +35,9 @@ std::string unresolvable(const Field& field, int levels, int maxDepth)
     Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
     double smallest = INFINITY;
     for (const Ball& b : field.balls()) {
-        lo = lo.cwiseMin(b.center - Vec3::Constant(b.radius));
-        hi = hi.cwiseMax(b.center + Vec3::Constant(b.radius));
+        const Box own = influenceBox(b);
+        lo = lo.cwiseMin(own.lo);
+        hi = hi.cwiseMax(own.hi);
         smallest = std::min(smallest, b.radius);
     }
     levels = std::max(levels, int(std::ceil(std::log2((hi - lo).maxCoeff() / (kResolvingEdgePerRadius * smallest)))));

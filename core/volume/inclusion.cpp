@@ -20,6 +20,22 @@ Range tightInclusion(const Field& field, const Box& box, const uint32_t* ids, si
     return {sum.lo - field.threshold(), sum.hi - field.threshold()};
 }
 
+// u = D^2 / R^2 over the box. A point ball's is the natural extension (X - x_i) * (X - x_i), not a square,
+// as Eqs. (6)-(8) would evaluate it; the paper has no capsules, whose D^2 is taken from the segment's least
+// and greatest distances to the box.
+Interval squaredUnits(const Box& box, const BallArrays& a, uint32_t i, const Interval& X, const Interval& Y,
+                      const Interval& Z)
+{
+    if (a.capsules && a.invAxisSq[i] > 0) {
+        const double lo[3] = {box.lo.x(), box.lo.y(), box.lo.z()}, hi[3] = {box.hi.x(), box.hi.y(), box.hi.z()};
+        const double c[3] = {a.x[i], a.y[i], a.z[i]}, ax[3] = {a.ax[i], a.ay[i], a.az[i]};
+        return Interval(boxSegmentMinSq(lo, hi, c, ax), boxSegmentMaxSq(lo, hi, c, ax, a.invAxisSq[i])) *
+               a.invRadiusSq[i];
+    }
+    const Interval dx = X - a.x[i], dy = Y - a.y[i], dz = Z - a.z[i];
+    return (dx * dx + dy * dy + dz * dz) * a.invRadiusSq[i];
+}
+
 Range intervalInclusion(const Field& field, const Box& box, const uint32_t* ids, size_t count)
 {
     const BallArrays& a = field.arrays();
@@ -28,9 +44,7 @@ Range intervalInclusion(const Field& field, const Box& box, const uint32_t* ids,
     Interval sum(0.0);
     for (size_t k = 0; k < count; ++k) {
         const uint32_t i = ids[k];
-        // Natural extension: (X - x_i) * (X - x_i), not a square, as Eqs. (6)-(8) would evaluate it.
-        const Interval dx = X - a.x[i], dy = Y - a.y[i], dz = Z - a.z[i];
-        const Interval u = (dx * dx + dy * dy + dz * dz) * a.invRadiusSq[i];
+        const Interval u = squaredUnits(box, a, i, X, Y, Z);
         // The formula holds up to u = 1 only; beyond, f is 0, so cut there and widen to take 0 in. The lower
         // end is left as the arithmetic gives it (it may be below 0), as a natural extension would.
         const double uLo = u.lower();

@@ -66,8 +66,10 @@ LatticeFrame latticeFrame(const std::vector<Ball>& balls, const LatticePlacement
     Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
     for (const Ball& b : balls) {
         const Vec3 c = placement.axes.transpose() * (b.center - frame.anchor);
-        lo = lo.cwiseMin(c - Vec3::Constant(b.radius));
-        hi = hi.cwiseMax(c + Vec3::Constant(b.radius));
+        // A capsule's segment box, turned: |a| along every lattice axis would do, the turned a is tighter.
+        const Vec3 reach = (placement.axes.transpose() * b.axis).cwiseAbs() + Vec3::Constant(b.radius);
+        lo = lo.cwiseMin(c - reach);
+        hi = hi.cwiseMax(c + reach);
     }
     // One rounding of each coordinate on the way: widen by a few units in the last place.
     const Vec3 pad = 4 * std::numeric_limits<double>::epsilon() * lo.cwiseAbs().cwiseMax(hi.cwiseAbs());
@@ -108,8 +110,10 @@ LatticeFrame latticeFrame(const std::vector<Ball>& balls, const LatticePlacement
 std::vector<Ball> ballsInLattice(const std::vector<Ball>& balls, const LatticeFrame& frame)
 {
     std::vector<Ball> out = balls;
-    for (Ball& b : out)
+    for (Ball& b : out) {
         b.center = frame.toLocal(b.center);
+        b.axis = frame.axes.transpose() * b.axis;
+    }
     return out;
 }
 

@@ -54,7 +54,7 @@ constexpr double kLatticeMargin = 1.0 / 16.0;
 LatticeFrame latticeFrame(const std::vector<Ball>& balls, const LatticePlacement& placement, double eps, int& depth,
                           int maxDepth);
 
-// The balls in lattice coordinates (centres moved; radius and density as they are).
+// The balls in lattice coordinates (centres moved, capsules' axes turned; radius and density as they are).
 std::vector<Ball> ballsInLattice(const std::vector<Ball>& balls, const LatticeFrame& frame);
 
 } // namespace mv

@@ -38,8 +38,10 @@ RoundingBound roundingBound(const std::vector<Ball>& scene, const std::vector<Ba
     for (size_t i = 0; i < scene.size(); ++i) {
         r.maxDensity = std::max(r.maxDensity, scene[i].density);
         r.minRadius = std::min(r.minRadius, scene[i].radius);
-        reach = std::max(reach, (scene[i].center - frame.anchor).cwiseAbs().maxCoeff());
-        reach = std::max(reach, local[i].center.cwiseAbs().maxCoeff());
+        // A capsule's segment ends are as far out as its centre plus its half-axis (0 for a point ball).
+        const double axis = scene[i].axis.cwiseAbs().maxCoeff();
+        reach = std::max(reach, (scene[i].center - frame.anchor).cwiseAbs().maxCoeff() + axis);
+        reach = std::max(reach, local[i].center.cwiseAbs().maxCoeff() + axis);
     }
     // p - anchor, the rotation (three products and two sums per coordinate) and - rootLo: under 8 roundings
     // of numbers no larger than the reach, in each of three coordinates.

@@ -188,14 +188,15 @@ private:
         return {key.i + h * (c & 1), key.j + h * ((c >> 1) & 1), key.k + h * ((c >> 2) & 1), key.level + 1};
     }
 
-    // Appends to out the balls of ids[begin, end) whose influence sphere meets the box.
+    // Appends to out the balls of ids[begin, end) whose culling sphere (the influence sphere, or for a capsule
+    // the sphere about its centre that holds its region) meets the box.
     void keepMeeting(const Box& box, const PodStack<uint32_t>& ids, size_t begin, size_t end,
                      PodStack<uint32_t>& out) const
     {
         const BallArrays& a = local_.arrays();
         for (size_t k = begin; k < end; ++k) {
             const uint32_t i = ids[k];
-            if (squaredDistance(box, Vec3(a.x[i], a.y[i], a.z[i])) < a.radiusSq[i])
+            if (squaredDistance(box, Vec3(a.x[i], a.y[i], a.z[i])) < a.reachSq[i])
                 out.push_back(i);
         }
     }
@@ -369,7 +370,7 @@ private:
             for (size_t k = begin; k < end; ++k, ++h) {
                 const uint32_t i = ids[k];
                 out[kept] = i;
-                kept += h->d[0][hx] + h->d[1][hy] + h->d[2][hz] < a.radiusSq[i];
+                kept += h->d[0][hx] + h->d[1][hy] + h->d[2][hz] < a.reachSq[i];
             }
             ids.resize(childBegin + kept);
             if (ids.size() > childBegin)

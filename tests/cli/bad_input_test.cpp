@@ -158,8 +158,18 @@ std::vector<BadInput> cases()
          kVolume, 2, "metavol: {scene}: balls[1].density: missing required key\n"},
         {"WrongFormat", [] { return edited(R"("metavol-scene")", R"("metaball-scene")"); }, kVolume, 2,
          "metavol: {scene}: format: must be \"metavol-scene\", got \"metaball-scene\"\n"},
-        {"Version2", [] { return edited(R"("version": 1)", R"("version": 2)"); }, kVolume, 2,
-         "metavol: {scene}: version: unsupported version 2 (this program reads version 1)\n"},
+        {"Version3", [] { return edited(R"("version": 1)", R"("version": 3)"); }, kVolume, 2,
+         "metavol: {scene}: version: unsupported version 3 (this program reads versions 1 and 2)\n"},
+        {"AxisInVersion1",
+         [] { return edited(R"([0, 0, 0], "radius": 1.0)", R"([0, 0, 0], "axis": [1, 0, 0], "radius": 1.0)"); },
+         kVolume, 2,
+         "metavol: {scene}: balls[0].axis: a capsule's axis needs \"version\": 2 (this file says version 1)\n"},
+        {"AxisNotANumber",
+         [] {
+             std::string s = edited(R"([0, 0, 0], "radius": 1.0)", R"([0, 0, 0], "axis": [1, "x", 0], "radius": 1.0)");
+             return s.replace(s.find(R"("version": 1)"), 12, R"("version": 2)");
+         },
+         kVolume, 2, "metavol: {scene}: balls[0].axis[1]: must be a number, not the string \"x\"\n"},
         {"UnknownKernel", [] { return edited(R"("murakami")", R"("gauss")"); }, kVolume, 2,
          "metavol: {scene}: kernel: unknown kernel \"gauss\" (known: murakami, wyvill, nishimura, blender)\n"},
 

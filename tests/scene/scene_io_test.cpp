@@ -99,6 +99,12 @@ std::string withBall(const std::string& ball)
            "]}";
 }
 
+std::string withBall2(const std::string& ball)
+{
+    return R"({"format": "metavol-scene", "version": 2, "kernel": "murakami", "threshold": 0.25, "balls": [)" + ball +
+           "]}";
+}
+
 std::string withTop(const std::string& extra)
 {
     return R"({"format": "metavol-scene", "version": 1, "kernel": "murakami", "threshold": 0.25,
@@ -126,8 +132,20 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"format required", R"({"version": 1})", "format: missing required key"},
         BadCase{"format value", R"({"format": "other", "version": 1})",
                 "format: must be \"metavol-scene\", got \"other\""},
-        BadCase{"version 1", R"({"format": "metavol-scene", "version": 2})",
-                "version: unsupported version 2 (this program reads version 1)"},
+        BadCase{"version 1 or 2", R"({"format": "metavol-scene", "version": 3})",
+                "version: unsupported version 3 (this program reads versions 1 and 2)"},
+        BadCase{"axis needs version 2",
+                withBall(R"({"center": [0, 0, 0], "radius": 1, "density": 1, "axis": [1, 0, 0]})"),
+                "balls[0].axis: a capsule's axis needs \"version\": 2 (this file says version 1)"},
+        BadCase{"axis three numbers", withBall2(R"({"center": [0, 0, 0], "radius": 1, "density": 1, "axis": [1, 0]})"),
+                "balls[0].axis: must be an array of three numbers"},
+        BadCase{"axis numbers", withBall2(R"({"center": [0, 0, 0], "radius": 1, "density": 1, "axis": [1, 0, "NaN"]})"),
+                "balls[0].axis[2]: must be a finite number, not the string \"NaN\" (JSON has no NaN or Infinity)"},
+        BadCase{"axis magnitude",
+                withBall2(R"({"center": [0, 0, 0], "radius": 1, "density": 1, "axis": [2e100, 0, 0]})"),
+                "balls[0].axis[0]: must be at most 1e+100 in magnitude, got 2e+100"},
+        BadCase{"axis length", withBall2(R"({"center": [0, 0, 0], "radius": 1, "density": 1, "axis": [1e-200, 0, 0]})"),
+                "balls[0].axis: must be [0, 0, 0] or at least 1e-100 long"},
         BadCase{"kernel required", R"({"format": "metavol-scene", "version": 1, "threshold": 1, "balls": []})",
                 "kernel: missing required key"},
         BadCase{"kernel known",
@@ -171,6 +189,42 @@ INSTANTIATE_TEST_SUITE_P(
                 "preserve.coefficients[0]: c_0 must be > 0"},
         BadCase{"tolerance > 0", withTop(R"(, "preserve": {"tolerance": 0})"),
                 "preserve.tolerance: must be > 0, got 0"}));
+
+// Version 2 adds a capsule's half-axis; a scene is written as version 2 only when some ball has one, so a
+// version 1 file round trips to the same bytes.
+TEST(SceneFormat, CapsulesReadAndWriteAsVersion2)
+{
+    const Scene s =
+        parseScene(withBall2(R"({"center": [0, 0, 0], "radius": 1, "density": 1, "axis": [0.5, -0.25, 1e-3]},
+      {"center": [1, 0, 0], "radius": 1, "density": 1, "axis": [0, 0, 0]}, {"center": [2, 0, 0], "radius": 1, "density": 1})"),
+                   "v2.json");
+    ASSERT_EQ(s.balls.size(), 3u);
+    EXPECT_EQ(s.balls[0].axis, Vec3(0.5, -0.25, 1e-3));
+    EXPECT_TRUE(s.balls[0].isCapsule());
+    EXPECT_FALSE(s.balls[1].isCapsule()); // a zero axis is an ordinary ball
+    EXPECT_FALSE(s.balls[2].isCapsule());
+    const std::string text = sceneToJson(s);
+    EXPECT_NE(text.find("\"version\": 2"), std::string::npos);
+    EXPECT_EQ(text.find("\"axis\""), text.rfind("\"axis\"")); // only the capsule's is written
+    const Scene back = parseScene(text, "back.json");
+    EXPECT_EQ(back.balls[0].axis, s.balls[0].axis);
+    EXPECT_EQ(sceneToJson(back), text);
+    // Without capsules the same scene is version 1, byte for byte what a version 1 file writes.
+    Scene points = s;
+    points.balls[0].axis = Vec3::Zero();
+    const std::string v1 = sceneToJson(points);
+    EXPECT_NE(v1.find("\"version\": 1"), std::string::npos);
+    EXPECT_EQ(v1.find("axis"), std::string::npos);
+    EXPECT_EQ(sceneToJson(parseScene(v1, "v1.json")), v1);
+}
+
+TEST(SceneFormat, Version2WithoutCapsulesReadsAsVersion1)
+{
+    std::string text = kMinimal;
+    text.replace(text.find("\"version\": 1"), 12, "\"version\": 2");
+    const Scene v2 = parseScene(text, "v2.json"), v1 = parseScene(kMinimal, "v1.json");
+    EXPECT_EQ(sceneToJson(v2), sceneToJson(v1));
+}
 
 TEST(SceneFormat, MalformedJsonNamesLineAndColumn)
 {
