@@ -7,8 +7,8 @@ file), it adds a MetaVol panel to a metaball object's Data properties whose butt
 
 Blender's field is MetaVol's with the kernel "blender": stiffness * (1 - r^2 / R^2)^3 summed over the
 elements, against the object's threshold. A scene exported here samples the object's world-space element
-centres at every frame; R and q (radius and stiffness) must hold still in the input, since they are what
-MetaVol adjusts.
+centres at every frame (and a capsule's world half-axis, which must hold still); R and q (radius and
+stiffness) must hold still in the input, since they are what MetaVol adjusts.
 """
 import argparse
 import csv
@@ -21,6 +21,7 @@ import tempfile
 import threading
 
 import bpy
+import mathutils
 
 bl_info = {
     "name": "MetaVol: keep metaball volume",
@@ -33,6 +34,7 @@ bl_info = {
 }
 
 PARAMS_HEADER = ["frame", "ball", "x", "y", "z", "radius", "density", "weight", "set"]
+AXIS_COLUMNS = ["axis_x", "axis_y", "axis_z"]
 
 
 class MetaVolError(Exception):
@@ -69,10 +71,7 @@ def check_elements(obj):
     """Only positive, visible balls have a MetaVol model; everything else is listed in one message."""
     problems = []
     for i, e in enumerate(obj.data.elements):
-        if e.type == "CAPSULE":
-            problems.append(f"element {i} is a capsule (capsules need scene format version 2, which this "
-                            "MetaVol does not read yet)")
-        elif e.type != "BALL":
+        if e.type not in ("BALL", "CAPSULE"):
             problems.append(f"element {i} is a {e.type.lower()}")
         elif e.use_negative:
             problems.append(f"element {i} is negative")
@@ -83,7 +82,8 @@ def check_elements(obj):
     if not obj.data.elements:
         problems.append("it has no elements")
     if problems:
-        raise MetaVolError(f'object "{obj.name}": ' + "; ".join(problems) + ". MetaVol models positive balls only")
+        raise MetaVolError(f'object "{obj.name}": ' + "; ".join(problems) +
+                           ". MetaVol models positive balls and capsules only")
 
 
 def uniform_scale(obj, frame):
@@ -98,14 +98,25 @@ def uniform_scale(obj, frame):
     return math.sqrt(s2)
 
 
+def world_axis(obj, e):
+    """A capsule's half-axis in world space, or None for a ball. Blender's capsule is the segment along the
+    element's local x from -size_x to size_x (mball_tessellate: x clamped to [-expx, expx]), turned by the
+    element's rotation; the object's matrix (a rotation times a uniform scale) takes it to world space."""
+    if e.type != "CAPSULE":
+        return None
+    local = e.rotation @ mathutils.Vector((e.size_x, 0.0, 0.0))
+    return list(obj.matrix_world.to_3x3() @ local)
+
+
 def sample(obj, scene, first, last):
-    """Per frame: (frame, threshold, [(world centre, world radius, stiffness) per element])."""
+    """Per frame: (frame, threshold, [(world centre, world radius, stiffness, world half-axis or None) per
+    element])."""
     frames = []
     for f in range(first, last + 1):
         scene.frame_set(f)
         scale = uniform_scale(obj, f)
         world = obj.matrix_world
-        balls = [(list(world @ e.co), e.radius * scale, e.stiffness) for e in obj.data.elements]
+        balls = [(list(world @ e.co), e.radius * scale, e.stiffness, world_axis(obj, e)) for e in obj.data.elements]
         frames.append((f, obj.data.threshold, balls))
     return frames
 
@@ -118,28 +129,40 @@ def check_constant(obj, frames):
     for f, t, balls in frames[1:]:
         if t != t0:
             raise MetaVolError(f'object "{obj.name}": the threshold is animated ({t0:g} at frame {f0}, {t:g} at {f})')
-        for i, ((_, r, q), (_, r0, q0)) in enumerate(zip(balls, balls0)):
+        for i, ((_, r, q, a), (_, r0, q0, a0)) in enumerate(zip(balls, balls0)):
             if not math.isclose(r, r0, rel_tol=1e-6) or q != q0:
                 raise MetaVolError(f'object "{obj.name}": element {i}\'s radius or stiffness changes at frame {f}; '
                                    "MetaVol keeps them itself, so they must hold still in the input")
+            if a0 is not None and any(abs(x - x0) > 1e-6 * (1 + math.hypot(*a0)) for x, x0 in zip(a, a0)):
+                raise MetaVolError(f'object "{obj.name}": capsule {i} turns or stretches at frame {f}; a MetaVol '
+                                   "capsule's axis is fixed (its centre may move)")
+
+
+def ball_member(c, r, q, a):
+    ball = {"center": c, "radius": r, "density": q}
+    if a is not None:
+        ball["axis"] = a
+    return ball
 
 
 def scene_document(obj, frames, source):
-    """The scene (metavol-scene version 1): frame 0 is Blender's first frame; a ball that moves gets a key
-    at every frame, so MetaVol's linear interpolation reproduces each sampled centre exactly."""
+    """The scene (metavol-scene version 2 when there are capsules, else 1): frame 0 is Blender's first
+    frame; a ball that moves gets a key at every frame, so MetaVol's linear interpolation reproduces each
+    sampled centre exactly."""
     first, threshold, balls0 = frames[0]
+    capsules = any(a is not None for _, _, _, a in balls0)
     tracks = []
-    for i, (c0, _, _) in enumerate(balls0):
+    for i, (c0, _, _, _) in enumerate(balls0):
         keys = [{"frame": k, "center": balls[i][0]} for k, (_, _, balls) in enumerate(frames)]
         if any(key["center"] != c0 for key in keys):
             tracks.append({"ball": i, "keys": keys})
     return {
         "format": "metavol-scene",
-        "version": 1,
+        "version": 2 if capsules else 1,
         "name": f"{obj.name} from {os.path.basename(source) or 'an unsaved file'}",
         "kernel": "blender",
         "threshold": threshold,
-        "balls": [{"center": c, "radius": r, "density": q} for c, r, q in balls0],
+        "balls": [ball_member(*b) for b in balls0],
         "animation": {"frames": len(frames), "tracks": tracks},
         # Not part of the format (readers ignore it): where the frames came from.
         "blender": {"object": obj.name, "frame_start": first, "frame_end": frames[-1][0]},
@@ -190,11 +213,14 @@ def read_params(path, balls, frames):
     table = {}
     with open(path, newline="") as f:
         rows = csv.reader(f)
-        if next(rows, None) != PARAMS_HEADER:
-            raise MetaVolError(f"{path}: line 1: expected the header {','.join(PARAMS_HEADER)}")
+        header = next(rows, None)
+        # A scene with capsules adds their axes as the last columns; only radius and density are keyed.
+        if header not in (PARAMS_HEADER, PARAMS_HEADER + AXIS_COLUMNS):
+            raise MetaVolError(f"{path}: line 1: expected the header {','.join(PARAMS_HEADER)} "
+                               f"(and {','.join(AXIS_COLUMNS)} for a scene with capsules)")
         for line, row in enumerate(rows, start=2):
-            if len(row) != len(PARAMS_HEADER):
-                raise MetaVolError(f"{path}: line {line}: {len(row)} fields, expected {len(PARAMS_HEADER)}")
+            if len(row) != len(header):
+                raise MetaVolError(f"{path}: line {line}: {len(row)} fields, expected {len(header)}")
             try:
                 k, i = int(row[0]), int(row[1])
                 radius, density = float(row[5]), float(row[6])
@@ -449,7 +475,7 @@ class DATA_PT_metavol(bpy.types.Panel):
         layout.prop(settings, "tolerance")
         layout.prop(settings, "control")
         layout.operator(METAVOL_OT_keep_volume.bl_idname, icon="MOD_FLUIDSIM")
-        layout.label(text=f"Frames {context.scene.frame_start} to {context.scene.frame_end}, positive balls only")
+        layout.label(text=f"Frames {context.scene.frame_start} to {context.scene.frame_end}, positive balls and capsules")
 
 
 CLASSES = (MetaVolPreferences, MetaVolSettings, METAVOL_OT_keep_volume, DATA_PT_metavol)

@@ -3,9 +3,10 @@
     blender -b FILE.blend --python scripts/blender/metavol_export.py -- \
         --object NAME --out SCENE.json [--frames A:B]
 
-The scene uses the kernel "blender", with each element's centre, radius and stiffness in world space, and the
-centres sampled at every frame from A to B (default: the scene's frame range) as MetaVol frames 0 .. B - A.
-Elements other than positive balls are refused, naming them; nothing is written unless the whole scene is.
+The scene uses the kernel "blender", with each element's centre, radius and stiffness (and a capsule's
+half-axis, which makes the scene version 2) in world space, and the centres sampled at every frame from A to B
+(default: the scene's frame range) as MetaVol frames 0 .. B - A. Elements other than positive balls and
+capsules are refused, naming them; nothing is written unless the whole scene is.
 Bad input: a message on stderr and exit code 2.
 """
 import os

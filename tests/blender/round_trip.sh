@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# The Blender round trip with Debian's blender (issue 13): a .blend of twelve balls whose drops pull away
-# from a body goes through metavol_export.py, `metavol animate --params` and metavol_import.py, and then:
-# - the exported centres, radii and stiffnesses match the elements at every frame (against centres the
-#   builder computed in plain arithmetic, not from Blender's matrices);
+# The Blender round trip with Debian's blender (issue 13): a .blend of twelve elements (two of them capsules)
+# whose drops pull away from a body goes through metavol_export.py, `metavol animate --params` and metavol_import.py, and then:
+# - the exported centres, radii, stiffnesses and capsule axes match the elements at every frame (against
+#   centres and axes the builder computed in plain arithmetic, not from Blender's matrices);
 # - OUT.blend's radii and stiffnesses at every frame are the params table's;
 # - the volume of Blender's own surface of OUT.blend stays within 1 % of frame 1's on every frame, while the
 #   input's drifts by more than 5 %;
-# - bad input (a capsule, a params table for another object, --out naming the input) is refused with exit
+# - bad input (a plane element, a params table for another object, --out naming the input) is refused with exit
 #   code 2 and writes nothing;
 # - the add-on, installed into a throw-away user folder, keys the same object from its button.
 # Usage: round_trip.sh METAVOL BLENDER
@@ -37,6 +37,7 @@ import csv, json
 expected = json.load(open("in.expected.json"))
 scene = json.load(open("scene.json"))
 assert scene["kernel"] == "blender" and scene["animation"]["frames"] == 24, "kernel or frame count"
+assert scene["version"] == 2, "a scene with capsules is version 2"
 tracks = {t["ball"]: t["keys"] for t in scene["animation"]["tracks"]}
 assert sorted(tracks) == [8, 9, 10, 11], f"moving balls {sorted(tracks)}"
 close = lambda a, b: abs(a - b) <= 1e-5 * max(1.0, abs(b))
@@ -46,6 +47,10 @@ for k, centres in enumerate(expected["centres"]):
         assert all(close(a, b) for a, b in zip(got, c)), f"frame {k} ball {i}: exported {got}, expected {c}"
 for i, ball in enumerate(scene["balls"]):
     assert close(ball["radius"], expected["radius"][i]) and ball["density"] == expected["stiffness"], f"ball {i}"
+    want = expected["axes"][i]
+    got = ball.get("axis")
+    assert (got is None) == (want is None), f"ball {i}: axis {got}, expected {want}"
+    assert want is None or all(close(a, b) for a, b in zip(got, want)), f"ball {i}: axis {got}, expected {want}"
 params = {(int(r["frame"]), int(r["ball"])): r for r in csv.DictReader(open("params.csv"))}
 for line in open("elements.txt"):
     _, frame, i, radius, stiffness = line.split()
@@ -74,10 +79,10 @@ refused() { # NAME PATTERN FILE-THAT-MUST-NOT-EXIST COMMAND...
   grep -q "$pattern" "$name.log" || fail "$name: no message matching '$pattern': $(cat "$name.log")"
   [ ! -e "$file" ] || fail "$name: $file was written"
 }
-run in.blend --python-expr "import bpy; e = bpy.data.objects['Drops'].data.elements.new(); e.type = 'CAPSULE'; \
-bpy.ops.wm.save_as_mainfile(filepath='$work/capsule.blend')" >/dev/null
-refused capsule "element 12 is a capsule" capsule.json \
-  "$blender" -b --factory-startup capsule.blend --python "$scripts/metavol_export.py" -- --object Drops --out capsule.json
+run in.blend --python-expr "import bpy; e = bpy.data.objects['Drops'].data.elements.new(); e.type = 'PLANE'; \
+bpy.ops.wm.save_as_mainfile(filepath='$work/plane.blend')" >/dev/null
+refused plane "element 12 is a plane" plane.json \
+  "$blender" -b --factory-startup plane.blend --python "$scripts/metavol_export.py" -- --object Drops --out plane.json
 head -n 100 params.csv >short.csv
 refused short-params "short.csv: 99 rows for 12 elements x 24 frames" short.blend \
   "$blender" -b --factory-startup in.blend --python "$scripts/metavol_import.py" -- --object Drops --params short.csv --out short.blend
