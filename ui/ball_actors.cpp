@@ -1,5 +1,6 @@
 #include "ui/ball_actors.h"
 
+#include "ui/capsule_surfaces.h"
 #include "ui/vtk_building.h"
 
 #include <vtkActor.h>
@@ -49,6 +50,28 @@ vtkSmartPointer<vtkActor> glyphActor(vtkSphereSource* sphere, bool scaled)
     return actor;
 }
 
+// The glyphs' input: one point per ball (per point ball with pointBallsOnly), with its radius and colour;
+// points gets the centres.
+vtkSmartPointer<vtkPolyData> centreGlyphs(const std::vector<Ball>& balls, const std::vector<Rgb>& colours,
+                                          vtkPoints* points, bool pointBallsOnly)
+{
+    vtkNew<vtkDoubleArray> radius;
+    radius->SetName("radius");
+    auto colourValues = colourArray("colour");
+    for (size_t i = 0; i < balls.size(); ++i) {
+        if (pointBallsOnly && balls[i].isCapsule())
+            continue;
+        points->InsertNextPoint(balls[i].center.x(), balls[i].center.y(), balls[i].center.z());
+        radius->InsertNextValue(balls[i].radius);
+        pushColour(colourValues, colours[i]);
+    }
+    auto data = vtkSmartPointer<vtkPolyData>::New();
+    data->SetPoints(points);
+    data->GetPointData()->AddArray(colourValues);
+    data->GetPointData()->AddArray(radius);
+    return data;
+}
+
 void setResolution(vtkSphereSource* sphere, int theta, int phi)
 {
     sphere->SetThetaResolution(theta);
@@ -59,11 +82,13 @@ void setResolution(vtkSphereSource* sphere, int theta, int phi)
 
 BallActors::BallActors(vtkRenderer* renderer)
     : centreSphere_(vtkSmartPointer<vtkSphereSource>::New()), unitSphere_(vtkSmartPointer<vtkSphereSource>::New()),
-      centres_(glyphActor(centreSphere_, false)), influence_(glyphActor(unitSphere_, true)), edges_(makeActor())
+      centres_(glyphActor(centreSphere_, false)), influence_(glyphActor(unitSphere_, true)), capsules_(makeActor()),
+      edges_(makeActor())
 {
     unitSphere_->SetRadius(1.0);
-    for (vtkActor* a : {centres_.Get(), influence_.Get(), edges_.Get()})
+    for (vtkActor* a : {centres_.Get(), influence_.Get(), capsules_.Get(), edges_.Get()})
         renderer->AddActor(a);
+    capsules_->SetVisibility(false);
     edges_->GetProperty()->SetLineWidth(2.5);
     setColour(edges_, kEdgeColour);
     edges_->GetProperty()->LightingOff();
@@ -71,6 +96,7 @@ BallActors::BallActors(vtkRenderer* renderer)
     // Front faces only: half the blended fill, and the far side of a faint sphere adds nothing readable.
     influence_->GetProperty()->BackfaceCullingOn();
     influence_->GetProperty()->SetSpecular(0.2);
+    capsules_->GetProperty()->DeepCopy(influence_->GetProperty());
     centres_->GetProperty()->SetSpecular(0.4);
     centres_->GetProperty()->SetSpecularPower(30);
 }
@@ -87,21 +113,22 @@ void BallActors::build(const FrameSnapshot& snapshot)
     setResolution(centreSphere_, many ? 8 : 16, many ? 6 : 12);
     setResolution(unitSphere_, many ? 12 : 24, many ? 8 : 16);
 
+    std::vector<Rgb> ballColours;
+    for (size_t i = 0; i < balls.size(); ++i)
+        ballColours.push_back(setColour(i < snapshot.setOf.size() ? snapshot.setOf[i] : 0));
     vtkNew<vtkPoints> points;
-    vtkNew<vtkDoubleArray> radius;
-    radius->SetName("radius");
-    auto colours = colourArray("colour");
-    for (size_t i = 0; i < balls.size(); ++i) {
-        points->InsertNextPoint(balls[i].center.x(), balls[i].center.y(), balls[i].center.z());
-        radius->InsertNextValue(balls[i].radius);
-        pushColour(colours, setColour(i < snapshot.setOf.size() ? snapshot.setOf[i] : 0));
-    }
-    vtkNew<vtkPolyData> centres;
-    centres->SetPoints(points);
-    centres->GetPointData()->AddArray(colours);
-    centres->GetPointData()->AddArray(radius);
+    const vtkSmartPointer<vtkPolyData> centres = centreGlyphs(balls, ballColours, points, false);
     static_cast<vtkGlyph3DMapper*>(centres_->GetMapper())->SetInputData(centres);
-    static_cast<vtkGlyph3DMapper*>(influence_->GetMapper())->SetInputData(centres);
+    hasCapsules_ = std::any_of(balls.begin(), balls.end(), [](const Ball& b) { return b.isCapsule(); });
+    if (hasCapsules_) {
+        // Capsules are drawn as capsules: the spheres' glyphs take the point balls only.
+        vtkNew<vtkPoints> pointBalls;
+        static_cast<vtkGlyph3DMapper*>(influence_->GetMapper())
+            ->SetInputData(centreGlyphs(balls, ballColours, pointBalls, true));
+        setPolyInputColoured(capsules_, capsuleSurfaces(balls, ballColours, many ? 12 : 24));
+    } else {
+        static_cast<vtkGlyph3DMapper*>(influence_->GetMapper())->SetInputData(centres);
+    }
 
     vtkNew<vtkCellArray> lines;
     for (const auto& [i, j] : snapshot.graph.edges) {
@@ -118,11 +145,14 @@ void BallActors::show(const LayerSet& layers, bool influenceWireframe)
 {
     centres_->SetVisibility(layers[Layer::Centres]);
     influence_->SetVisibility(layers[Layer::Influence]);
+    capsules_->SetVisibility(hasCapsules_ && layers[Layer::Influence]);
     edges_->SetVisibility(layers[Layer::Edges]);
-    vtkProperty* p = influence_->GetProperty();
-    p->SetRepresentation(influenceWireframe ? VTK_WIREFRAME : VTK_SURFACE);
-    p->SetOpacity(influenceWireframe ? kWireframeOpacity : kInfluenceOpacity);
-    p->SetLighting(!influenceWireframe);
+    for (vtkActor* a : {influence_.Get(), capsules_.Get()}) {
+        vtkProperty* p = a->GetProperty();
+        p->SetRepresentation(influenceWireframe ? VTK_WIREFRAME : VTK_SURFACE);
+        p->SetOpacity(influenceWireframe ? kWireframeOpacity : kInfluenceOpacity);
+        p->SetLighting(!influenceWireframe);
+    }
 }
 
 } // namespace mv::ui

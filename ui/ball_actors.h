@@ -10,8 +10,9 @@ class vtkSphereSource;
 
 namespace mv::ui {
 
-// The balls' layers: centres and influence spheres coloured by set (instanced glyphs), and the metaball
-// graph's edges.
+// The balls' layers: centres and influence spheres coloured by set (instanced glyphs), capsules' influence
+// regions as capsules (their own actor, built only when the frame has capsules), and the metaball graph's
+// edges.
 class BallActors {
 public:
     explicit BallActors(vtkRenderer* renderer);
@@ -26,7 +27,9 @@ private:
     vtkSmartPointer<vtkSphereSource> unitSphere_;
     vtkSmartPointer<vtkActor> centres_;
     vtkSmartPointer<vtkActor> influence_;
+    vtkSmartPointer<vtkActor> capsules_;
     vtkSmartPointer<vtkActor> edges_;
+    bool hasCapsules_ = false;
     double centreRadius_ = 0.1;
 };
 

@@ -238,10 +238,11 @@ bool ExportController::csvTo(const QString& setsPath, const QString& ballsPath)
         errors_.report("Cannot export the CSV", kStillComputing);
         return false;
     }
-    std::string sets = setsCsvHeader(), balls = ballsCsvHeader();
+    const bool axes = window_.scene().hasCapsules(); // as metavol animate --params: axis columns for capsules
+    std::string sets = setsCsvHeader(), balls = ballsCsvHeader(axes);
     for (const FrameResult& f : series->preserved) {
         appendSetRows(sets, f);
-        appendBallRows(balls, f);
+        appendBallRows(balls, f, axes);
     }
     try {
         writeFileAtomically(setsPath.toStdString(), sets);

@@ -12,6 +12,7 @@ OracleScene oracleScene(const std::string& kernel, double threshold, const std::
         o.center = {b.center.x(), b.center.y(), b.center.z()};
         o.radius = b.radius;
         o.density = b.density;
+        o.halfAxis = {b.axis.x(), b.axis.y(), b.axis.z()};
         out.balls.push_back(o);
     }
     return out;

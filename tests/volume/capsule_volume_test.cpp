@@ -4,6 +4,8 @@
 #include "test_support.h"
 
 #include "field/kernel.h"
+#include "oracle/reference_cache.h"
+#include "oracle/scene_oracle.h"
 #include "volume/error_control.h"
 #include "volume/octree_volume.h"
 
@@ -101,6 +103,38 @@ TEST_P(LoneCapsule, ZeroAxisIsAnOrdinaryBall)
     const Field point({Ball{b.center, b.radius, b.density}}, kernel, kThreshold);
     const Field zero({b}, kernel, kThreshold);
     EXPECT_EQ(subdivisionVolume(point, o).volume, subdivisionVolume(zero, o).volume);
+}
+
+// The independent oracle (tests/oracle: ray roots of the segment distance, no engine code) on the lone
+// capsule, against its exact volume, and on data/capsules.json, where no closed form exists: error control's
+// estimate within the target and its certified bounds holding the oracle's volume.
+TEST_P(LoneCapsule, OracleAgreesWithTheExactVolume)
+{
+    const Kernel& kernel = kernelByName(GetParam());
+    const double exact = exactCapsuleVolume(kernel, loneCapsule());
+    const double oracle =
+        oracle::referenceVolume(oracle::oracleScene(GetParam(), kThreshold, {loneCapsule()}), "capsule-" + GetParam());
+    EXPECT_NEAR(oracle, exact, 1e-7 * exact);
+}
+
+TEST(CapsuleScene, ErrorControlMatchesTheOracleOnEveryKeyFrame)
+{
+    const Scene scene = test::loadData("capsules.json");
+    for (int frame : {0, 39}) {
+        const double truth =
+            oracle::referenceVolume(oracle::oracleScene(scene, frame), "capsules@" + std::to_string(frame));
+        const Field field(scene.ballsAtFrame(frame), kernelByName(scene.kernel), scene.threshold);
+        for (bool certified : {false, true}) {
+            ErrorControlOptions control;
+            control.relError = 1e-4;
+            control.certified = certified;
+            const ControlledVolume c = refineToRelativeError(field, SubdivisionOptions{}, control);
+            EXPECT_TRUE(c.converged) << c.stopReason;
+            EXPECT_LE(c.estimate.lower, truth) << "frame " << frame;
+            EXPECT_GE(c.estimate.upper, truth) << "frame " << frame;
+            EXPECT_LT(std::fabs(c.estimate.volume - truth), 1e-4 * truth) << "frame " << frame;
+        }
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, LoneCapsule, ::testing::Values("murakami", "wyvill", "nishimura", "blender"));
