@@ -10,9 +10,9 @@ namespace mv {
 template <typename Derived>
 class KernelWith;
 
-// KernelWith's loops for a scene with capsules (BallView::ax non-null): a ball's term is q f(D / R), D the
-// distance to its segment c + t a, t in [-1, 1]. A point ball in such a scene (1 / |a|^2 = 0) gets t = 0 and
-// the point ball's own arithmetic, so its term is the same to the bit. Point-only scenes never come here.
+// The loops for a field with capsules (BallView::ax non-null), which CapsuleKernel runs: a ball's term is
+// q f(D / R), D the distance to its segment c + t a, t in [-1, 1]. A point ball in such a field
+// (1 / |a|^2 = 0) gets t = 0 and the point ball's own arithmetic, so its term is the same to the bit.
 template <typename Derived>
 struct CapsuleSums {
     using Base = KernelWith<Derived>;
@@ -27,6 +27,86 @@ struct CapsuleSums {
         a[2] = b.az[i];
     }
 
+    // One ball's value, gradient and Hessian at p (d and u as for addTerm), added to s.
+    static void addPointTerm(TermSums& s, double q, double inv, const double d[3], double u)
+    {
+        s.value += q * Derived::f(u);
+        const double w = q * Derived::g(u) * inv, v = 2 * q * Derived::dg(u) * inv * inv;
+        for (int a = 0; a < 3; ++a) {
+            s.gradient[a] += w * d[a];
+            s.hessian[a] += w + v * d[a] * d[a];
+        }
+        s.hessian[3] += v * d[0] * d[1];
+        s.hessian[4] += v * d[0] * d[2];
+        s.hessian[5] += v * d[1] * d[2];
+    }
+    // One ball's share of TermSums: its value, gradient and Hessian at p, with d = p - (its skeleton's nearest
+    // point) and u = |d|^2 / R^2, and the enclosure of its Hessian over a box where d_a lies in [dl[a], dh[a]]
+    // (d_a^2 in [near2, far2]) and u in [uLo, uHi]: the sphere's form, q / R^2 (g I + 2 / R^2 dg d d^T)
+    // (kernel.h). It is KernelWith::termSums's loop body, arithmetic for arithmetic (see there); a capsule's
+    // term beside its segment also has -g a a^T / |a|^2, added by addProjection.
+    static void addTerm(TermSums& s, double eLo[6], double eHi[6], double q, double inv, const double d[3], double u,
+                        double uLo, double uHi, const double dl[3], const double dh[3], const double near2[3],
+                        const double far2[3])
+    {
+        addPointTerm(s, q, inv, d, u);
+        Range g, dg;
+        Base::factorRanges(uLo, uHi, g, dg);
+        const double wr = q * inv, vr = 2 * q * inv * inv;
+        const auto add = [&](int e, double termLo, double termHi) {
+            eLo[e] += termLo;
+            eHi[e] += termHi;
+            s.magnitude[e] += std::max(std::fabs(termLo), std::fabs(termHi));
+        };
+        // vr dg times [p_lo, p_hi]: the hull of the four products.
+        const auto scaled = [&](double pLo, double pHi, double& rLo, double& rHi) {
+            const double p1 = dg.lo * pLo, p2 = dg.lo * pHi, p3 = dg.hi * pLo, p4 = dg.hi * pHi;
+            rLo = vr * std::min(std::min(p1, p2), std::min(p3, p4));
+            rHi = vr * std::max(std::max(p1, p2), std::max(p3, p4));
+        };
+        for (int a = 0; a < 3; ++a) {
+            double sLo, sHi;
+            scaled(near2[a], far2[a], sLo, sHi);
+            add(a, wr * g.lo + sLo, wr * g.hi + sHi);
+        }
+        const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+        for (int e = 0; e < 3; ++e) {
+            const int a = pairs[e][0], bb = pairs[e][1];
+            const double q1 = dl[a] * dl[bb], q2 = dl[a] * dh[bb], q3 = dh[a] * dl[bb], q4 = dh[a] * dh[bb];
+            double sLo, sHi;
+            scaled(std::min(std::min(q1, q2), std::min(q3, q4)), std::max(std::max(q1, q2), std::max(q3, q4)), sLo,
+                   sHi);
+            add(3 + e, sLo, sHi);
+        }
+    }
+    // A point ball's terms on each of the eight octants of [lo, hi] split at mid (KernelWith::tightSumOctants's loop
+    // body, arithmetic for arithmetic).
+    static void addPointOctants(const double lo[3], const double mid[3], const double hi[3], const double c[3],
+                                double q, double inv, double r2, double lb[8], double ub[8], uint32_t m[8])
+    {
+        double near[3][2], far[3][2];
+        for (int a = 0; a < 3; ++a) {
+            // The same arithmetic as tightSum on each half, so the sums agree to the bit.
+            const double bounds[3] = {lo[a], mid[a], hi[a]};
+            for (int h = 0; h < 2; ++h) {
+                const double toLo = c[a] - bounds[h], toHi = bounds[h + 1] - c[a];
+                const double f = toLo > toHi ? toLo : toHi;
+                const double d = toLo < 0 ? -toLo : (toHi < 0 ? -toHi : 0.0);
+                far[a][h] = f * f;
+                near[a][h] = d * d;
+            }
+        }
+        for (int o = 0; o < 8; ++o) {
+            const int hx = o & 1, hy = (o >> 1) & 1, hz = o >> 2;
+            const double nearSq = near[0][hx] + near[1][hy] + near[2][hz];
+            if (!(nearSq < r2))
+                continue;
+            const double farSq = far[0][hx] + far[1][hy] + far[2][hz];
+            lb[o] += q * Derived::f(farSq * inv);
+            ub[o] += q * Derived::f(nearSq * inv);
+            ++m[o];
+        }
+    }
     // Ball i's squared distances to the box: a lower bound on the nearest and an upper one on the farthest.
     static void nearFar(const double lo[3], const double hi[3], const BallView& b, uint32_t i, double& near2,
                         double& far2)
@@ -66,7 +146,7 @@ struct CapsuleSums {
             skeleton(b, i, c, a);
             const double q = b.density[i], inv = b.invRadiusSq[i], r2 = b.radiusSq[i];
             if (b.invAxisSq[i] == 0) {
-                Base::addPointOctants(lo, mid, hi, c, q, inv, r2, lb, ub, m);
+                addPointOctants(lo, mid, hi, c, q, inv, r2, lb, ub, m);
                 continue;
             }
             // The parent's balls were culled by a sphere about the centre: most long capsules miss it.
@@ -145,7 +225,7 @@ struct CapsuleSums {
             double e[3];
             bool beside;
             const double u = offset(p, b, i, e, beside), q = b.density[i], inv = b.invRadiusSq[i];
-            Base::addPointTerm(s, q, inv, e, u);
+            addPointTerm(s, q, inv, e, u);
             if (beside)
                 addProjection(s.hessian, q * Derived::g(u) * inv, b, i);
         }
@@ -231,18 +311,17 @@ struct CapsuleSums {
             double e[3];
             bool beside;
             const double u = offset(p, b, i, e, beside);
-            Base::addPointTerm(s, q, inv, e, u);
-            if (beside)
-                addProjection(s.hessian, q * Derived::g(u) * inv, b, i);
             double near2a[3], far2a[3];
             for (int a = 0; a < 3; ++a) {
                 const double nearA = dl[a] > 0 ? dl[a] : (dh[a] < 0 ? -dh[a] : 0.0);
                 near2a[a] = nearA * nearA;
                 far2a[a] = std::max(dl[a] * dl[a], dh[a] * dh[a]);
             }
+            addTerm(s, eLo, eHi, q, inv, e, u, uLo, uHi, dl, dh, near2a, far2a);
+            if (beside)
+                addProjection(s.hessian, q * Derived::g(u) * inv, b, i);
             Range g, dg;
             Base::factorRanges(uLo, uHi, g, dg);
-            Base::addEnclosure(s, eLo, eHi, q, inv, g, dg, dl, dh, near2a, far2a);
             if (side != Side::Beyond)
                 addProjectionEnclosure(s, eLo, eHi, q * inv, g, b, i, side);
         }
@@ -251,6 +330,61 @@ struct CapsuleSums {
         out = s;
         return kinks;
     }
+};
+
+// A kernel with the capsule loops: Derived's f, g and dg over the distance to each ball's segment. Field
+// uses it (Kernel::withCapsules) when some ball has an axis; point-only fields keep KernelWith's own loops,
+// which test nothing for capsules. Everything that is a function of u alone is the point kernel's.
+template <typename Derived>
+class CapsuleKernel final : public Kernel {
+public:
+    using Sums = CapsuleSums<Derived>;
+
+    explicit CapsuleKernel(const Kernel& points) : points_(points) {}
+
+    const char* name() const override { return points_.name(); }
+    double valueSq(double u) const override { return points_.valueSq(u); }
+    double weightedSampleSq(const double* u, const double* q, size_t n, double* factor) const override
+    {
+        return points_.weightedSampleSq(u, q, n, factor);
+    }
+    Range tightSum(const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids,
+                   size_t n) const override
+    {
+        return Sums::tightSum(lo, hi, b, ids, n);
+    }
+    void tightSumOctants(const double lo[3], const double mid[3], const double hi[3], const BallView& b,
+                         const uint32_t* ids, size_t n, Range out[8], uint32_t meets[8]) const override
+    {
+        Sums::tightSumOctants(lo, mid, hi, b, ids, n, out, meets);
+    }
+    double sampleSum(const double p[3], const BallView& b, const uint32_t* ids, size_t n,
+                     double gradient[3]) const override
+    {
+        return Sums::sampleSum(p, b, ids, n, gradient);
+    }
+    double sampleSecondOrderSum(const double p[3], const BallView& b, const uint32_t* ids, size_t n, double gradient[3],
+                                double hessian[6]) const override
+    {
+        return Sums::sampleSecondOrderSum(p, b, ids, n, gradient, hessian);
+    }
+    double gradientFactorSq(double u) const override { return points_.gradientFactorSq(u); }
+    double gradientFactorSlopeSq(double u) const override { return points_.gradientFactorSlopeSq(u); }
+    Range naturalRangeSq(double uLo, double uHi) const override { return points_.naturalRangeSq(uLo, uHi); }
+    void factorRangesSq(double uLo, double uHi, Range& factor, Range& slope) const override
+    {
+        points_.factorRangesSq(uLo, uHi, factor, slope);
+    }
+    size_t termSums(const double p[3], const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids,
+                    size_t n, TermSums& out, uint32_t* kinked) const override
+    {
+        return Sums::termSums(p, lo, hi, b, ids, n, out, kinked);
+    }
+    double radiusAtLevel(double level) const override { return points_.radiusAtLevel(level); }
+    const Kernel& withCapsules() const override { return *this; }
+
+private:
+    const Kernel& points_;
 };
 
 } // namespace mv

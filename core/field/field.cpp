@@ -23,6 +23,7 @@ Field::Field(std::vector<Ball> balls, const Kernel& kernel, double threshold)
     arrays_.reachSq = arrays_.radiusSq;
     if (!arrays_.capsules)
         return;
+    kernel_ = &kernel.withCapsules(); // the loops over segment distances
     for (auto* v : {&arrays_.ax, &arrays_.ay, &arrays_.az, &arrays_.invAxisSq})
         v->resize(n);
     for (size_t i = 0; i < n; ++i) {

@@ -62,6 +62,7 @@ public:
 
     const std::vector<Ball>& balls() const { return balls_; }
     const BallArrays& arrays() const { return arrays_; }
+    // The scene's kernel; for a field with capsules its withCapsules() variant (same f, same name).
     const Kernel& kernel() const { return *kernel_; }
     double threshold() const { return threshold_; }
     const SpatialIndex& index() const { return index_; }

@@ -20,8 +20,8 @@ struct BallView {
     const double* invRadiusSq; // 1 / R^2
     const double* density;     // q
     const double* radiusSq;    // R^2
-    // Capsules' half-axes a and 1 / |a|^2 (0 for a point ball). All null when no ball is a capsule: the
-    // loops then take the point balls' own path, as fast as before capsules.
+    // Capsules' half-axes a and 1 / |a|^2 (0 for a point ball). All null when no ball is a capsule; set, they
+    // need the kernel's withCapsules() loops.
     const double* ax = nullptr;
     const double* ay = nullptr;
     const double* az = nullptr;
@@ -84,6 +84,10 @@ public:
     // returned. p should lie in the box.
     virtual size_t termSums(const double p[3], const double lo[3], const double hi[3], const BallView& balls,
                             const uint32_t* ids, size_t n, TermSums& out, uint32_t* kinked) const = 0;
+
+    // This kernel for fields with capsules (BallView::ax set): the same f, with loops over the distance to
+    // each ball's segment. Field picks it when some ball has an axis; it is its own withCapsules().
+    virtual const Kernel& withCapsules() const = 0;
 
     double value(double s) const { return s >= 1 ? 0.0 : valueSq(s * s); }
     double derivative(double s) const { return s >= 1 ? 0.0 : gradientFactorSq(s * s) * s; }

@@ -57,59 +57,13 @@ public:
                 return true;
         return false;
     }
-    // One ball's value, gradient and Hessian at p, d = p - (its skeleton's nearest point), u = |d|^2 / R^2,
-    // added to s. The Hessian of q f(|d| / R) is q / R^2 (g I + 2 / R^2 dg d d^T) (kernel.h); a capsule's
-    // term beside its segment also has -g a a^T / |a|^2 (capsule_sums.h adds it).
-    static void addPointTerm(TermSums& s, double q, double inv, const double d[3], double u)
-    {
-        s.value += q * Derived::f(u);
-        const double w = q * Derived::g(u) * inv, v = 2 * q * slope(u) * inv * inv;
-        for (int a = 0; a < 3; ++a) {
-            s.gradient[a] += w * d[a];
-            s.hessian[a] += w + v * d[a] * d[a];
-        }
-        s.hessian[3] += v * d[0] * d[1];
-        s.hessian[4] += v * d[0] * d[2];
-        s.hessian[5] += v * d[1] * d[2];
-    }
-    // The enclosure of that Hessian over a box where d_a lies in [dl[a], dh[a]] (so d_a^2 in [near2, far2])
-    // and g, dg in their ranges: added to eLo, eHi, with each entry's largest |term| to s.magnitude.
-    static void addEnclosure(TermSums& s, double eLo[6], double eHi[6], double q, double inv, const Range& g,
-                             const Range& dg, const double dl[3], const double dh[3], const double near2[3],
-                             const double far2[3])
-    {
-        const double wr = q * inv, vr = 2 * q * inv * inv;
-        const auto add = [&](int e, double termLo, double termHi) {
-            eLo[e] += termLo;
-            eHi[e] += termHi;
-            s.magnitude[e] += std::max(std::fabs(termLo), std::fabs(termHi));
-        };
-        // vr dg times [p_lo, p_hi]: the hull of the four products.
-        const auto scaled = [&](double pLo, double pHi, double& rLo, double& rHi) {
-            const double p1 = dg.lo * pLo, p2 = dg.lo * pHi, p3 = dg.hi * pLo, p4 = dg.hi * pHi;
-            rLo = vr * std::min(std::min(p1, p2), std::min(p3, p4));
-            rHi = vr * std::max(std::max(p1, p2), std::max(p3, p4));
-        };
-        for (int a = 0; a < 3; ++a) {
-            double sLo, sHi;
-            scaled(near2[a], far2[a], sLo, sHi);
-            add(a, wr * g.lo + sLo, wr * g.hi + sHi);
-        }
-        const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
-        for (int e = 0; e < 3; ++e) {
-            const int a = pairs[e][0], bb = pairs[e][1];
-            const double q1 = dl[a] * dl[bb], q2 = dl[a] * dh[bb], q3 = dh[a] * dl[bb], q4 = dh[a] * dh[bb];
-            double sLo, sHi;
-            scaled(std::min(std::min(q1, q2), std::min(q3, q4)), std::max(std::max(q1, q2), std::max(q3, q4)), sLo,
-                   sHi);
-            add(3 + e, sLo, sHi);
-        }
-    }
     size_t termSums(const double p[3], const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids,
                     size_t n, TermSums& out, uint32_t* kinked) const final
     {
-        if (b.ax)
-            return CapsuleSums<Derived>::termSums(p, lo, hi, b, ids, n, out, kinked);
+        // The Hessian of q f(|d| / R) is q / R^2 (g I + 2 / R^2 dg d d^T), d = p - c (kernel.h). The loop is
+        // written out: the same arithmetic through a helper (CapsuleSums::addTerm, which a field with capsules
+        // runs) compiles to 2 to 3 % more instructions here. capsule_sums_test checks that the two agree to the
+        // bit on point balls.
         TermSums s;
         double eLo[6] = {}, eHi[6] = {};
         size_t kinks = 0;
@@ -137,15 +91,56 @@ public:
             }
             const double q = b.density[i];
             const double d[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
-            addPointTerm(s, q, inv, d, (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * inv);
+            const double u = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * inv;
+            s.value += q * Derived::f(u);
+            const double w = q * Derived::g(u) * inv, v = 2 * q * slope(u) * inv * inv;
+            for (int a = 0; a < 3; ++a) {
+                s.gradient[a] += w * d[a];
+                s.hessian[a] += w + v * d[a] * d[a];
+            }
+            s.hessian[3] += v * d[0] * d[1];
+            s.hessian[4] += v * d[0] * d[2];
+            s.hessian[5] += v * d[1] * d[2];
             Range g, dg;
             factorRanges(uLo, uHi, g, dg);
-            addEnclosure(s, eLo, eHi, q, inv, g, dg, dl, dh, near2, far2);
+            const double wr = q * inv, vr = 2 * q * inv * inv;
+            const auto add = [&](int e, double termLo, double termHi) {
+                eLo[e] += termLo;
+                eHi[e] += termHi;
+                s.magnitude[e] += std::max(std::fabs(termLo), std::fabs(termHi));
+            };
+            // vr dg times [p_lo, p_hi]: the hull of the four products.
+            const auto scaled = [&](double pLo, double pHi, double& rLo, double& rHi) {
+                const double p1 = dg.lo * pLo, p2 = dg.lo * pHi, p3 = dg.hi * pLo, p4 = dg.hi * pHi;
+                rLo = vr * std::min(std::min(p1, p2), std::min(p3, p4));
+                rHi = vr * std::max(std::max(p1, p2), std::max(p3, p4));
+            };
+            for (int a = 0; a < 3; ++a) {
+                double sLo, sHi;
+                scaled(near2[a], far2[a], sLo, sHi);
+                add(a, wr * g.lo + sLo, wr * g.hi + sHi);
+            }
+            const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+            for (int e = 0; e < 3; ++e) {
+                const int a = pairs[e][0], bb = pairs[e][1];
+                const double q1 = dl[a] * dl[bb], q2 = dl[a] * dh[bb], q3 = dh[a] * dl[bb], q4 = dh[a] * dh[bb];
+                double sLo, sHi;
+                scaled(std::min(std::min(q1, q2), std::min(q3, q4)), std::max(std::max(q1, q2), std::max(q3, q4)), sLo,
+                       sHi);
+                add(3 + e, sLo, sHi);
+            }
         }
         for (int e = 0; e < 6; ++e)
             s.hessianRange[e] = {eLo[e], eHi[e]};
         out = s;
         return kinks;
+    }
+    // The same kernel with the capsule loops (capsule_sums.h): a field with capsules uses it in place of this
+    // one, so that these loops, the point balls' own, carry no test for capsules.
+    const Kernel& withCapsules() const final
+    {
+        static const CapsuleKernel<Derived> kernel(*this);
+        return kernel;
     }
     double valueSq(double u) const final { return Derived::f(u); }
     double gradientFactorSq(double u) const final { return Derived::g(u); }
@@ -172,37 +167,8 @@ public:
             near2 += near * near;
         }
     }
-    // A point ball's terms on each of the eight octants of [lo, hi] split at mid (tightSumOctants).
-    static void addPointOctants(const double lo[3], const double mid[3], const double hi[3], const double c[3],
-                                double q, double inv, double r2, double lb[8], double ub[8], uint32_t m[8])
-    {
-        double near[3][2], far[3][2];
-        for (int a = 0; a < 3; ++a) {
-            // The same arithmetic as tightSum on each half, so the sums agree to the bit.
-            const double bounds[3] = {lo[a], mid[a], hi[a]};
-            for (int h = 0; h < 2; ++h) {
-                const double toLo = c[a] - bounds[h], toHi = bounds[h + 1] - c[a];
-                const double f = toLo > toHi ? toLo : toHi;
-                const double d = toLo < 0 ? -toLo : (toHi < 0 ? -toHi : 0.0);
-                far[a][h] = f * f;
-                near[a][h] = d * d;
-            }
-        }
-        for (int o = 0; o < 8; ++o) {
-            const int hx = o & 1, hy = (o >> 1) & 1, hz = o >> 2;
-            const double nearSq = near[0][hx] + near[1][hy] + near[2][hz];
-            if (!(nearSq < r2))
-                continue;
-            const double farSq = far[0][hx] + far[1][hy] + far[2][hz];
-            lb[o] += q * Derived::f(farSq * inv);
-            ub[o] += q * Derived::f(nearSq * inv);
-            ++m[o];
-        }
-    }
     Range tightSum(const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids, size_t n) const final
     {
-        if (b.ax)
-            return CapsuleSums<Derived>::tightSum(lo, hi, b, ids, n);
         double lb = 0, ub = 0;
         for (size_t k = 0; k < n; ++k) {
             const uint32_t i = ids[k];
@@ -218,14 +184,36 @@ public:
     void tightSumOctants(const double lo[3], const double mid[3], const double hi[3], const BallView& b,
                          const uint32_t* ids, size_t n, Range out[8], uint32_t meets[8]) const final
     {
-        if (b.ax)
-            return CapsuleSums<Derived>::tightSumOctants(lo, mid, hi, b, ids, n, out, meets);
         double lb[8] = {}, ub[8] = {};
         uint32_t m[8] = {};
+        // Written out, as termSums is; CapsuleSums::addPointOctants holds the same arithmetic for point balls
+        // in a field with capsules (capsule_sums_test checks they agree to the bit).
         for (size_t k = 0; k < n; ++k) {
             const uint32_t i = ids[k];
             const double c[3] = {b.x[i], b.y[i], b.z[i]};
-            addPointOctants(lo, mid, hi, c, b.density[i], b.invRadiusSq[i], b.radiusSq[i], lb, ub, m);
+            double near[3][2], far[3][2];
+            for (int a = 0; a < 3; ++a) {
+                // The same arithmetic as tightSum on each half, so the sums agree to the bit.
+                const double bounds[3] = {lo[a], mid[a], hi[a]};
+                for (int h = 0; h < 2; ++h) {
+                    const double toLo = c[a] - bounds[h], toHi = bounds[h + 1] - c[a];
+                    const double f = toLo > toHi ? toLo : toHi;
+                    const double d = toLo < 0 ? -toLo : (toHi < 0 ? -toHi : 0.0);
+                    far[a][h] = f * f;
+                    near[a][h] = d * d;
+                }
+            }
+            const double q = b.density[i], inv = b.invRadiusSq[i], r2 = b.radiusSq[i];
+            for (int o = 0; o < 8; ++o) {
+                const int hx = o & 1, hy = (o >> 1) & 1, hz = o >> 2;
+                const double nearSq = near[0][hx] + near[1][hy] + near[2][hz];
+                if (!(nearSq < r2))
+                    continue;
+                const double farSq = far[0][hx] + far[1][hy] + far[2][hz];
+                lb[o] += q * Derived::f(farSq * inv);
+                ub[o] += q * Derived::f(nearSq * inv);
+                ++m[o];
+            }
         }
         for (int o = 0; o < 8; ++o) {
             out[o] = {lb[o], ub[o]};
@@ -235,8 +223,6 @@ public:
     double sampleSum(const double p[3], const BallView& b, const uint32_t* ids, size_t n,
                      double gradient[3]) const final
     {
-        if (b.ax)
-            return CapsuleSums<Derived>::sampleSum(p, b, ids, n, gradient);
         double sum = 0, gx = 0, gy = 0, gz = 0;
         for (size_t k = 0; k < n; ++k) {
             const uint32_t i = ids[k];
@@ -257,8 +243,6 @@ public:
     double sampleSecondOrderSum(const double p[3], const BallView& b, const uint32_t* ids, size_t n, double gradient[3],
                                 double hessian[6]) const final
     {
-        if (b.ax)
-            return CapsuleSums<Derived>::sampleSecondOrderSum(p, b, ids, n, gradient, hessian);
         double sum = 0, g[3] = {}, h[6] = {};
         for (size_t k = 0; k < n; ++k) {
             const uint32_t i = ids[k];

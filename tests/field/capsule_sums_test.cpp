@@ -113,7 +113,7 @@ TEST_P(CapsuleField, TightInclusionHoldsSampledValues)
     const BallView view = field.arrays().view();
     for (const Box& box : randomBoxes(90, 4)) {
         const double lo[3] = {box.lo.x(), box.lo.y(), box.lo.z()}, hi[3] = {box.hi.x(), box.hi.y(), box.hi.z()};
-        const Range r = k.tightSum(lo, hi, view, kIds, 3);
+        const Range r = field.kernel().tightSum(lo, hi, view, kIds, 3);
         forGrid(box, 12, [&](const Vec3& p) {
             const double v = field.valueOver(p, kIds, 3) + 0.25;
             EXPECT_LE(r.lo, v + 1e-12);
@@ -124,11 +124,11 @@ TEST_P(CapsuleField, TightInclusionHoldsSampledValues)
         const double mid[3] = {m.x(), m.y(), m.z()};
         Range octant[8];
         uint32_t meets[8];
-        k.tightSumOctants(lo, mid, hi, view, kIds, 3, octant, meets);
+        field.kernel().tightSumOctants(lo, mid, hi, view, kIds, 3, octant, meets);
         for (int o = 0; o < 8; ++o) {
             const double oLo[3] = {o & 1 ? mid[0] : lo[0], o & 2 ? mid[1] : lo[1], o & 4 ? mid[2] : lo[2]};
             const double oHi[3] = {o & 1 ? hi[0] : mid[0], o & 2 ? hi[1] : mid[1], o & 4 ? hi[2] : mid[2]};
-            const Range own = k.tightSum(oLo, oHi, view, kIds, 3);
+            const Range own = field.kernel().tightSum(oLo, oHi, view, kIds, 3);
             EXPECT_NEAR(octant[o].lo, own.lo, 1e-14);
             EXPECT_NEAR(octant[o].hi, own.hi, 1e-14);
             const Box ob{Vec3(oLo[0], oLo[1], oLo[2]), Vec3(oHi[0], oHi[1], oHi[2])};
@@ -150,7 +150,7 @@ TEST_P(CapsuleField, HessianEnclosureHoldsSampledHessians)
         const Vec3 c = box.center();
         const double p[3] = {c.x(), c.y(), c.z()};
         TermSums sums;
-        EXPECT_EQ(k.termSums(p, lo, hi, view, kIds, 3, sums, nullptr), 0u);
+        EXPECT_EQ(field.kernel().termSums(p, lo, hi, view, kIds, 3, sums, nullptr), 0u);
         const SecondOrderSample at = field.secondOrderOver(c, kIds, 3);
         EXPECT_NEAR(sums.value - 0.25, at.value, 1e-14);
         for (int a = 0; a < 3; ++a)
@@ -174,9 +174,9 @@ TEST_P(CapsuleField, BoxesAcrossAnEndPlaneAreKinkedWhenAsked)
     const double p[3] = {0.5, 0.1, 0.1}, lo[3] = {0.45, 0.05, 0.05}, hi[3] = {0.55, 0.15, 0.15};
     TermSums sums;
     uint32_t kinked[1];
-    EXPECT_EQ(k.termSums(p, lo, hi, field.arrays().view(), kIds, 1, sums, kinked), 1u);
+    EXPECT_EQ(field.kernel().termSums(p, lo, hi, field.arrays().view(), kIds, 1, sums, kinked), 1u);
     const double inside[3] = {0.2, 0.05, 0.05}, insideHi[3] = {0.3, 0.15, 0.15};
-    EXPECT_EQ(k.termSums(p, inside, insideHi, field.arrays().view(), kIds, 1, sums, kinked), 0u);
+    EXPECT_EQ(field.kernel().termSums(p, inside, insideHi, field.arrays().view(), kIds, 1, sums, kinked), 0u);
 }
 
 // A point ball's term is the same to the bit whether or not the scene also holds capsules.
@@ -188,12 +188,42 @@ TEST_P(CapsuleField, PointBallsKeepTheirBitsBesideCapsules)
     const Field mixed({point, Ball{Vec3(9, 9, 9), 1.0, 1.0, Vec3(0, 0, 1)}}, k, 0.25);
     ASSERT_FALSE(alone.arrays().capsules);
     ASSERT_TRUE(mixed.arrays().capsules);
+    EXPECT_EQ(&alone.kernel(), &k);
+    EXPECT_EQ(&mixed.kernel(), &k.withCapsules());
+    EXPECT_STREQ(mixed.kernel().name(), k.name());
+    EXPECT_EQ(&mixed.kernel().withCapsules(), &mixed.kernel());
     for (const Box& box : randomBoxes(30, 12)) {
         const double lo[3] = {box.lo.x(), box.lo.y(), box.lo.z()}, hi[3] = {box.hi.x(), box.hi.y(), box.hi.z()};
-        const Range a = k.tightSum(lo, hi, alone.arrays().view(), kIds, 1);
-        const Range b = k.tightSum(lo, hi, mixed.arrays().view(), kIds, 1);
+        const Range a = alone.kernel().tightSum(lo, hi, alone.arrays().view(), kIds, 1);
+        const Range b = mixed.kernel().tightSum(lo, hi, mixed.arrays().view(), kIds, 1);
         EXPECT_EQ(a.lo, b.lo);
         EXPECT_EQ(a.hi, b.hi);
+        const Vec3 m = box.center();
+        const double mid[3] = {m.x(), m.y(), m.z()};
+        Range oa[8], ob[8];
+        uint32_t ma[8], mb[8];
+        alone.kernel().tightSumOctants(lo, mid, hi, alone.arrays().view(), kIds, 1, oa, ma);
+        mixed.kernel().tightSumOctants(lo, mid, hi, mixed.arrays().view(), kIds, 1, ob, mb);
+        for (int o = 0; o < 8; ++o) {
+            EXPECT_EQ(oa[o].lo, ob[o].lo);
+            EXPECT_EQ(oa[o].hi, ob[o].hi);
+            EXPECT_EQ(ma[o], mb[o]);
+        }
+        // KernelWith::termSums writes out the loop CapsuleSums::addTerm holds: the two must agree to the bit.
+        const Vec3 c = box.center();
+        const double p[3] = {c.x(), c.y(), c.z()};
+        TermSums ta, tb;
+        alone.kernel().termSums(p, lo, hi, alone.arrays().view(), kIds, 1, ta, nullptr);
+        mixed.kernel().termSums(p, lo, hi, mixed.arrays().view(), kIds, 1, tb, nullptr);
+        EXPECT_EQ(ta.value, tb.value);
+        for (int e = 0; e < 6; ++e) {
+            EXPECT_EQ(ta.hessian[e], tb.hessian[e]);
+            EXPECT_EQ(ta.hessianRange[e].lo, tb.hessianRange[e].lo);
+            EXPECT_EQ(ta.hessianRange[e].hi, tb.hessianRange[e].hi);
+            EXPECT_EQ(ta.magnitude[e], tb.magnitude[e]);
+        }
+        for (int a = 0; a < 3; ++a)
+            EXPECT_EQ(ta.gradient[a], tb.gradient[a]);
         const SecondOrderSample sa = alone.secondOrderOver(box.center(), kIds, 1);
         const SecondOrderSample sb = mixed.secondOrderOver(box.center(), kIds, 1);
         EXPECT_EQ(sa.value, sb.value);
