@@ -92,6 +92,28 @@ double rayHit(const Vec3& origin, const Vec3& dir, const Vec3& centre, double ra
     return t >= 0 ? t : (-b + std::sqrt(disc) >= 0 ? 0.0 : std::numeric_limits<double>::infinity());
 }
 
+// The same for a ball's drawn influence region: its sphere, or a capsule (the union of the two end spheres
+// and the cylinder between them, so the first hit is the least of theirs).
+double rayHitRegion(const Vec3& origin, const Vec3& dir, const Ball& ball)
+{
+    if (!ball.isCapsule())
+        return rayHit(origin, dir, ball.center, ball.radius);
+    double t = std::min(rayHit(origin, dir, ball.center - ball.axis, ball.radius),
+                        rayHit(origin, dir, ball.center + ball.axis, ball.radius));
+    const double half = ball.axis.norm();
+    const Vec3 unit = ball.axis / half, m = origin - ball.center;
+    const Vec3 mp = m - m.dot(unit) * unit, dp = dir - dir.dot(unit) * unit; // across the axis
+    const double a = dp.squaredNorm(), b = mp.dot(dp), c = mp.squaredNorm() - ball.radius * ball.radius;
+    const double disc = b * b - a * c;
+    if (a > 1e-12 && disc >= 0) {
+        const double enter = (-b - std::sqrt(disc)) / a, leave = (-b + std::sqrt(disc)) / a;
+        const double at = enter >= 0 ? enter : (leave >= 0 ? 0.0 : -1.0); // 0: the origin is inside
+        if (at >= 0 && std::fabs((m + at * dir).dot(unit)) <= half)
+            t = std::min(t, at);
+    }
+    return t;
+}
+
 // Water: glossy, slightly see-through so the centres stay visible.
 void styleWater(vtkProperty* p)
 {
@@ -377,7 +399,7 @@ void SceneView::render()
 int SceneView::pickBall(int x, int y) const
 {
     // The balls are instanced glyphs, which a cell picker cannot see into: the mouse's ray against the
-    // spheres drawn, the nearest hit first.
+    // spheres and capsules drawn, the nearest hit first.
     vtkRenderer* r = d_->renderer;
     const auto world = [r](double x, double y, double depth) -> Vec3 {
         r->SetDisplayPoint(x, y, depth);
@@ -395,7 +417,7 @@ int SceneView::pickBall(int x, int y) const
         // A centre is small: it takes clicks a little around it.
         const double t =
             std::min(centres ? rayHit(from, dir, balls[i].center, 1.5 * d_->balls.centreRadius()) : nearest,
-                     influence ? rayHit(from, dir, balls[i].center, balls[i].radius) : nearest);
+                     influence ? rayHitRegion(from, dir, balls[i]) : nearest);
         if (t < nearest) {
             nearest = t;
             best = int(i);

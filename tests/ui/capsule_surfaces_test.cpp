@@ -1,8 +1,11 @@
 // Capsules drawn as capsules (issue 13): the capsule surfaces lie at R from their segment, turned onto the
-// axis, and the view draws a capsule scene.
+// axis, and the window picks a capsule where it is drawn.
 #include "ui_test_support.h"
 
 #include "ui/capsule_surfaces.h"
+#include "ui/main_window.h"
+
+#include <vtkRenderer.h>
 
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -58,6 +61,32 @@ TEST(CapsuleSurfaces, NoCapsulesGiveAnEmptySurface)
 {
     const vtkSmartPointer<vtkPolyData> data = capsuleSurfaces({Ball{}}, {Rgb{0, 0, 0}}, 12);
     EXPECT_EQ(data->GetNumberOfPoints(), 0);
+}
+
+// A click on a capsule's end, outside the sphere of R about its centre, picks the capsule.
+TEST(CapsuleSurfaces, AClickOnACapsulesEndPicksIt)
+{
+    test::ensureApplication();
+    MainWindow window;
+    window.setQuietErrors(true);
+    window.resize(1100, 700);
+    window.show();
+    ASSERT_TRUE(window.openScene(test::dataFile("capsules.json")));
+    window.view().render();
+    vtkRenderer* renderer = window.view().renderer();
+    const Ball& bar = window.snapshot().balls[0];
+    ASSERT_TRUE(bar.isCapsule());
+    const Vec3 end = bar.center - 1.3 * bar.axis; // past the segment's end, 0.45 inside the cap
+    renderer->SetWorldPoint(end.x(), end.y(), end.z(), 1.0);
+    renderer->WorldToDisplay();
+    const double* d = renderer->GetDisplayPoint();
+    const int x = int(d[0]), y = int(d[1]);
+    EXPECT_EQ(window.view().pickBall(x, y), -1); // the influence layer is off: only centres take clicks
+    LayerSet layers = window.view().layers();
+    layers[Layer::Influence] = true;
+    window.view().setLayers(layers);
+    window.view().render();
+    EXPECT_EQ(window.view().pickBall(x, y), 0);
 }
 
 } // namespace
