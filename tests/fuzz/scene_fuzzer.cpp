@@ -4,6 +4,7 @@
 #include "error.h"
 #include "field/field.h"
 #include "field/kernel.h"
+#include "field/segment_distance.h"
 #include "graph/metaball_graph.h"
 #include "scene/scene_io.h"
 #include "volume/octree_volume.h"
@@ -57,9 +58,15 @@ void checkGraph(const std::vector<mv::Ball>& balls)
     for (const auto& [i, j] : g.edges) {
         if (i >= j || j >= balls.size())
             broken("edges are i < j < n");
-        const double reach = balls[i].radius + balls[j].radius;
-        if (!((balls[i].center - balls[j].center).squaredNorm() < reach * reach))
+        const mv::Ball &a = balls[i], &b = balls[j];
+        const double reach = a.radius + b.radius;
+        if (!a.isCapsule() && !b.isCapsule() && !((a.center - b.center).squaredNorm() < reach * reach))
             broken("every edge satisfies Condition I");
+        // Capsules: the skeletons are closer than R_i + R_j, so the centres are closer than that and the axes.
+        if ((a.isCapsule() || b.isCapsule()) &&
+            (!(mv::segmentSegmentSq(a.center.data(), a.axis.data(), b.center.data(), b.axis.data()) < reach * reach) ||
+             !((a.center - b.center).norm() < (reach + a.axis.norm() + b.axis.norm()) * (1 + 1e-12))))
+            broken("every capsule edge satisfies Condition I");
     }
     const mv::Partition parts = mv::connectedComponents(g);
     std::vector<int> seen(balls.size(), 0);
