@@ -67,10 +67,13 @@ void writeJson(std::ostream& out, const MetaballGraph& g, const Partition& compo
 }
 
 void writeText(std::ostream& out, const std::string& path, int frame, const MetaballGraph& g,
-               const Partition& components)
+               const Partition& components, bool capsules)
 {
+    // With capsules the distance is between skeletons (docs/cli.md); a point scene's line is as it was.
     out << "scene " << path << ", frame " << frame << ": " << g.balls << " balls, " << g.edges.size()
-        << " edges (Condition I: |c_i - c_j| < R_i + R_j), " << components.size() << " component(s)\n";
+        << (capsules ? " edges (Condition I: the skeletons closer than R_i + R_j), "
+                     : " edges (Condition I: |c_i - c_j| < R_i + R_j), ")
+        << components.size() << " component(s)\n";
     for (size_t c = 0; c < components.size(); ++c) {
         out << "  component " << c << ": ";
         writeList(out, components[c]);
@@ -110,7 +113,7 @@ int run(const GraphOptions& o)
     if (o.common.json)
         writeJson(out, g, components);
     else
-        writeText(out, o.common.scenePath, o.common.frame, g, components);
+        writeText(out, o.common.scenePath, o.common.frame, g, components, scene.hasCapsules());
     std::cout << out.str();
     return 0;
 }
