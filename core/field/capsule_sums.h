@@ -44,10 +44,10 @@ struct CapsuleSums {
     // point) and u = |d|^2 / R^2, and the enclosure of its Hessian over a box where d_a lies in [dl[a], dh[a]]
     // (d_a^2 in [near2, far2]) and u in [uLo, uHi]: the sphere's form, q / R^2 (g I + 2 / R^2 dg d d^T)
     // (kernel.h). It is KernelWith::termSums's loop body, arithmetic for arithmetic (see there); a capsule's
-    // term beside its segment also has -g a a^T / |a|^2, added by addProjection.
-    static void addTerm(TermSums& s, double eLo[6], double eHi[6], double q, double inv, const double d[3], double u,
-                        double uLo, double uHi, const double dl[3], const double dh[3], const double near2[3],
-                        const double far2[3])
+    // term beside its segment also has -g a a^T / |a|^2, added by addProjection. Returns g's range.
+    static Range addTerm(TermSums& s, double eLo[6], double eHi[6], double q, double inv, const double d[3], double u,
+                         double uLo, double uHi, const double dl[3], const double dh[3], const double near2[3],
+                         const double far2[3])
     {
         addPointTerm(s, q, inv, d, u);
         Range g, dg;
@@ -78,6 +78,7 @@ struct CapsuleSums {
                    sHi);
             add(3 + e, sLo, sHi);
         }
+        return g;
     }
     // A point ball's terms on each of the eight octants of [lo, hi] split at mid (KernelWith::tightSumOctants's loop
     // body, arithmetic for arithmetic).
@@ -317,11 +318,9 @@ struct CapsuleSums {
                 near2a[a] = nearA * nearA;
                 far2a[a] = std::max(dl[a] * dl[a], dh[a] * dh[a]);
             }
-            addTerm(s, eLo, eHi, q, inv, e, u, uLo, uHi, dl, dh, near2a, far2a);
+            const Range g = addTerm(s, eLo, eHi, q, inv, e, u, uLo, uHi, dl, dh, near2a, far2a);
             if (beside)
                 addProjection(s.hessian, q * Derived::g(u) * inv, b, i);
-            Range g, dg;
-            Base::factorRanges(uLo, uHi, g, dg);
             if (side != Side::Beyond)
                 addProjectionEnclosure(s, eLo, eHi, q * inv, g, b, i, side);
         }
