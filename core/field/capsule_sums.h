@@ -280,12 +280,11 @@ struct CapsuleSums {
         }
     }
 
-    static size_t termSums(const double p[3], const double lo[3], const double hi[3], const BallView& b,
-                           const uint32_t* ids, size_t n, TermSums& out, uint32_t* kinked)
+    static void termSums(const double p[3], const double lo[3], const double hi[3], const BallView& b,
+                         const uint32_t* ids, size_t n, TermSums& out)
     {
         TermSums s;
         double eLo[6] = {}, eHi[6] = {};
-        size_t kinks = 0;
         for (size_t k = 0; k < n; ++k) {
             const uint32_t i = ids[k];
             const double inv = b.invRadiusSq[i], q = b.density[i];
@@ -305,10 +304,10 @@ struct CapsuleSums {
                     dh[a] = hi[a] - c[a];
                 }
             }
-            if (kinked && (Base::kinkedOn(uLo, uHi) || side == Side::Across)) {
-                kinked[kinks++] = i;
-                continue;
-            }
+            // f'' jumps on the box (u = 1 or a join), or D^2's second derivative at an end plane: either way the
+            // certified bounds re-enclose this term on sub-boxes (TermSums::kinks).
+            if (Base::kinkedOn(uLo, uHi) || side == Side::Across)
+                ++s.kinks;
             double e[3];
             bool beside;
             const double u = offset(p, b, i, e, beside);
@@ -327,7 +326,6 @@ struct CapsuleSums {
         for (int e = 0; e < 6; ++e)
             s.hessianRange[e] = {eLo[e], eHi[e]};
         out = s;
-        return kinks;
     }
 };
 
@@ -374,10 +372,10 @@ public:
     {
         points_.factorRangesSq(uLo, uHi, factor, slope);
     }
-    size_t termSums(const double p[3], const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids,
-                    size_t n, TermSums& out, uint32_t* kinked) const override
+    void termSums(const double p[3], const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids,
+                  size_t n, TermSums& out) const override
     {
-        return Sums::termSums(p, lo, hi, b, ids, n, out, kinked);
+        Sums::termSums(p, lo, hi, b, ids, n, out);
     }
     double radiusAtLevel(double level) const override { return points_.radiusAtLevel(level); }
     const Kernel& withCapsules() const override { return *this; }

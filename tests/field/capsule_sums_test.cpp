@@ -150,7 +150,7 @@ TEST_P(CapsuleField, HessianEnclosureHoldsSampledHessians)
         const Vec3 c = box.center();
         const double p[3] = {c.x(), c.y(), c.z()};
         TermSums sums;
-        EXPECT_EQ(field.kernel().termSums(p, lo, hi, view, kIds, 3, sums, nullptr), 0u);
+        field.kernel().termSums(p, lo, hi, view, kIds, 3, sums);
         const SecondOrderSample at = field.secondOrderOver(c, kIds, 3);
         EXPECT_NEAR(sums.value - 0.25, at.value, 1e-14);
         for (int a = 0; a < 3; ++a)
@@ -167,16 +167,17 @@ TEST_P(CapsuleField, HessianEnclosureHoldsSampledHessians)
     }
 }
 
-TEST_P(CapsuleField, BoxesAcrossAnEndPlaneAreKinkedWhenAsked)
+TEST_P(CapsuleField, BoxesAcrossAnEndPlaneCountAsKinked)
 {
     const Kernel& k = kernelByName(GetParam());
     const Field field({Ball{Vec3::Zero(), 1.0, 1.0, Vec3(0.5, 0, 0)}}, k, 0.25);
     const double p[3] = {0.5, 0.1, 0.1}, lo[3] = {0.45, 0.05, 0.05}, hi[3] = {0.55, 0.15, 0.15};
     TermSums sums;
-    uint32_t kinked[1];
-    EXPECT_EQ(field.kernel().termSums(p, lo, hi, field.arrays().view(), kIds, 1, sums, kinked), 1u);
+    field.kernel().termSums(p, lo, hi, field.arrays().view(), kIds, 1, sums);
+    EXPECT_EQ(sums.kinks, 1u);
     const double inside[3] = {0.2, 0.05, 0.05}, insideHi[3] = {0.3, 0.15, 0.15};
-    EXPECT_EQ(field.kernel().termSums(p, inside, insideHi, field.arrays().view(), kIds, 1, sums, kinked), 0u);
+    field.kernel().termSums(p, inside, insideHi, field.arrays().view(), kIds, 1, sums);
+    EXPECT_EQ(sums.kinks, 0u);
 }
 
 // A point ball's term is the same to the bit whether or not the scene also holds capsules.
@@ -213,9 +214,10 @@ TEST_P(CapsuleField, PointBallsKeepTheirBitsBesideCapsules)
         const Vec3 c = box.center();
         const double p[3] = {c.x(), c.y(), c.z()};
         TermSums ta, tb;
-        alone.kernel().termSums(p, lo, hi, alone.arrays().view(), kIds, 1, ta, nullptr);
-        mixed.kernel().termSums(p, lo, hi, mixed.arrays().view(), kIds, 1, tb, nullptr);
+        alone.kernel().termSums(p, lo, hi, alone.arrays().view(), kIds, 1, ta);
+        mixed.kernel().termSums(p, lo, hi, mixed.arrays().view(), kIds, 1, tb);
         EXPECT_EQ(ta.value, tb.value);
+        EXPECT_EQ(ta.kinks, tb.kinks);
         for (int e = 0; e < 6; ++e) {
             EXPECT_EQ(ta.hessian[e], tb.hessian[e]);
             EXPECT_EQ(ta.hessianRange[e].lo, tb.hessianRange[e].lo);
