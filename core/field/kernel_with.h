@@ -1,4 +1,5 @@
 #pragma once
+#include "field/capsule_sums.h"
 #include "field/kernel.h"
 
 #include <algorithm>
@@ -59,7 +60,10 @@ public:
     void termSums(const double p[3], const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids,
                   size_t n, TermSums& out) const final
     {
-        // The Hessian of q f(|d| / R) is q / R^2 (g I + 2 / R^2 dg d d^T), d = p - c (kernel.h).
+        // The Hessian of q f(|d| / R) is q / R^2 (g I + 2 / R^2 dg d d^T), d = p - c (kernel.h). The loop is
+        // written out: the same arithmetic through a helper (CapsuleSums::addTerm, which a field with capsules
+        // runs) compiles to 2 to 3 % more instructions here. capsule_sums_test checks that the two agree to the
+        // bit on point balls.
         TermSums s;
         double eLo[6] = {}, eHi[6] = {};
         for (size_t k = 0; k < n; ++k) {
@@ -127,6 +131,13 @@ public:
             s.hessianRange[e] = {eLo[e], eHi[e]};
         out = s;
     }
+    // The same kernel with the capsule loops (capsule_sums.h): a field with capsules uses it in place of this
+    // one, so that these loops, the point balls' own, carry no test for capsules.
+    const Kernel& withCapsules() const final
+    {
+        static const CapsuleKernel<Derived> kernel(*this);
+        return kernel;
+    }
     double valueSq(double u) const final { return Derived::f(u); }
     double gradientFactorSq(double u) const final { return Derived::g(u); }
     double gradientFactorSlopeSq(double u) const final { return slope(u); }
@@ -139,21 +150,27 @@ public:
         }
         return sum;
     }
+    // A point ball's squared distances to the box [lo, hi]: farthest (far2) and nearest (near2, 0 inside).
+    static void pointNearFar(const double lo[3], const double hi[3], const double c[3], double& near2, double& far2)
+    {
+        far2 = near2 = 0;
+        for (int a = 0; a < 3; ++a) {
+            // Per axis as the printed code: the farther end, and 0 inside the slab.
+            const double toLo = c[a] - lo[a], toHi = hi[a] - c[a];
+            const double far = toLo > toHi ? toLo : toHi;
+            const double near = toLo < 0 ? -toLo : (toHi < 0 ? -toHi : 0.0);
+            far2 += far * far;
+            near2 += near * near;
+        }
+    }
     Range tightSum(const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids, size_t n) const final
     {
         double lb = 0, ub = 0;
         for (size_t k = 0; k < n; ++k) {
             const uint32_t i = ids[k];
             const double c[3] = {b.x[i], b.y[i], b.z[i]};
-            double far2 = 0, near2 = 0;
-            for (int a = 0; a < 3; ++a) {
-                // Per axis as the printed code: the farther end, and 0 inside the slab.
-                const double toLo = c[a] - lo[a], toHi = hi[a] - c[a];
-                const double far = toLo > toHi ? toLo : toHi;
-                const double near = toLo < 0 ? -toLo : (toHi < 0 ? -toHi : 0.0);
-                far2 += far * far;
-                near2 += near * near;
-            }
+            double far2, near2;
+            pointNearFar(lo, hi, c, near2, far2);
             const double q = b.density[i], inv = b.invRadiusSq[i];
             lb += q * Derived::f(far2 * inv);
             ub += q * Derived::f(near2 * inv);
@@ -165,6 +182,8 @@ public:
     {
         double lb[8] = {}, ub[8] = {};
         uint32_t m[8] = {};
+        // Written out, as termSums is; CapsuleSums::addPointOctants holds the same arithmetic for point balls
+        // in a field with capsules (capsule_sums_test checks they agree to the bit).
         for (size_t k = 0; k < n; ++k) {
             const uint32_t i = ids[k];
             const double c[3] = {b.x[i], b.y[i], b.z[i]};
