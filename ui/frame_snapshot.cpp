@@ -64,6 +64,8 @@ std::string stopText(const Error& e, const WorkMeter& meter, const char* further
 {
     if (dynamic_cast<const Interrupted*>(&e))
         return "stopped by Cancel";
+    if (dynamic_cast<const BudgetError*>(&e))
+        return e.what(); // refused before any work: its message has the prediction, not a count
     return "past the window's frame budget of " + human(double(meter.budget())) + " kernel terms for it (" +
            human(double(meter.terms())) + " summed); " + further + " goes further";
 }

@@ -235,13 +235,14 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
             out.certified = control.certified;
             break;
         }
-        const NextPass plan = planNextPass(control, e, scale, options.leaf, options.refinement.levels > 0);
+        const bool splitBefore = options.refinement.levels > 0;
+        const NextPass plan = planNextPass(control, e, scale, options.leaf, splitBefore);
         const int next = depth + plan.levels;
         if (next > control.maxDepth) {
             out.stopReason = "reached the deepest level allowed (" + std::to_string(control.maxDepth) + ")";
             break;
         }
-        out.stopReason = passOverBudget(options, a, b, next, plan.passCost(growth, options.refinement.levels > 0));
+        out.stopReason = passOverBudget(options, a, b, next, plan.passCost(growth, splitBefore));
         if (!out.stopReason.empty())
             break;
         depth = next;
