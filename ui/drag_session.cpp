@@ -11,6 +11,7 @@ void DragSession::begin(const std::vector<Ball>& shown)
 {
     active_ = true;
     before_ = shown;
+    step_.reset();
 }
 
 void DragSession::end()
@@ -18,6 +19,7 @@ void DragSession::end()
     active_ = false;
     ++serial_;
     before_.clear();
+    step_.reset();
 }
 
 int DragSession::undoKey() const
@@ -34,7 +36,10 @@ void DragSession::resolve(const Scene& scene, int frame, PreserveOptions options
     for (size_t i = 0; i < after.size(); ++i)
         after[i].center = keyed[i].center;
     const auto start = std::chrono::steady_clock::now();
-    result_ = preserveEdit(scene, before_, after, previewOptions(std::move(options), leafEdge));
+    if (!step_)
+        step_ =
+            std::make_unique<EditStep>(scene, before_, previewOptions(std::move(options), leafEdge, scene, before_));
+    result_ = step_->to(after);
     lastResolveSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     resultFrame_ = frame;
 }

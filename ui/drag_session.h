@@ -1,7 +1,9 @@
 #pragma once
 #include "preserve/animation.h"
+#include "preserve/edit_step.h"
 #include "scene/scene.h"
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -18,7 +20,8 @@ public:
     int undoKey() const;
 
     // Sect. 2 on a hand edit: the dragged balls take the scene's centres at frame, and each set is re-solved to
-    // keep the volume it had when the drag began. The result is kept for that frame.
+    // keep the volume it had when the drag began, measured at the first move. The result is kept for that
+    // frame.
     void resolve(const Scene& scene, int frame, PreserveOptions options, double leafEdge);
     // The last re-solved frame, if it is this one.
     const FrameResult* resultAt(int frame) const;
@@ -31,6 +34,7 @@ private:
     bool active_ = false;
     int serial_ = 0;
     std::vector<Ball> before_;
+    std::unique_ptr<EditStep> step_; // from before_, with the options of the drag's first move
     std::optional<FrameResult> result_;
     int resultFrame_ = -1;
     double lastResolveSeconds_ = 0;

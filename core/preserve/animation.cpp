@@ -112,10 +112,9 @@ struct PreservingAnimation::State {
 
     // Step 2: the frame's centres; R and q carry over from the previous frame. A ball whose centre changed is
     // moving.
-    std::vector<Ball> moveBalls(int t, std::vector<char>& moving) const
+    std::vector<Ball> moveBalls(const std::vector<Ball>& placed, std::vector<char>& moving) const
     {
         std::vector<Ball> now = balls;
-        const std::vector<Ball> placed = scene.ballsAtFrame(t);
         moving.assign(now.size(), 0);
         for (size_t i = 0; i < now.size(); ++i) {
             moving[i] = placed[i].center != now[i].center ? 1 : 0;
@@ -231,25 +230,47 @@ struct PreservingAnimation::State {
         });
     }
 
+    // Steps 2 to 4 of one frame, from the balls placed at their new centres; the state is left as it was.
+    struct Solved {
+        std::vector<Ball> now;
+        std::vector<char> moving;
+        Partition united;
+        std::vector<SolvedSet> sets;
+    };
+
+    Solved solveFrame(const std::vector<Ball>& placed) const
+    {
+        Solved f;
+        f.now = moveBalls(placed, f.moving);
+        // Step 3: classify (Sect. 4.1) and unite with the previous partition (Appendix).
+        const MetaballGraph graph = buildMetaballGraph(f.now);
+        f.united = unionPartitions(blocks, connectedComponents(graph), f.now.size());
+        const Targets targets = unitedTargets(f.united, f.moving);
+        // Step 4: solve every set; they share no ball, so they run side by side.
+        f.sets.resize(f.united.size());
+        tbb::parallel_for(size_t(0), f.united.size(), [&](size_t u) {
+            f.sets[u] = solver.solve(f.united[u], targets.target[u], targets.known[u], f.now, graph, f.moving);
+        });
+        joinGrownSets(f.united, f.sets, f.now, graph, f.moving);
+        return f;
+    }
+
     FrameResult step()
     {
         const auto start = Clock::now();
-        const int t = frame;
-        std::vector<char> moving;
-        const std::vector<Ball> now = moveBalls(t, moving);
-        // Step 3: classify (Sect. 4.1) and unite with the previous partition (Appendix).
-        const MetaballGraph graph = buildMetaballGraph(now);
-        Partition united = unionPartitions(blocks, connectedComponents(graph), now.size());
-        const Targets targets = unitedTargets(united, moving);
-        // Step 4: solve every set; they share no ball, so they run side by side.
-        std::vector<SolvedSet> sets(united.size());
-        tbb::parallel_for(size_t(0), united.size(), [&](size_t u) {
-            sets[u] = solver.solve(united[u], targets.target[u], targets.known[u], now, graph, moving);
-        });
-        joinGrownSets(united, sets, now, graph, moving);
-        balls = withSolved(now, sets);
-        carryTargets(united, sets, moving);
-        FrameResult f = assemble(t, sets, moving);
+        Solved solved = solveFrame(scene.ballsAtFrame(frame));
+        balls = withSolved(solved.now, solved.sets);
+        carryTargets(solved.united, solved.sets, solved.moving);
+        FrameResult f = assemble(frame, solved.sets, solved.moving);
+        f.seconds = secondsSince(start);
+        return f;
+    }
+
+    FrameResult trial(const std::vector<Ball>& placed) const
+    {
+        const auto start = Clock::now();
+        Solved solved = solveFrame(placed);
+        FrameResult f = assemble(frame, solved.sets, solved.moving);
         f.seconds = secondsSince(start);
         return f;
     }
@@ -258,7 +279,7 @@ struct PreservingAnimation::State {
     {
         FrameResult f;
         f.frame = index;
-        f.balls.resize(balls.size());
+        f.balls.resize(moving.size());
         for (uint32_t s = 0; s < sets.size(); ++s) {
             const SolvedSet& set = sets[s];
             for (size_t k = 0; k < set.result.balls.size(); ++k) {
@@ -322,6 +343,16 @@ FrameResult PreservingAnimation::next()
         f.seconds = secondsSince(start);
     ++state_->frame;
     return f;
+}
+
+FrameResult PreservingAnimation::trial(const std::vector<Ball>& placed) const
+{
+    if (state_->frame == 0 || finished())
+        throw std::logic_error("a trial frame needs a computed frame before it and a frame left");
+    if (placed.size() != state_->balls.size())
+        throw InputError("a trial frame of " + std::to_string(placed.size()) + " balls for an animation of " +
+                         std::to_string(state_->balls.size()));
+    return state_->trial(placed);
 }
 
 double PreservingAnimation::leafEdge() const

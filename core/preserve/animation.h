@@ -103,6 +103,10 @@ public:
     bool finished() const;
     // Computes the next frame (frame 0 first); throws std::logic_error when finished.
     FrameResult next();
+    // The next frame as it would be with the balls at placed's centres instead of its tracks', without
+    // advancing: what a drag re-solves at every mouse move, the frame before it measured once. Throws
+    // std::logic_error before frame 0 or when finished, InputError when placed has another length.
+    FrameResult trial(const std::vector<Ball>& placed) const;
     // The lattice's leaf edge (chosen at frame 0 when options.eps is 0).
     double leafEdge() const;
     // Estimated relative error of the lattice volume of the whole frame 0 (0 when eps was given).

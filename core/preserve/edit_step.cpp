@@ -1,35 +1,64 @@
 #include "preserve/edit_step.h"
 
-#include "error.h"
+#include "field/kernel.h"
+#include "preserve/set_volume.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace mv {
 
-FrameResult preserveEdit(const Scene& scene, const std::vector<Ball>& before, const std::vector<Ball>& after,
-                         PreserveOptions options)
+namespace {
+
+PreserveOptions twoFrames(PreserveOptions options)
 {
-    if (before.size() != after.size())
-        throw InputError("preserveEdit: " + std::to_string(before.size()) + " balls before, " +
-                         std::to_string(after.size()) + " after");
-    // The edit as a two-frame animation: frame 0 is `before`, frame 1 moves the edited centres.
+    options.frames = 2;
+    return options;
+}
+
+} // namespace
+
+// The edit as a two-frame animation whose frame 0 is `before`; each edit is a trial of frame 1.
+Scene EditStep::frozen(const Scene& scene, const std::vector<Ball>& before)
+{
     Scene step = scene;
     step.balls = before;
     step.animation = Animation{};
     step.animation.frames = 2;
-    for (size_t i = 0; i < before.size(); ++i)
-        if (before[i].center != after[i].center)
-            step.animation.tracks.push_back(
-                Track{int(i), {TrackKey{0, before[i].center}, TrackKey{1, after[i].center}}});
-    options.frames = 2;
-    PreservingAnimation animation(step, options);
-    animation.next();
-    return animation.next();
+    return step;
 }
 
-PreserveOptions previewOptions(PreserveOptions options, double leafEdge)
+EditStep::EditStep(const Scene& scene, const std::vector<Ball>& before, PreserveOptions options)
+    : animation_(frozen(scene, before), twoFrames(std::move(options)))
+{
+    animation_.next();
+}
+
+FrameResult EditStep::to(const std::vector<Ball>& after) const
+{
+    return animation_.trial(after);
+}
+
+FrameResult preserveEdit(const Scene& scene, const std::vector<Ball>& before, const std::vector<Ball>& after,
+                         PreserveOptions options)
+{
+    return EditStep(scene, before, std::move(options)).to(after);
+}
+
+PreserveOptions previewOptions(PreserveOptions options, double leafEdge, const Scene& scene,
+                               const std::vector<Ball>& frame)
 {
     constexpr double kPreviewLatticeFactor = 4.0;
-    options.eps = kPreviewLatticeFactor * leafEdge;
     options.measureLeaf = LeafRule::Linear;
+    SetVolumeOptions probe;
+    probe.eps = kPreviewLatticeFactor * leafEdge;
+    probe.leaf = options.measureLeaf;
+    probe.cellBudget = options.cellBudget;
+    probe.meter = options.meter;
+    const double cells = double(setVolume(frame, kernelByName(scene.kernel), scene.threshold, probe).cells);
+    // Visited cells lie mostly along the surface, so they fall at least as fast as eps^-2: the square root
+    // brings a frame past the budget to it or below.
+    options.eps = probe.eps * std::max(1.0, std::sqrt(cells / double(kPreviewCells)));
     return options;
 }
 
