@@ -25,9 +25,23 @@ namespace {
 constexpr double kCentreFraction = 0.09; // of the smallest radius
 constexpr double kInfluenceOpacity = 0.35;
 constexpr double kWireframeOpacity = 0.35;
-// Past this many balls the spheres are drawn coarser: a thousand translucent spheres at full resolution
-// cost most of a frame on a software renderer, and at that count each is a few pixels wide anyway.
-constexpr size_t kManyBalls = 300;
+// How finely a frame's spheres and edges are drawn, by its ball count. On a software renderer (llvmpipe) a
+// frame's cost follows its triangle count, and past a few hundred balls each centre is a few pixels wide:
+// 10,000 centres at 8 x 6 are 800,000 triangles, 85 ms of a drag's update, and at 6 x 4 44 ms.
+struct Detail {
+    int centreTheta, centrePhi, sphereTheta, spherePhi;
+    double edgeWidth; // pixels; wide lines cost llvmpipe a quad each
+};
+
+Detail detailFor(size_t balls)
+{
+    constexpr size_t kManyBalls = 300, kCrowd = 2500;
+    if (balls <= kManyBalls)
+        return {16, 12, 24, 16, 2.5};
+    if (balls <= kCrowd)
+        return {8, 6, 12, 8, 2.5};
+    return {6, 4, 10, 6, 1.0};
+}
 
 // Instanced spheres, one per point of the mapper's input, coloured by the points' colours; the GPU
 // (or llvmpipe) repeats one sphere instead of the CPU building a mesh of all of them at every frame.
@@ -89,7 +103,6 @@ BallActors::BallActors(vtkRenderer* renderer)
     for (vtkActor* a : {centres_.Get(), influence_.Get(), capsules_.Get(), edges_.Get()})
         renderer->AddActor(a);
     capsules_->SetVisibility(false);
-    edges_->GetProperty()->SetLineWidth(2.5);
     setColour(edges_, kEdgeColour);
     edges_->GetProperty()->LightingOff();
     influence_->GetProperty()->SetOpacity(kInfluenceOpacity);
@@ -109,9 +122,10 @@ void BallActors::build(const FrameSnapshot& snapshot)
         minR = std::min(minR, b.radius);
     centreRadius_ = kCentreFraction * minR;
     centreSphere_->SetRadius(centreRadius_);
-    const bool many = balls.size() > kManyBalls;
-    setResolution(centreSphere_, many ? 8 : 16, many ? 6 : 12);
-    setResolution(unitSphere_, many ? 12 : 24, many ? 8 : 16);
+    const Detail detail = detailFor(balls.size());
+    setResolution(centreSphere_, detail.centreTheta, detail.centrePhi);
+    setResolution(unitSphere_, detail.sphereTheta, detail.spherePhi);
+    edges_->GetProperty()->SetLineWidth(detail.edgeWidth);
 
     std::vector<Rgb> ballColours;
     for (size_t i = 0; i < balls.size(); ++i)
@@ -125,7 +139,7 @@ void BallActors::build(const FrameSnapshot& snapshot)
         vtkNew<vtkPoints> pointBalls;
         static_cast<vtkGlyph3DMapper*>(influence_->GetMapper())
             ->SetInputData(centreGlyphs(balls, ballColours, pointBalls, true));
-        setPolyInputColoured(capsules_, capsuleSurfaces(balls, ballColours, many ? 12 : 24));
+        setPolyInputColoured(capsules_, capsuleSurfaces(balls, ballColours, detail.sphereTheta));
     } else {
         static_cast<vtkGlyph3DMapper*>(influence_->GetMapper())->SetInputData(centres);
     }

@@ -49,6 +49,8 @@ BallsPanel::BallsPanel(QWidget* parent) : QWidget(parent), table_(new QTableWidg
         const int column = item->column();
         if (column < X || column > Density)
             return;
+        if (size_t(item->row()) < shown_.size())
+            shown_[size_t(item->row())][size_t(column)] = std::nan(""); // the text is the user's now
         bool ok = false;
         const double v = item->text().toDouble(&ok);
         // A value that does not parse is handed on as NaN, so the window refuses it in one place.
@@ -70,14 +72,20 @@ void BallsPanel::setSnapshot(const FrameSnapshot& snapshot, const std::vector<do
         for (int r = 0; r < rows; ++r)
             for (int c = 0; c < ColumnCount; ++c)
                 table_->setItem(r, c, numberItem(0, c >= X && c <= Density));
+        shown_.assign(size_t(rows), {});
+        for (auto& row : shown_)
+            row.fill(std::nan(""));
     }
     table_->setColumnHidden(Weight, weights.empty());
-    // Only changed texts are set: a drag updates the table at every mouse move.
+    // Only changed values are formatted: a drag updates the table at every mouse move, and 10,000 rows of
+    // numbers cost more to format than the rest of the update.
     auto set = [this](int r, int c, double v) {
-        QTableWidgetItem* item = table_->item(r, c);
-        const QString text = QString::number(v, 'g', 10);
-        if (item->text() != text)
-            item->setText(text);
+        double& shown = shown_[size_t(r)][size_t(c)];
+        if (shown == v)
+            return false;
+        shown = v;
+        table_->item(r, c)->setText(QString::number(v, 'g', 10));
+        return true;
     };
     for (int r = 0; r < rows; ++r) {
         const Ball& b = snapshot.balls[size_t(r)];
@@ -90,11 +98,9 @@ void BallsPanel::setSnapshot(const FrameSnapshot& snapshot, const std::vector<do
         if (!weights.empty())
             set(r, Weight, size_t(r) < weights.size() ? weights[size_t(r)] : 0.0);
         const uint32_t s = size_t(r) < snapshot.setOf.size() ? snapshot.setOf[size_t(r)] : 0;
-        set(r, Set, double(s + 1));
-        QTableWidgetItem* setItem = table_->item(r, Set);
-        const QColor colour = toQColor(setColour(s));
-        if (setItem->background().color() != colour) {
-            setItem->setBackground(colour);
+        if (set(r, Set, double(s + 1))) {
+            QTableWidgetItem* setItem = table_->item(r, Set);
+            setItem->setBackground(toQColor(setColour(s)));
             setItem->setForeground(Qt::white);
         }
     }

@@ -3,6 +3,7 @@
 
 #include <QWidget>
 
+#include <array>
 #include <vector>
 
 class QTableWidget;
@@ -30,6 +31,7 @@ signals:
 private:
     QTableWidget* table_;
     bool filling_ = false;
+    std::vector<std::array<double, ColumnCount>> shown_; // each cell's value as its text shows it; NaN: none yet
 };
 
 } // namespace mv::ui
