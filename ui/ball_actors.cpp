@@ -35,7 +35,7 @@ struct Detail {
 
 Detail detailFor(size_t balls)
 {
-    constexpr size_t kManyBalls = 300, kCrowd = 2500;
+    constexpr size_t kManyBalls = 300, kCrowd = 600;
     if (balls <= kManyBalls)
         return {16, 12, 24, 16, 2.5};
     if (balls <= kCrowd)
