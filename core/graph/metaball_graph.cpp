@@ -1,6 +1,6 @@
 #include "graph/metaball_graph.h"
 
-#include "field/spatial_index.h"
+#include "graph/overlap_search.h"
 
 #include "error.h"
 
@@ -12,36 +12,6 @@
 namespace mv {
 
 namespace {
-
-// The squared distance between two balls' skeletons: centre to centre, or with the segment of a capsule.
-double skeletonDistanceSq(const Ball& a, const Ball& b)
-{
-    if (!a.isCapsule() && !b.isCapsule())
-        return (a.center - b.center).squaredNorm();
-    return segmentSegmentSq(a.center.data(), a.axis.data(), b.center.data(), b.axis.data());
-}
-
-// Calls fn(i, j) for every pair i < j whose influence regions overlap (Condition I: the skeletons are closer
-// than R_i + R_j), ball by ball in index order; stops when fn returns false.
-template <typename Fn>
-void forEachOverlap(const std::vector<Ball>& balls, const SpatialIndex& index, Fn&& fn)
-{
-    for (uint32_t i = 0; i < balls.size(); ++i) {
-        const Ball& a = balls[i];
-        // A ball j overlaps i only if j's region box meets i's: the two regions share a point.
-        const Box box = influenceBox(a);
-        bool go = true;
-        index.forEachInBox(box, [&](uint32_t j) {
-            if (!go || j <= i)
-                return;
-            const double reach = a.radius + balls[j].radius;
-            if (skeletonDistanceSq(a, balls[j]) < reach * reach)
-                go = fn(i, j);
-        });
-        if (!go)
-            return;
-    }
-}
 
 // Counting the edges of a refused graph goes on to this multiple of the budget, then gives a lower bound:
 // the count is O(edges) time, and a scene of a million coincident balls has 5e11.
@@ -63,10 +33,9 @@ MetaballGraph buildMetaballGraph(const std::vector<Ball>& balls, uint64_t edgeBu
     g.balls = balls.size();
     if (balls.empty())
         return g;
-    const SpatialIndex index(balls);
     uint64_t counted = 0;
     const uint64_t countLimit = edgeBudget > UINT64_MAX / kCountPastBudget ? UINT64_MAX : edgeBudget * kCountPastBudget;
-    forEachOverlap(balls, index, [&](uint32_t i, uint32_t j) {
+    forEachOverlap(balls, [&](uint32_t i, uint32_t j) {
         if (++counted <= edgeBudget)
             g.edges.emplace_back(i, j);
         return counted < countLimit;
@@ -94,8 +63,7 @@ Partition connectedComponents(const std::vector<Ball>& balls)
         return v;
     };
     if (!balls.empty()) {
-        const SpatialIndex index(balls);
-        forEachOverlap(balls, index, [&](uint32_t i, uint32_t j) {
+        forEachOverlap(balls, [&](uint32_t i, uint32_t j) {
             const uint32_t a = root(i), b = root(j);
             if (a != b)
                 parent[std::max(a, b)] = std::min(a, b);
