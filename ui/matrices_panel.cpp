@@ -114,13 +114,75 @@ private:
     int scale_ = 1;
 };
 
+// A of a big frame as pixels: each pixel a block of rows and columns, shaded by its share of ones, so the
+// image stays within kMaxImageSide pixels a side and its memory O(N + edges) for any N (a dense grid of
+// 10,000 balls' A was 10^8 entries, gigabytes). The tool tip names the block and its count.
+class AdjacencyImage : public QLabel {
+public:
+    AdjacencyImage(const MetaballGraph& graph, QWidget* parent) : QLabel(parent), balls_(graph.balls)
+    {
+        constexpr size_t kMaxImageSide = 1024;
+        block_ = std::max<size_t>(1, (balls_ + kMaxImageSide - 1) / kMaxImageSide);
+        side_ = int((balls_ + block_ - 1) / block_);
+        ones_.assign(size_t(side_) * size_t(side_), 0);
+        for (const auto& [i, j] : graph.edges) {
+            ++ones_[pixel(i / block_, j / block_)];
+            ++ones_[pixel(j / block_, i / block_)];
+        }
+        QImage image(side_, side_, QImage::Format_RGB32);
+        const double full = double(block_) * double(block_);
+        for (int r = 0; r < side_; ++r)
+            for (int c = 0; c < side_; ++c) {
+                const uint32_t k = ones_[pixel(size_t(r), size_t(c))];
+                // Any edge shows: a block of a sparse graph holds few ones among block^2 entries.
+                image.setPixel(c, r, heat(k == 0 ? 0.0 : 0.35 + 0.65 * double(k) / full).rgb());
+            }
+        scale_ = std::max(1, 640 / side_);
+        setPixmap(QPixmap::fromImage(image.scaled(side_ * scale_, side_ * scale_)));
+        setMouseTracking(true);
+        setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    }
+
+protected:
+    void mouseMoveEvent(QMouseEvent* e) override
+    {
+        const int r = e->pos().y() / scale_, c = e->pos().x() / scale_;
+        if (r < 0 || c < 0 || r >= side_ || c >= side_)
+            return;
+        const auto range = [&](int b) {
+            const size_t first = size_t(b) * block_, last = std::min(balls_, first + block_) - 1;
+            return first == last ? QString::number(first) : QString("%1 to %2").arg(first).arg(last);
+        };
+        const uint32_t k = ones_[pixel(size_t(r), size_t(c))];
+        QToolTip::showText(e->globalPos(),
+                           block_ == 1 ? QString("row %1, column %2: %3").arg(range(r), range(c)).arg(k)
+                                       : QString("rows %1, columns %2: %3 ones").arg(range(r), range(c)).arg(k),
+                           this);
+    }
+
+private:
+    size_t pixel(size_t r, size_t c) const { return r * size_t(side_) + c; }
+
+    size_t balls_ = 0;
+    size_t block_ = 1;
+    int side_ = 0;
+    int scale_ = 1;
+    std::vector<uint32_t> ones_; // per pixel
+};
+
+QWidget* inScrollArea(QWidget* content, QWidget* parent)
+{
+    auto* scroll = new QScrollArea(parent);
+    content->setParent(scroll);
+    scroll->setWidget(content);
+    return scroll;
+}
+
 QWidget* makeView(const Grid& g, QWidget* parent)
 {
     if (g.rowLabels.size() <= kMaxDenseBalls && g.columnLabels.size() <= kMaxDenseBalls)
         return makeTable(g, parent);
-    auto* scroll = new QScrollArea(parent);
-    scroll->setWidget(new MatrixImage(g, scroll));
-    return scroll;
+    return inScrollArea(new MatrixImage(g, nullptr), parent);
 }
 
 QWidget* note(const QString& text, QWidget* parent)
@@ -191,14 +253,18 @@ void MatricesPanel::setFrame(const FrameSnapshot& snapshot, const std::vector<do
         identity[i] = uint32_t(i);
     const std::vector<QString> names = labels(identity);
 
-    // A from the edge list: any size.
-    Grid a{names, names, std::vector<std::vector<QString>>(n, std::vector<QString>(n, "0")),
-           std::vector<std::vector<double>>(n, std::vector<double>(n, 0.0))};
-    for (const auto& [i, j] : snapshot.graph.edges) {
-        a.text[i][j] = a.text[j][i] = "1";
-        a.value[i][j] = a.value[j][i] = 1;
+    // A from the edge list: a table up to kMaxDenseBalls, pixels past it.
+    if (n <= kMaxDenseBalls) {
+        Grid a{names, names, std::vector<std::vector<QString>>(n, std::vector<QString>(n, "0")),
+               std::vector<std::vector<double>>(n, std::vector<double>(n, 0.0))};
+        for (const auto& [i, j] : snapshot.graph.edges) {
+            a.text[i][j] = a.text[j][i] = "1";
+            a.value[i][j] = a.value[j][i] = 1;
+        }
+        tabs_->addTab(makeTable(a, tabs_), "A");
+    } else {
+        tabs_->addTab(inScrollArea(new AdjacencyImage(snapshot.graph, nullptr), tabs_), "A");
     }
-    tabs_->addTab(makeView(a, tabs_), "A");
 
     if (n <= kMaxDenseBalls && n > 0) {
         const BigMatrix c = connectionMatrix(snapshot.graph);

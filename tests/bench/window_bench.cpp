@@ -1,9 +1,13 @@
 // Not run by ctest: how interactive the window is on drops-38 and blob-1000 (window issue, item 7). Under
-// xvfb-run, per scene: the time from opening the file to the first picture, the drag rate (a ball moved
+// xvfb-run, per scene and window size (a laptop's or projector's 1280 x 720, and 1500 x 950): the time from
+// opening the file to the first picture, the drag rate (a ball moved
 // through the mouse's path: edit, re-solve, preview snapshot, render) and the playback rate once the
 // preserved series is computed (the Play button at its fastest speed: each frame's preview and render). The machine's
 // load average is printed beside, since a busy 2-core machine halves every rate.
-//   xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/metavol_window_bench [--steps N] [SCENE.json ...]
+//   xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/metavol_window_bench [--steps N] [--size WxH ...]
+//   [SCENE.json ...]
+// On llvmpipe a frame's drawing and Qt's compositing of the window cost in proportion to its pixels, so the
+// rates fall with the window's size.
 #include "ui/drag_rate.h"
 #include "ui/main_window.h"
 #include "ui/series_worker.h"
@@ -15,6 +19,8 @@
 #include <QEventLoop>
 #include <QFile>
 #include <QFileInfo>
+#include <QSize>
+#include <QStringList>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QUndoStack>
@@ -31,6 +37,7 @@ constexpr int kSeriesWaitMs = 600000;
 
 struct Row {
     std::string scene;
+    QSize window;
     size_t balls = 0;
     double firstPicture = 0; // s
     double drag = 0;         // updates/s
@@ -53,14 +60,15 @@ void waitForSeries(mv::ui::MainWindow& window)
     QApplication::processEvents();
 }
 
-Row measure(const QString& path, int steps)
+Row measure(const QString& path, int steps, QSize size)
 {
     Row row;
     row.scene = QFileInfo(path).baseName().toStdString();
     mv::ui::MainWindow window;
     window.setBatch(true);
     window.setQuietErrors(true);
-    window.resize(1500, 950);
+    window.resize(size);
+    row.window = window.size();
     window.show();
     QElapsedTimer clock;
     clock.start();
@@ -110,24 +118,33 @@ int main(int argc, char** argv)
     QApplication app(argc, argv);
     int steps = 30;
     std::vector<QString> scenes;
+    std::vector<QSize> sizes;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--steps" && i + 1 < argc)
+        if (a == "--steps" && i + 1 < argc) {
             steps = std::stoi(argv[++i]);
-        else
+        } else if (a == "--size" && i + 1 < argc) {
+            const QStringList wh = QString(argv[++i]).split('x');
+            sizes.emplace_back(wh.value(0).toInt(), wh.value(1).toInt());
+        } else
             scenes.push_back(QString::fromLocal8Bit(argv[i]));
     }
     if (scenes.empty())
         scenes = {METAVOL_DATA_DIR "/drops-38.json", METAVOL_DATA_DIR "/blob-1000.json"};
-    std::printf("%-12s %6s %14s %18s %20s %6s\n", "scene", "balls", "first picture", "drag (updates/s)",
+    if (sizes.empty())
+        sizes = {QSize(1280, 720), QSize(1500, 950)};
+    std::printf("%-12s %6s %10s %14s %18s %20s %6s\n", "scene", "balls", "window", "first picture", "drag (updates/s)",
                 "playback (frames/s)", "load");
-    for (const QString& s : scenes) {
-        const QString before = loadAverage();
-        const Row r = measure(s, steps);
-        const std::string playback = r.playback < 0 ? "(one frame)" : QString::number(r.playback, 'f', 1).toStdString();
-        std::printf("%-12s %6zu %12.2f s %18.1f %20s %6s\n", r.scene.c_str(), r.balls, r.firstPicture, r.drag,
-                    playback.c_str(), (before + "-" + loadAverage()).toStdString().c_str());
-        std::fflush(stdout);
-    }
+    for (const QString& s : scenes)
+        for (const QSize& size : sizes) {
+            const QString before = loadAverage();
+            const Row r = measure(s, steps, size);
+            const std::string playback =
+                r.playback < 0 ? "(one frame)" : QString::number(r.playback, 'f', 1).toStdString();
+            const std::string window = QString("%1x%2").arg(r.window.width()).arg(r.window.height()).toStdString();
+            std::printf("%-12s %6zu %10s %12.2f s %18.1f %20s %6s\n", r.scene.c_str(), r.balls, window.c_str(),
+                        r.firstPicture, r.drag, playback.c_str(), (before + "-" + loadAverage()).toStdString().c_str());
+            std::fflush(stdout);
+        }
     return 0;
 }
