@@ -123,6 +123,13 @@ def capsules():
     return balls, {"frames": 40, "tracks": [{"ball": 2, "keys": keys}]}
 
 
+def cloud10k():
+    """10,000 balls of radius 1 at random (seed 10000) in a cube of side 30: the window's big scene, about
+    11 neighbours a ball and one set holding nearly all of them."""
+    rng = random.Random(10000)
+    return [ball([round(rng.uniform(0, 30), 3) for _ in range(3)]) for _ in range(10000)]
+
+
 def main():
     os.makedirs(DATA, exist_ok=True)
     for kernel in ["murakami", "wyvill", "nishimura"]:
@@ -132,6 +139,7 @@ def main():
     write("ten-balls-one-point.json",
           scene("ten balls at one point", [ball([0, 0, 0]) for _ in range(10)]))
     write("blob-1000.json", scene("a blob of 1000 balls", blob1000()))
+    write("cloud-10k.json", scene("a cloud of 10,000 balls", cloud10k()))
     balls, anim = drops38()
     drops = scene("Sect. 5: drops fall from a sheet of 38 balls", balls, threshold=0.05, animation=anim,
                   preserve={"mode": "global", "coefficients": [4, 4, 2, 0.2], "tolerance": 1e-4})
