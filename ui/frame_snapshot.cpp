@@ -184,7 +184,10 @@ FrameSnapshot computeSnapshot(const Scene& scene, int frame, const ViewParameter
     stage(FrameWork::Stage::Picture);
     computePicture(s, field, parameters, work ? &work->picture : nullptr);
     stage(FrameWork::Stage::Volume);
-    computeVolume(s, field, parameters, work ? &work->volume : nullptr);
+    if (parameters.measureVolume)
+        computeVolume(s, field, parameters, work ? &work->volume : nullptr);
+    else
+        s.volumeKnown = false;
 #ifdef METAVOL_WITH_MESH
     stage(FrameWork::Stage::Surface);
     if (parameters.surface && !s.balls.empty())

@@ -29,7 +29,8 @@ struct FrameSnapshot {
     LeafRule leaf = LeafRule::Quadratic; // the rule behind the octree's leaf fractions
     std::vector<RecordedLevel> levels;
     double seconds = 0;      // computing this snapshot
-    bool volumeKnown = true; // false when the frame's budget or Cancel stopped the volume before it was known
+    bool volumeKnown = true; // false when the frame's budget or Cancel stopped the volume before it was known, or a
+                             // preview shows its sets' solved total instead (ViewParameters::measureVolume)
     // What the frame left out and why, a line each ("graph edges not drawn: ..."); empty if nothing.
     std::string notice;
 

@@ -36,7 +36,9 @@ void FrameStatus::show(const FrameSnapshot& snapshot, const FrameResult* result,
     else
         volume += QString(" depth %1").arg(v.depth);
     if (!snapshot.volumeKnown)
-        volume = "V not computed (see the note beside)";
+        volume = preview && result
+                     ? QString("V = %1, its sets as the solver measured them").arg(human(result->totalVolume))
+                     : QString("V not computed (see the note beside)");
     volume_->setText(volume);
     QString extra;
     preview_->setVisible(preview);

@@ -339,9 +339,9 @@ void MainWindow::computeFrame()
         shownResult_ = &series_->preserved[size_t(frame_)];
     const std::vector<Ball> adjusted = shownResult_ ? adjustedBalls(*shownResult_) : std::vector<Ball>{};
     const bool preview = previewing();
-    snapshot_ =
-        frameJob_.run(scene_, frame_, preview ? previewParameters(parameters_, view_.layers().octree()) : parameters_,
-                      shownResult_ ? &adjusted : nullptr, preview);
+    snapshot_ = frameJob_.run(
+        scene_, frame_, preview ? previewParameters(parameters_, view_.layers().octree(), shownResult_) : parameters_,
+        shownResult_ ? &adjusted : nullptr, preview);
 }
 
 void MainWindow::showFrame()

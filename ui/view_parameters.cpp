@@ -24,7 +24,7 @@ constexpr std::array<LayerInfo, kLayerCount> kLayers{{
 }};
 } // namespace
 
-ViewParameters previewParameters(ViewParameters p, bool octreeShown)
+ViewParameters previewParameters(ViewParameters p, bool octreeShown, bool solved)
 {
     constexpr int kPreviewMeshFactor = 2;
     constexpr int kLeastMesh = 16;
@@ -33,6 +33,7 @@ ViewParameters previewParameters(ViewParameters p, bool octreeShown)
     p.meshResolution = std::max(kLeastMesh, p.meshResolution / kPreviewMeshFactor);
     p.checkMesh = false;
     p.recordOctree = octreeShown;
+    p.measureVolume = !solved;
     return p;
 }
 

@@ -2,6 +2,7 @@
 // mouse's ray; a cheaper picture while a ball is dragged, which the window names, and the full frame after.
 #include "ui_test_support.h"
 
+#include "number_text.h"
 #include "ui/main_window.h"
 #include "ui/timeline.h"
 
@@ -53,6 +54,8 @@ protected:
         ASSERT_TRUE(test::waitUntil([&] { return window->series() != nullptr; }));
         preview = window->findChild<QLabel*>("statusPreview");
         ASSERT_NE(preview, nullptr);
+        volume = window->findChild<QLabel*>("statusVolume");
+        ASSERT_NE(volume, nullptr);
     }
     void TearDown() override
     {
@@ -62,6 +65,7 @@ protected:
 
     std::unique_ptr<MainWindow> window;
     QLabel* preview = nullptr;
+    QLabel* volume = nullptr;
 };
 
 TEST_F(PreviewTest, ADragShowsACheaperPictureAndSaysSoThenTheFullFrame)
@@ -74,11 +78,20 @@ TEST_F(PreviewTest, ADragShowsACheaperPictureAndSaysSoThenTheFullFrame)
     window->moveBall(0, start + Vec3(0.1, 0, 0.05));
     EXPECT_TRUE(preview->isVisible());
     EXPECT_FALSE(window->snapshot().volume.certified);
+    // The re-solve has just measured the frame's sets: their total is the frame's volume until the release.
+    EXPECT_FALSE(window->snapshot().volumeKnown);
+    ASSERT_NE(window->shownResult(), nullptr);
+    const QString shown = volume->text();
+    EXPECT_TRUE(shown.startsWith("V = " + QString::fromStdString(human(window->shownResult()->totalVolume))))
+        << shown.toStdString();
+    EXPECT_TRUE(shown.contains("solver")) << shown.toStdString();
     EXPECT_EQ(window->snapshot().octree.cells.size(), 1u); // no octree layer shown: its cells wait for the release
     EXPECT_FALSE(window->snapshot().cgalVolume.has_value());
     window->endDrag();
     EXPECT_FALSE(preview->isVisible());
     EXPECT_TRUE(window->snapshot().volume.certified);
+    EXPECT_TRUE(window->snapshot().volumeKnown);
+    EXPECT_FALSE(volume->text().contains("solver")) << volume->text().toStdString();
     EXPECT_GT(window->snapshot().octree.cells.size(), cells / 2);
     if (window->findChild<QAction*>("layer_surface")->isChecked())
         EXPECT_TRUE(window->snapshot().cgalVolume.has_value());
