@@ -1,4 +1,4 @@
-// Not run by ctest: how interactive the window is on drops-38 and blob-1000 (window issue, item 7). Under
+// Not run by ctest: how interactive the window is on drops-38, blob-1000 and cloud-10k (window issue, item 7). Under
 // xvfb-run, per scene and window size (a laptop's or projector's 1280 x 720, and 1500 x 950): the time from
 // opening the file to the first picture, the drag rate (a ball moved
 // through the mouse's path: edit, re-solve, preview snapshot, render) and the playback rate once the
@@ -130,7 +130,8 @@ int main(int argc, char** argv)
             scenes.push_back(QString::fromLocal8Bit(argv[i]));
     }
     if (scenes.empty())
-        scenes = {METAVOL_DATA_DIR "/drops-38.json", METAVOL_DATA_DIR "/blob-1000.json"};
+        scenes = {METAVOL_DATA_DIR "/drops-38.json", METAVOL_DATA_DIR "/blob-1000.json",
+                  METAVOL_DATA_DIR "/cloud-10k.json"};
     if (sizes.empty())
         sizes = {QSize(1280, 720), QSize(1500, 950)};
     std::printf("%-12s %6s %10s %14s %18s %20s %6s\n", "scene", "balls", "window", "first picture", "drag (updates/s)",
