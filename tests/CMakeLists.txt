@@ -119,7 +119,9 @@ if(TARGET metavol_ui)
     METAVOL_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/ui/baselines")
   gtest_discover_tests(metavol_ui_tests PROPERTIES LABELS ui TIMEOUT 60 DISCOVERY_TIMEOUT 60)
   # Not run by ctest: the window's first picture, drag and playback rates on drops-38 and blob-1000.
-  add_executable(metavol_window_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/window_bench.cpp)
+  add_executable(metavol_window_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/window_bench.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/scene_family.cpp)
+  target_include_directories(metavol_window_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(metavol_window_bench PRIVATE metavol_ui Qt5::Widgets VTK::GUISupportQt)
   target_compile_definitions(metavol_window_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   # The window on a projector's and a large screen, decorated by a window manager (openbox).

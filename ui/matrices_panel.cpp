@@ -77,10 +77,41 @@ QWidget* makeTable(const Grid& g, QWidget* parent)
     return table;
 }
 
-// A large matrix as pixels; the value under the mouse in a tool tip.
-class MatrixImage : public QLabel {
+// A matrix as pixels, magnified to about 640 pixels a side; what lies under the mouse in a tool tip.
+class MatrixPicture : public QLabel {
 public:
-    MatrixImage(Grid grid, QWidget* parent) : QLabel(parent), grid_(std::move(grid))
+    explicit MatrixPicture(QWidget* parent) : QLabel(parent)
+    {
+        setMouseTracking(true);
+        setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    }
+
+protected:
+    void showImage(const QImage& image)
+    {
+        rows_ = image.height();
+        columns_ = image.width();
+        scale_ = std::max(1, 640 / std::max({rows_, columns_, 1}));
+        setPixmap(QPixmap::fromImage(image.scaled(columns_ * scale_, rows_ * scale_)));
+    }
+    // The tool tip of pixel (r, c), inside the image.
+    virtual QString entryAt(int r, int c) const = 0;
+
+    void mouseMoveEvent(QMouseEvent* e) override
+    {
+        const int r = e->pos().y() / scale_, c = e->pos().x() / scale_;
+        if (r >= 0 && c >= 0 && r < rows_ && c < columns_)
+            QToolTip::showText(e->globalPos(), entryAt(r, c), this);
+    }
+
+private:
+    int rows_ = 0, columns_ = 0, scale_ = 1;
+};
+
+// A large matrix, a pixel an entry.
+class MatrixImage : public MatrixPicture {
+public:
+    MatrixImage(Grid grid, QWidget* parent) : MatrixPicture(parent), grid_(std::move(grid))
     {
         const int rows = int(grid_.rowLabels.size()), columns = int(grid_.columnLabels.size());
         double hi = 0;
@@ -91,35 +122,26 @@ public:
         for (int r = 0; r < rows; ++r)
             for (int c = 0; c < columns; ++c)
                 image.setPixelColor(c, r, heat(hi > 0 ? grid_.value[size_t(r)][size_t(c)] / hi : 0));
-        scale_ = std::max(1, 640 / std::max(rows, columns));
-        setPixmap(QPixmap::fromImage(image.scaled(columns * scale_, rows * scale_)));
-        setMouseTracking(true);
-        setAlignment(Qt::AlignLeft | Qt::AlignTop);
+        showImage(image);
     }
 
 protected:
-    void mouseMoveEvent(QMouseEvent* e) override
+    QString entryAt(int r, int c) const override
     {
-        const int r = e->pos().y() / scale_, c = e->pos().x() / scale_;
-        if (r >= 0 && c >= 0 && size_t(r) < grid_.rowLabels.size() && size_t(c) < grid_.columnLabels.size())
-            QToolTip::showText(
-                e->globalPos(),
-                QString("row %1, column %2: %3")
-                    .arg(grid_.rowLabels[size_t(r)], grid_.columnLabels[size_t(c)], grid_.text[size_t(r)][size_t(c)]),
-                this);
+        return QString("row %1, column %2: %3")
+            .arg(grid_.rowLabels[size_t(r)], grid_.columnLabels[size_t(c)], grid_.text[size_t(r)][size_t(c)]);
     }
 
 private:
     Grid grid_;
-    int scale_ = 1;
 };
 
-// A of a big frame as pixels: each pixel a block of rows and columns, shaded by its share of ones, so the
-// image stays within kMaxImageSide pixels a side and its memory O(N + edges) for any N (a dense grid of
-// 10,000 balls' A was 10^8 entries, gigabytes). The tool tip names the block and its count.
-class AdjacencyImage : public QLabel {
+// A of a big frame: each pixel a block of rows and columns, shaded by its share of ones, so the image stays
+// within kMaxImageSide pixels a side and its memory O(N + edges) for any N (a dense grid of 10,000 balls'
+// A was 10^8 entries, gigabytes). The tool tip names the block and its count.
+class AdjacencyImage : public MatrixPicture {
 public:
-    AdjacencyImage(const MetaballGraph& graph, QWidget* parent) : QLabel(parent), balls_(graph.balls)
+    AdjacencyImage(const MetaballGraph& graph, QWidget* parent) : MatrixPicture(parent), balls_(graph.balls)
     {
         constexpr size_t kMaxImageSide = 1024;
         block_ = std::max<size_t>(1, (balls_ + kMaxImageSide - 1) / kMaxImageSide);
@@ -137,27 +159,19 @@ public:
                 // Any edge shows: a block of a sparse graph holds few ones among block^2 entries.
                 image.setPixel(c, r, heat(k == 0 ? 0.0 : 0.35 + 0.65 * double(k) / full).rgb());
             }
-        scale_ = std::max(1, 640 / side_);
-        setPixmap(QPixmap::fromImage(image.scaled(side_ * scale_, side_ * scale_)));
-        setMouseTracking(true);
-        setAlignment(Qt::AlignLeft | Qt::AlignTop);
+        showImage(image);
     }
 
 protected:
-    void mouseMoveEvent(QMouseEvent* e) override
+    QString entryAt(int r, int c) const override
     {
-        const int r = e->pos().y() / scale_, c = e->pos().x() / scale_;
-        if (r < 0 || c < 0 || r >= side_ || c >= side_)
-            return;
         const auto range = [&](int b) {
             const size_t first = size_t(b) * block_, last = std::min(balls_, first + block_) - 1;
             return first == last ? QString::number(first) : QString("%1 to %2").arg(first).arg(last);
         };
         const uint32_t k = ones_[pixel(size_t(r), size_t(c))];
-        QToolTip::showText(e->globalPos(),
-                           block_ == 1 ? QString("row %1, column %2: %3").arg(range(r), range(c)).arg(k)
-                                       : QString("rows %1, columns %2: %3 ones").arg(range(r), range(c)).arg(k),
-                           this);
+        return block_ == 1 ? QString("row %1, column %2: %3").arg(range(r), range(c)).arg(k)
+                           : QString("rows %1, columns %2: %3 ones").arg(range(r), range(c)).arg(k);
     }
 
 private:
@@ -166,7 +180,6 @@ private:
     size_t balls_ = 0;
     size_t block_ = 1;
     int side_ = 0;
-    int scale_ = 1;
     std::vector<uint32_t> ones_; // per pixel
 };
 

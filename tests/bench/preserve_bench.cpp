@@ -23,19 +23,6 @@ namespace {
 
 using namespace mv;
 
-// blob-1000 with every 100th ball drifting 0.15 per frame along x: a few moving balls in one large set.
-Scene movingBlob(int frames)
-{
-    Scene scene = test::loadData("blob-1000.json");
-    scene.animation.frames = frames;
-    for (int b = 0; b < 1000; b += 100) {
-        const Vec3 c = scene.balls[size_t(b)].center;
-        scene.animation.tracks.push_back(
-            Track{b, {TrackKey{0, c}, TrackKey{frames - 1, c + Vec3(0.15 * (frames - 1), 0, 0)}}});
-    }
-    return scene;
-}
-
 // Long animations for the target rule: Fig. 3's V4 swings to and fro 20 times (S1's volume goes up and down),
 // and a drop of drops-38 bobs, leaving the sheet and joining it again 5 times (sets split and merge).
 Scene swingingV4(int swings)
@@ -188,7 +175,7 @@ int main(int argc, char** argv)
         limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(threads));
 
     const Scene drops = test::loadData("drops-38.json");
-    const Scene blob = movingBlob(blobFrames);
+    const Scene blob = test::movingBlob(blobFrames);
     std::printf("tolerance 1e-4, %d thread(s); global mode (the scenes' preserve block), R and q controlled\n",
                 threads);
     std::printf(

@@ -212,4 +212,16 @@ std::vector<FamilyScene> sceneFamily(bool large)
     return f;
 }
 
+Scene movingBlob(int frames)
+{
+    Scene scene = test::loadData("blob-1000.json");
+    scene.animation.frames = frames;
+    for (int b = 0; b < 1000; b += 100) {
+        const Vec3 c = scene.balls[size_t(b)].center;
+        scene.animation.tracks.push_back(
+            Track{b, {TrackKey{0, c}, TrackKey{frames - 1, c + Vec3(0.15 * (frames - 1), 0, 0)}}});
+    }
+    return scene;
+}
+
 } // namespace mv::test

@@ -31,6 +31,9 @@ std::vector<FamilyScene> sceneFamily(bool large);
 // 7, 6, 6, 4 (the row of 7 on the x axis, centred on the origin); R = 1, q = 1, T0 = 0.3.
 std::vector<Ball> hexagonalSheet();
 
+// blob-1000 with every 100th ball drifting 0.15 per frame along x: a few moving balls in one large set.
+Scene movingBlob(int frames);
+
 // The accuracy issue's pinch-off scene: a sheet of columns x rows Murakami balls on z = 0 at spacing 0.9,
 // R = 1, q = 1, T0 = 0.3, from which the given balls (index = column * rows + row) fall 4.5 units along -z
 // over 30 frames and pinch off.

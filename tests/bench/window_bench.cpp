@@ -1,13 +1,16 @@
-// Not run by ctest: how interactive the window is on drops-38, blob-1000 and cloud-10k (window issue, item 7). Under
-// xvfb-run, per scene and window size (a laptop's or projector's 1280 x 720, and 1500 x 950): the time from
-// opening the file to the first picture, the drag rate (a ball moved
-// through the mouse's path: edit, re-solve, preview snapshot, render) and the playback rate once the
-// preserved series is computed (the Play button at its fastest speed: each frame's preview and render). The machine's
-// load average is printed beside, since a busy 2-core machine halves every rate.
+// Not run by ctest: how interactive the window is (window issue, item 7) on drops-38, blob-1000, an animated
+// copy of blob-1000 (every 100th ball moving, for playback: the bundled one has one frame) and cloud-10k.
+// Under xvfb-run, per scene and window size (a laptop's or projector's 1280 x 720, and 1500 x 950): the time
+// from opening the file to the first picture, the drag rate (a ball moved through the mouse's path: edit,
+// re-solve, preview snapshot, render) and the playback rate once the preserved series is computed (the Play
+// button at its fastest speed: each frame's preview and render). The machine's load average is printed
+// beside, since a busy 2-core machine halves every rate.
 //   xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/metavol_window_bench [--steps N] [--size WxH ...]
 //   [SCENE.json ...]
 // On llvmpipe a frame's drawing and Qt's compositing of the window cost in proportion to its pixels, so the
 // rates fall with the window's size.
+#include "bench/scene_family.h"
+#include "scene/scene_io.h"
 #include "ui/drag_rate.h"
 #include "ui/main_window.h"
 #include "ui/series_worker.h"
@@ -22,6 +25,7 @@
 #include <QSize>
 #include <QStringList>
 #include <QSurfaceFormat>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <QUndoStack>
 
@@ -34,6 +38,7 @@
 namespace {
 
 constexpr int kSeriesWaitMs = 600000;
+constexpr int kMovingBlobFrames = 20;
 
 struct Row {
     std::string scene;
@@ -132,9 +137,16 @@ int main(int argc, char** argv)
     if (scenes.empty())
         scenes = {METAVOL_DATA_DIR "/drops-38.json", METAVOL_DATA_DIR "/blob-1000.json",
                   METAVOL_DATA_DIR "/cloud-10k.json"};
+    // blob-1000 has one frame; its playback is measured on the preserve bench's animated copy.
+    QTemporaryDir dir;
+    if (scenes.size() == 3) {
+        const QString moving = dir.filePath("blob-1000-moving.json");
+        mv::writeScene(mv::test::movingBlob(kMovingBlobFrames), moving.toStdString());
+        scenes.insert(scenes.begin() + 2, moving);
+    }
     if (sizes.empty())
         sizes = {QSize(1280, 720), QSize(1500, 950)};
-    std::printf("%-12s %6s %10s %14s %18s %20s %6s\n", "scene", "balls", "window", "first picture", "drag (updates/s)",
+    std::printf("%-17s %6s %10s %14s %18s %20s %6s\n", "scene", "balls", "window", "first picture", "drag (updates/s)",
                 "playback (frames/s)", "load");
     for (const QString& s : scenes)
         for (const QSize& size : sizes) {
@@ -143,7 +155,7 @@ int main(int argc, char** argv)
             const std::string playback =
                 r.playback < 0 ? "(one frame)" : QString::number(r.playback, 'f', 1).toStdString();
             const std::string window = QString("%1x%2").arg(r.window.width()).arg(r.window.height()).toStdString();
-            std::printf("%-12s %6zu %10s %12.2f s %18.1f %20s %6s\n", r.scene.c_str(), r.balls, window.c_str(),
+            std::printf("%-17s %6zu %10s %12.2f s %18.1f %20s %6s\n", r.scene.c_str(), r.balls, window.c_str(),
                         r.firstPicture, r.drag, playback.c_str(), (before + "-" + loadAverage()).toStdString().c_str());
             std::fflush(stdout);
         }
