@@ -6,6 +6,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace mv::ui {
@@ -34,7 +35,7 @@ BallsPanel::BallsPanel(QWidget* parent) : QWidget(parent), table_(new QTableWidg
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(table_);
     table_->setColumnCount(ColumnCount);
-    table_->setHorizontalHeaderLabels({"#", "x", "y", "z", "R", "q", "weight", "set"});
+    table_->setHorizontalHeaderLabels({"#", "x", "y", "z", "R", "q", "weight", "set", "half-axis"});
     table_->verticalHeader()->hide();
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
     table_->horizontalHeader()->setStretchLastSection(true);
@@ -77,6 +78,9 @@ void BallsPanel::setSnapshot(const FrameSnapshot& snapshot, const std::vector<do
             row.fill(std::nan(""));
     }
     table_->setColumnHidden(Weight, weights.empty());
+    const bool capsules =
+        std::any_of(snapshot.balls.begin(), snapshot.balls.end(), [](const Ball& b) { return b.isCapsule(); });
+    table_->setColumnHidden(Axis, !capsules);
     // Only changed values are formatted: a drag updates the table at every mouse move, and 10,000 rows of
     // numbers cost more to format than the rest of the update.
     auto set = [this](int r, int c, double v) {
@@ -103,11 +107,26 @@ void BallsPanel::setSnapshot(const FrameSnapshot& snapshot, const std::vector<do
             setItem->setBackground(toQColor(setColour(s)));
             setItem->setForeground(Qt::white);
         }
+        if (capsules)
+            showAxis(r, b);
     }
     // Adjusted R and q have more digits than the file's; small tables follow them.
     if (reshaped || rows <= 200)
         table_->resizeColumnsToContents();
     filling_ = false;
+}
+
+// The segment is centre +- axis; it moves with the centre and does not turn (not editable here).
+void BallsPanel::showAxis(int row, const Ball& b)
+{
+    const QString text = b.isCapsule() ? QString("%1, %2, %3")
+                                             .arg(b.axis.x(), 0, 'g', 6)
+                                             .arg(b.axis.y(), 0, 'g', 6)
+                                             .arg(b.axis.z(), 0, 'g', 6)
+                                       : QString("point");
+    QTableWidgetItem* item = table_->item(row, Axis);
+    if (item->text() != text)
+        item->setText(text);
 }
 
 void BallsPanel::selectBall(int ball)

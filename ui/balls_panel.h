@@ -10,7 +10,8 @@ class QTableWidget;
 
 namespace mv::ui {
 
-// The balls of the current frame: centre, R and q are editable; weight and set are shown.
+// The balls of the current frame: centre, R and q are editable; weight, set and a capsule's half-axis (in
+// frames with capsules) are shown.
 class BallsPanel : public QWidget {
     Q_OBJECT
 public:
@@ -21,7 +22,7 @@ public:
     void selectBall(int ball);
     QTableWidget* table() const { return table_; }
 
-    enum Column { Index, X, Y, Z, Radius, Density, Weight, Set, ColumnCount };
+    enum Column { Index, X, Y, Z, Radius, Density, Weight, Set, Axis, ColumnCount };
 
 signals:
     // A cell of an editable column was changed by the user to value.
@@ -29,6 +30,8 @@ signals:
     void ballSelected(int ball);
 
 private:
+    void showAxis(int row, const Ball& ball);
+
     QTableWidget* table_;
     bool filling_ = false;
     std::vector<std::array<double, ColumnCount>> shown_; // each cell's value as its text shows it; NaN: none yet

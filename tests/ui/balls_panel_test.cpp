@@ -1,0 +1,48 @@
+// The balls panel: a capsule's half-axis is shown beside its centre, R and q, in frames that have capsules,
+// and the column stays out of the way in frames of point balls.
+#include "ui_test_support.h"
+
+#include "ui/balls_panel.h"
+
+#include <QTableWidget>
+
+#include <gtest/gtest.h>
+
+namespace mv::ui {
+namespace {
+
+FrameSnapshot frameOf(const std::vector<Ball>& balls)
+{
+    FrameSnapshot s;
+    s.balls = balls;
+    s.setOf.assign(balls.size(), 0);
+    return s;
+}
+
+Ball ballAt(const Vec3& c, const Vec3& axis = Vec3::Zero())
+{
+    Ball b;
+    b.center = c;
+    b.radius = 1;
+    b.density = 1;
+    b.axis = axis;
+    return b;
+}
+
+TEST(BallsPanel, ShowsACapsulesHalfAxisOnlyInFramesWithCapsules)
+{
+    test::ensureApplication();
+    BallsPanel panel;
+    QTableWidget* table = panel.table();
+    panel.setSnapshot(frameOf({ballAt(Vec3(0, 0, 0), Vec3(1.5, 0, 0)), ballAt(Vec3(3, 0, 0))}));
+    EXPECT_FALSE(table->isColumnHidden(BallsPanel::Axis));
+    EXPECT_EQ(table->item(0, BallsPanel::Axis)->text(), "1.5, 0, 0");
+    EXPECT_EQ(table->item(1, BallsPanel::Axis)->text(), "point");
+    EXPECT_FALSE(table->item(0, BallsPanel::Axis)->flags() & Qt::ItemIsEditable);
+    // The same table on a frame of point balls.
+    panel.setSnapshot(frameOf({ballAt(Vec3(0, 0, 0)), ballAt(Vec3(3, 0, 0))}));
+    EXPECT_TRUE(table->isColumnHidden(BallsPanel::Axis));
+}
+
+} // namespace
+} // namespace mv::ui
