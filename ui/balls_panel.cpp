@@ -119,11 +119,10 @@ void BallsPanel::setSnapshot(const FrameSnapshot& snapshot, const std::vector<do
 // The segment is centre +- axis; it moves with the centre and does not turn (not editable here).
 void BallsPanel::showAxis(int row, const Ball& b)
 {
-    const QString text = b.isCapsule() ? QString("%1, %2, %3")
-                                             .arg(b.axis.x(), 0, 'g', 6)
-                                             .arg(b.axis.y(), 0, 'g', 6)
-                                             .arg(b.axis.z(), 0, 'g', 6)
-                                       : QString("point");
+    const QString text =
+        b.isCapsule()
+            ? QString("%1, %2, %3").arg(b.axis.x(), 0, 'g', 6).arg(b.axis.y(), 0, 'g', 6).arg(b.axis.z(), 0, 'g', 6)
+            : QString("point");
     QTableWidgetItem* item = table_->item(row, Axis);
     if (item->text() != text)
         item->setText(text);
