@@ -133,7 +133,7 @@ void BallActors::build(const FrameSnapshot& snapshot)
     vtkNew<vtkPoints> points;
     const vtkSmartPointer<vtkPolyData> centres = centreGlyphs(balls, ballColours, points, false);
     static_cast<vtkGlyph3DMapper*>(centres_->GetMapper())->SetInputData(centres);
-    hasCapsules_ = std::any_of(balls.begin(), balls.end(), [](const Ball& b) { return b.isCapsule(); });
+    hasCapsules_ = anyCapsule(balls);
     if (hasCapsules_) {
         // Capsules are drawn as capsules: the spheres' glyphs take the point balls only.
         vtkNew<vtkPoints> pointBalls;

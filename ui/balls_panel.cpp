@@ -78,8 +78,7 @@ void BallsPanel::setSnapshot(const FrameSnapshot& snapshot, const std::vector<do
             row.fill(std::nan(""));
     }
     table_->setColumnHidden(Weight, weights.empty());
-    const bool capsules =
-        std::any_of(snapshot.balls.begin(), snapshot.balls.end(), [](const Ball& b) { return b.isCapsule(); });
+    const bool capsules = anyCapsule(snapshot.balls);
     table_->setColumnHidden(Axis, !capsules);
     // Only changed values are formatted: a drag updates the table at every mouse move, and 10,000 rows of
     // numbers cost more to format than the rest of the update.

@@ -44,9 +44,8 @@ std::vector<Entry> legendEntries(const FrameSnapshot& snapshot, const LayerSet& 
             entries.push_back({"... " + std::to_string(snapshot.sets.size() - listed) + " more sets", {0.5, 0.5, 0.5}});
     }
     if (layers[Layer::Edges]) {
-        const bool capsules =
-            std::any_of(snapshot.balls.begin(), snapshot.balls.end(), [](const Ball& b) { return b.isCapsule(); });
-        entries.push_back({capsules ? "edge: influence regions overlap" : "edge: spheres overlap", kEdgeColour});
+        entries.push_back(
+            {anyCapsule(snapshot.balls) ? "edge: influence regions overlap" : "edge: spheres overlap", kEdgeColour});
     }
     if (layers[Layer::Octree]) {
         const auto [coarsest, finest] = levels;

@@ -35,7 +35,7 @@ Field::Field(std::vector<Ball> balls, const Kernel& kernel, double threshold)
         if (!b.isCapsule())
             continue;
         // Widened past the roundings of the culling's distances: a box that meets the region is never dropped.
-        const double reach = (b.radius + b.axis.norm()) * (1 + 0x1p-40);
+        const double reach = b.reach() * (1 + 0x1p-40);
         arrays_.reachSq[i] = reach * reach;
     }
 }

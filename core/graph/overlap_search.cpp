@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace mv {
 
@@ -108,7 +109,7 @@ public:
     {
         reach_.reserve(balls.size());
         for (const Ball& b : balls)
-            reach_.push_back(b.radius + b.axis.norm());
+            reach_.push_back(b.reach());
     }
 
     bool among(const std::vector<uint32_t>& ids) const
@@ -170,8 +171,7 @@ private:
 bool forEachOverlap(const std::vector<Ball>& balls, const std::function<bool(uint32_t, uint32_t)>& fn)
 {
     std::vector<uint32_t> all(balls.size());
-    for (uint32_t i = 0; i < all.size(); ++i)
-        all[i] = i;
+    std::iota(all.begin(), all.end(), 0u);
     return Search(balls, fn).among(all);
 }
 

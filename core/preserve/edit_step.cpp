@@ -1,7 +1,7 @@
 #include "preserve/edit_step.h"
 
 #include "field/kernel.h"
-#include "preserve/set_volume.h"
+#include "preserve/set_solve.h"
 
 #include <algorithm>
 #include <cmath>
@@ -50,11 +50,7 @@ PreserveOptions previewOptions(PreserveOptions options, double leafEdge, const S
 {
     constexpr double kPreviewLatticeFactor = 4.0;
     options.measureLeaf = LeafRule::Linear;
-    SetVolumeOptions probe;
-    probe.eps = kPreviewLatticeFactor * leafEdge;
-    probe.leaf = options.measureLeaf;
-    probe.cellBudget = options.cellBudget;
-    probe.meter = options.meter;
+    const SetVolumeOptions probe = setMeasure(options, kPreviewLatticeFactor * leafEdge);
     const double cells = double(setVolume(frame, kernelByName(scene.kernel), scene.threshold, probe).cells);
     // Visited cells lie mostly along the surface, so they fall at least as fast as eps^-2: the square root
     // brings a frame past the budget to it or below.

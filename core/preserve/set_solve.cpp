@@ -44,13 +44,21 @@ WeightOptions weightOptions(const PreserveOptions& o)
 
 } // namespace
 
+SetVolumeOptions setMeasure(const PreserveOptions& options, double eps)
+{
+    SetVolumeOptions v;
+    v.eps = eps;
+    v.cellBudget = options.cellBudget;
+    v.meter = options.meter;
+    v.leaf = options.measureLeaf;
+    return v;
+}
+
 SetSolver::SetSolver(const Kernel& kernel, double threshold, const PreserveOptions& options)
     : kernel_(kernel), threshold_(threshold), options_(options),
-      tolerance_(kSolverShareOfTolerance * options.solver.tolerance)
+      tolerance_(kSolverShareOfTolerance * options.solver.tolerance),
+      volume_(setMeasure(options, SetVolumeOptions{}.eps)) // its lattice comes with chooseLattice
 {
-    volume_.cellBudget = options.cellBudget;
-    volume_.meter = options.meter;
-    volume_.leaf = options.measureLeaf;
 }
 
 double SetSolver::chooseLattice(const std::vector<Ball>& frame0)

@@ -1,5 +1,7 @@
 #include "scene/scene.h"
 
+#include <algorithm>
+
 namespace mv {
 
 namespace {
@@ -24,12 +26,14 @@ Vec3 centerOnTrack(const Track& track, int frame)
 
 } // namespace
 
+bool anyCapsule(const std::vector<Ball>& balls)
+{
+    return std::any_of(balls.begin(), balls.end(), [](const Ball& b) { return b.isCapsule(); });
+}
+
 bool Scene::hasCapsules() const
 {
-    for (const Ball& b : balls)
-        if (b.isCapsule())
-            return true;
-    return false;
+    return anyCapsule(balls);
 }
 
 std::vector<Ball> Scene::ballsAtFrame(int frame) const

@@ -17,7 +17,12 @@ struct Ball {
     Vec3 axis = Vec3::Zero(); // a_i, a capsule's half-axis (scene units); zero for a point ball
 
     bool isCapsule() const { return axis != Vec3::Zero(); }
+    // The radius about the centre of a sphere that holds the influence region: R, plus |a| for a capsule.
+    double reach() const { return radius + axis.norm(); }
 };
+
+// Whether some ball is a capsule.
+bool anyCapsule(const std::vector<Ball>& balls);
 
 struct TrackKey {
     int frame = 0;

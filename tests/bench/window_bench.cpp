@@ -130,19 +130,22 @@ int main(int argc, char** argv)
             steps = std::stoi(argv[++i]);
         } else if (a == "--size" && i + 1 < argc) {
             const QStringList wh = QString(argv[++i]).split('x');
-            sizes.emplace_back(wh.value(0).toInt(), wh.value(1).toInt());
+            const QSize size(wh.value(0).toInt(), wh.value(1).toInt());
+            if (wh.size() != 2 || size.width() <= 0 || size.height() <= 0) {
+                std::fprintf(stderr, "window_bench: --size %s: expected WIDTHxHEIGHT, e.g. 1280x720\n", argv[i]);
+                return 2;
+            }
+            sizes.push_back(size);
         } else
             scenes.push_back(QString::fromLocal8Bit(argv[i]));
     }
-    if (scenes.empty())
-        scenes = {METAVOL_DATA_DIR "/drops-38.json", METAVOL_DATA_DIR "/blob-1000.json",
-                  METAVOL_DATA_DIR "/cloud-10k.json"};
-    // blob-1000 has one frame; its playback is measured on the preserve bench's animated copy.
     QTemporaryDir dir;
-    if (scenes.size() == 3) {
+    if (scenes.empty()) {
+        // blob-1000 has one frame; its playback is measured on the preserve bench's animated copy.
         const QString moving = dir.filePath("blob-1000-moving.json");
         mv::writeScene(mv::test::movingBlob(kMovingBlobFrames), moving.toStdString());
-        scenes.insert(scenes.begin() + 2, moving);
+        scenes = {METAVOL_DATA_DIR "/drops-38.json", METAVOL_DATA_DIR "/blob-1000.json", moving,
+                  METAVOL_DATA_DIR "/cloud-10k.json"};
     }
     if (sizes.empty())
         sizes = {QSize(1280, 720), QSize(1500, 950)};
