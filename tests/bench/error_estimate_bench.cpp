@@ -1,9 +1,9 @@
 // metavol_error_estimate_bench: how far --rel-error's promise holds (not run by ctest). For every scene of the
 // benchmark family (tests/bench/scene_family.h) and targets 1e-3 to 1e-6 it runs error control and compares
 // the volume with the independent ray oracle's (tests/oracle), then prints per target: the worst ratio of
-// true to requested error, the share of runs whose estimated error covers the true one, the worst
-// under-estimate and the time. Exit 1 when some true error passes its target.
-// Usage: metavol_error_estimate_bench [--small] [--rows] [--certified] [NAME ...]
+// true to requested error, the share of runs whose true error lands in [target / 30, target], the share
+// whose estimated error covers the true one, the worst under-estimate and the time. Exit 1 when some true error passes
+// its target. Usage: metavol_error_estimate_bench [--small] [--rows] [--certified] [NAME ...]
 //   --small leaves out the scenes over 2,000 balls; --rows prints every run; NAME picks scenes by name.
 #include "bench/scene_family.h"
 #include "oracle/reference_cache.h"
@@ -26,9 +26,13 @@ namespace {
 using namespace mv;
 
 constexpr double kTargets[] = {1e-3, 1e-4, 1e-5, 1e-6};
+// A run asked for E should land with a true error in [E / kLandingWindow, E]: below it, the run refined
+// further than the request needed.
+constexpr double kLandingWindow = 30;
 
 struct Tally {
     int runs = 0, covered = 0, over = 0, unconverged = 0;
+    int landed = 0; // true error in [target / 30, target]: accurate enough, and not bought with needless work
     double worstRatio = 0, worstUnder = 1, seconds = 0;
 };
 
@@ -88,6 +92,7 @@ int main(int argc, char** argv)
             if (v.converged) {
                 t.worstRatio = std::max(t.worstRatio, error / target);
                 t.over += error > target;
+                t.landed += error <= target && error >= target / kLandingWindow;
             }
             if (estimate < error)
                 t.worstUnder = std::max(t.worstUnder, estimate > 0 ? error / estimate : INFINITY);
@@ -101,13 +106,14 @@ int main(int argc, char** argv)
             std::fflush(stdout);
         }
     }
-    std::printf("\n| target | runs | worst true / target | estimate covers | worst under-estimate | not converged | "
-                "time (s) |\n"
-                "|---|---|---|---|---|---|---|\n");
+    std::printf("\n| target | runs | worst true / target | true error in [E/%g, E] | estimate covers | "
+                "worst under-estimate | not converged | time (s) |\n"
+                "|---|---|---|---|---|---|---|---|\n",
+                kLandingWindow);
     int over = 0;
     for (const auto& [target, t] : tally) {
-        std::printf("| %.0e | %d | %.2f | %.0f %% | %.2fx | %d | %.1f |\n", target, t.runs, t.worstRatio,
-                    100.0 * t.covered / t.runs, t.worstUnder, t.unconverged, t.seconds);
+        std::printf("| %.0e | %d | %.2f | %.0f %% | %.0f %% | %.2fx | %d | %.1f |\n", target, t.runs, t.worstRatio,
+                    100.0 * t.landed / t.runs, 100.0 * t.covered / t.runs, t.worstUnder, t.unconverged, t.seconds);
         over += t.over;
     }
     return over > 0 ? 1 : 0;

@@ -1,8 +1,8 @@
-// The solver's benchmark (issue 3): per-frame solve time and volume evaluations at tolerance 1e-4, the paper's
-// bisection against the faster Illinois search, on drops-38 (Sect. 5) and on the 1000-ball blob with ten balls
-// moving. Goal: drops-38 at <= 40 ms per frame on 2 cores with <= 5 volume evaluations per solved set.
+// The solver's benchmark: per-frame solve time and volume evaluations at tolerance 1e-4, the paper's bisection
+// against the faster Illinois search, on drops-38 (Sect. 5), on the 1000-ball blob with ten balls moving and on
+// cloud-10k with a hundred moving; each row's true drift (the ray oracle) where the oracle can check it.
 //
-// Run: build/bin/metavol_preserve_bench [--threads N] [--frames-blob N]
+// Run: build/bin/metavol_preserve_bench [--threads N] [--frames-blob N] [--frames-cloud N]
 #include "bench/scene_family.h"
 #include "field/kernel.h"
 #include "oracle/reference_cache.h"
@@ -13,11 +13,14 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <memory>
 #include <string>
+#include <tuple>
+#include <vector>
 
 namespace {
 
@@ -110,12 +113,16 @@ TrueDrift trueDrift(const Scene& scene, double latticeRelError, PreserveMode mod
     return d;
 }
 
+// Scenes up to this many balls get the true drift of their rows: the ray oracle takes seconds on them.
+constexpr size_t kOracleBalls = 100;
+
 struct Row {
     std::string scene;
     std::string method;
     int frames = 0;
     long setFrames = 0, solved = 0, evaluations = 0, solvedEvaluations = 0;
     double meanMs = 0, maxMs = 0, cpuMs = 0, drift = 0, leafEdge = 0;
+    double trueDrift = NAN; // the last frame's true volume against frame 0's (the ray oracle), when checked
     int unreached = 0;
 };
 
@@ -130,12 +137,15 @@ Row measure(const std::string& name, const Scene& scene, SolverMethod method)
     PreservingAnimation animation(scene, o);
     double first = 0, seconds = 0;
     double cpuSeconds = 0;
+    std::vector<BallResult> firstBalls, lastBalls;
     while (!animation.finished()) {
         const std::clock_t cpuStart = std::clock(); // all threads' CPU time: what the frame costs on an idle machine
         const FrameResult f = animation.next();
         const double cpu = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
+        lastBalls = f.balls;
         if (f.frame == 0) {
             first = f.totalVolume;
+            firstBalls = f.balls;
             continue;
         }
         cpuSeconds += cpu;
@@ -156,6 +166,10 @@ Row measure(const std::string& name, const Scene& scene, SolverMethod method)
     row.meanMs = row.frames ? 1000 * seconds / row.frames : 0;
     row.cpuMs = row.frames ? 1000 * cpuSeconds / row.frames : 0;
     row.leafEdge = animation.leafEdge();
+    if (scene.balls.size() <= kOracleBalls) {
+        const double v0 = referenceVolume(scene, firstBalls);
+        row.trueDrift = (referenceVolume(scene, lastBalls) - v0) / v0;
+    }
     return row;
 }
 
@@ -163,12 +177,14 @@ Row measure(const std::string& name, const Scene& scene, SolverMethod method)
 
 int main(int argc, char** argv)
 {
-    int threads = 2, blobFrames = 6;
+    int threads = 2, blobFrames = 6, cloudFrames = 3;
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--threads"))
             threads = std::atoi(argv[i + 1]);
         else if (!std::strcmp(argv[i], "--frames-blob"))
             blobFrames = std::atoi(argv[i + 1]);
+        else if (!std::strcmp(argv[i], "--frames-cloud"))
+            cloudFrames = std::atoi(argv[i + 1]);
     }
     std::unique_ptr<tbb::global_control> limit;
     if (threads > 0)
@@ -176,20 +192,30 @@ int main(int argc, char** argv)
 
     const Scene drops = test::loadData("drops-38.json");
     const Scene blob = test::movingBlob(blobFrames);
+    const Scene cloud = test::movingCloud(cloudFrames);
     std::printf("tolerance 1e-4, %d thread(s); global mode (the scenes' preserve block), R and q controlled\n",
                 threads);
     std::printf(
         "| scene | solver | frames | leaf edge | ms/frame (mean) | ms/frame (max) | CPU ms/frame | solved set-frames | "
-        "evaluations per solved set | evaluations per set-frame | largest drift | missed |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-    for (const auto& [name, scene] : {std::pair<std::string, const Scene*>{"drops-38", &drops},
-                                      std::pair<std::string, const Scene*>{"blob-1000, 10 moving", &blob}})
-        for (SolverMethod m : {SolverMethod::Bisection, SolverMethod::Illinois}) {
+        "evaluations per solved set | evaluations per set-frame | largest drift | true drift | missed |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    // cloud-10k runs the default solver only: bisection there takes minutes a frame.
+    for (const auto& [name, scene, methods] :
+         {std::tuple<std::string, const Scene*, std::vector<SolverMethod>>{
+              "drops-38", &drops, {SolverMethod::Bisection, SolverMethod::Illinois}},
+          std::tuple<std::string, const Scene*, std::vector<SolverMethod>>{
+              "blob-1000, 10 moving", &blob, {SolverMethod::Bisection, SolverMethod::Illinois}},
+          std::tuple<std::string, const Scene*, std::vector<SolverMethod>>{
+              "cloud-10k, 100 moving", &cloud, {SolverMethod::Illinois}}})
+        for (SolverMethod m : methods) {
             const Row r = measure(name, *scene, m);
-            std::printf("| %s | %s | %d | %.4g | %.1f | %.1f | %.1f | %ld | %.2f | %.2f | %.2g | %d |\n",
+            char truth[32] = "—";
+            if (!std::isnan(r.trueDrift))
+                std::snprintf(truth, sizeof truth, "%.2g", r.trueDrift);
+            std::printf("| %s | %s | %d | %.4g | %.1f | %.1f | %.1f | %ld | %.2f | %.2f | %.2g | %s | %d |\n",
                         r.scene.c_str(), r.method.c_str(), r.frames, r.leafEdge, r.meanMs, r.maxMs, r.cpuMs, r.solved,
                         r.solved ? double(r.solvedEvaluations) / double(r.solved) : 0.0,
-                        r.setFrames ? double(r.evaluations) / double(r.setFrames) : 0.0, r.drift, r.unreached);
+                        r.setFrames ? double(r.evaluations) / double(r.setFrames) : 0.0, r.drift, truth, r.unreached);
             std::fflush(stdout);
         }
 

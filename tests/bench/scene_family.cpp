@@ -212,16 +212,31 @@ std::vector<FamilyScene> sceneFamily(bool large)
     return f;
 }
 
-Scene movingBlob(int frames)
+namespace {
+
+// The bundled scene with every 100th ball drifting 0.15 per frame along x.
+Scene everyHundredthDrifting(const std::string& file, int frames)
 {
-    Scene scene = test::loadData("blob-1000.json");
+    Scene scene = test::loadData(file);
     scene.animation.frames = frames;
-    for (int b = 0; b < 1000; b += 100) {
-        const Vec3 c = scene.balls[size_t(b)].center;
+    for (size_t b = 0; b < scene.balls.size(); b += 100) {
+        const Vec3 c = scene.balls[b].center;
         scene.animation.tracks.push_back(
-            Track{b, {TrackKey{0, c}, TrackKey{frames - 1, c + Vec3(0.15 * (frames - 1), 0, 0)}}});
+            Track{int(b), {TrackKey{0, c}, TrackKey{frames - 1, c + Vec3(0.15 * (frames - 1), 0, 0)}}});
     }
     return scene;
+}
+
+} // namespace
+
+Scene movingBlob(int frames)
+{
+    return everyHundredthDrifting("blob-1000.json", frames);
+}
+
+Scene movingCloud(int frames)
+{
+    return everyHundredthDrifting("cloud-10k.json", frames);
 }
 
 } // namespace mv::test

@@ -33,6 +33,8 @@ std::vector<Ball> hexagonalSheet();
 
 // blob-1000 with every 100th ball drifting 0.15 per frame along x: a few moving balls in one large set.
 Scene movingBlob(int frames);
+// cloud-10k with every 100th ball drifting the same way: 100 moving balls among 10,000.
+Scene movingCloud(int frames);
 
 // The accuracy issue's pinch-off scene: a sheet of columns x rows Murakami balls on z = 0 at spacing 0.9,
 // R = 1, q = 1, T0 = 0.3, from which the given balls (index = column * rows + row) fall 4.5 units along -z
