@@ -1,5 +1,5 @@
 // metavol mesh: the isosurface of one frame, written for other programs, with the cross-check of its volume
-// against the subdivision's (issue 4). Built only with the mesh module (VTK, CGAL).
+// against the subdivision's. Built only with the mesh module (VTK, CGAL).
 #ifdef METAVOL_WITH_MESH
 #include "command_common.h"
 #include "commands.h"

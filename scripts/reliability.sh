@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reliability checks (issue 6), run by scripts/test.sh after the main ctest:
+# Reliability checks (sanitizers and fuzzing), run by scripts/test.sh after the main ctest:
 #  (a) an ASan+UBSan build of core and the CLI (build-asan, no GUI) runs the core and CLI tests;
 #  (b) a libFuzzer build (build-fuzz, clang) replays the seed corpus, then fuzzes a copy of it for a bounded
 #      time; any crash fails the script, and the crashing input is kept in build-fuzz/crashes/ (add it to

@@ -95,7 +95,7 @@ if(TARGET metavol_mesh)
   gtest_discover_tests(metavol_mesh_tests PROPERTIES LABELS mesh DISCOVERY_TIMEOUT 60)
 
   # Not run by ctest: prints the extraction and cross-check times per frame.
-  # Issue 2's table: the subdivision against uniform sampling and the VTK pipeline at equal error.
+  # The subdivision against uniform sampling and the VTK pipeline at equal error.
   add_executable(metavol_volume_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/volume_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
   target_include_directories(metavol_volume_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(metavol_volume_bench PRIVATE metavol_mesh metavol_vtk_baseline metavol_baselines metavol_oracle)
@@ -106,7 +106,7 @@ if(TARGET metavol_mesh)
   target_compile_definitions(metavol_mesh_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
 
-# The window (issue 5): QtWidgets under Xvfb (scripts/test.sh runs ctest in xvfb-run) and render baselines.
+# The window: QtWidgets under Xvfb (scripts/test.sh runs ctest in xvfb-run) and render baselines.
 if(TARGET metavol_ui)
   find_package(Qt5 REQUIRED COMPONENTS Widgets Test)
   find_package(VTK REQUIRED COMPONENTS GUISupportQt)

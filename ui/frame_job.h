@@ -8,7 +8,7 @@ class QWidget;
 
 namespace mv::ui {
 
-// Computes a frame's snapshot off the GUI thread while the window stays live (issue 15). To its caller it is
+// Computes a frame's snapshot off the GUI thread while the window stays live. To its caller it is
 // a plain call that returns the snapshot. For the first half second it waits without processing events, as a
 // plain call would; after that a window-modal progress dialog names the part being computed and the kernel terms summed
 // so far, and its Cancel stops the frame's work: the frame is then drawn without the parts that were stopped, and its

@@ -59,7 +59,7 @@ LayerSet firstLayers();
 // A 25th of the command line's default (2e8 kernel terms): each part of a frame stays within a second or two.
 constexpr uint64_t kFrameTermBudget = kDefaultTermBudget / 25;
 
-// The work budget of one frame (issue 15): the octree picture, the volume and the isosurface each get their
+// The work budget of one frame: the octree picture, the volume and the isosurface each get their
 // own share of kernel terms, so that one costly part cannot leave the others without, and a stop request
 // (Cancel) reaches all three. A part its budget or Cancel stops is left out of the snapshot and named in its
 // notice; the frame is still drawn.

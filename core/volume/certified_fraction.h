@@ -13,7 +13,7 @@ struct BoxRefinement {
     double width = 1;
 };
 
-// A certified enclosure [lo, hi] of the fraction of the cell where F > 0 (issue 14, docs/method.md
+// A certified enclosure [lo, hi] of the fraction of the cell where F > 0 (docs/method.md
 // "Certified bounds"). F is modelled about a box's centre c by Taylor's theorem in integral form: for every x
 // with c + x in the box,
 //     F(c + x) = F(c) + g . x + integral_0^1 (1 - t) x^T H(c + t x) x dt,

@@ -1,4 +1,4 @@
-// metavol_mesh_bench: extraction and cross-check time per frame (issue 4's benchmark table), not run by ctest.
+// metavol_mesh_bench: extraction and cross-check time per frame (docs/benchmarks.md, "Surfaces"), not run by ctest.
 // Usage: metavol_mesh_bench [resolution ...]   (default 64 128 256)
 // The cross-check is crossCheckSurface: CGAL (Surface_mesh, is_closed, connected components, PMP::volume),
 // vtkMassProperties, the extraction error model (which extracts a second time at twice the cell edge) and the

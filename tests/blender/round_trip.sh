@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The Blender round trip with Debian's blender (issue 13): a .blend of twelve elements (two of them capsules)
+# The Blender round trip with Debian's blender: a .blend of twelve elements (two of them capsules)
 # whose drops pull away from a body goes through metavol_export.py, `metavol animate --params` and metavol_import.py, and then:
 # - the exported centres, radii, stiffnesses and capsule axes match the elements at every frame (against
 #   centres and axes the builder computed in plain arithmetic, not from Blender's matrices);

@@ -1,4 +1,4 @@
-// The bad-input table (issue 6): every untrusted input the command line may meet, with the exact message it
+// The bad-input table: every untrusted input the command line may meet, with the exact message it
 // must give on stderr, its exit code (2 bad input, 1 an output that cannot be written, 0 where the input is
 // odd but valid), and the promise that nothing is left behind in the scene's directory.
 #include "cli/cli_support.h"

@@ -1,4 +1,4 @@
-// Determinism (issue 6, CLI.md "gives the same numbers for any N"): the same scene gives byte-identical
+// Determinism (docs/cli.md: "gives the same numbers for any N"): the same scene gives byte-identical
 // results across runs and across --threads 1 and --threads 2, the timing column and key aside.
 #include "cli/cli_support.h"
 #include "test_support.h"

@@ -1,4 +1,4 @@
-// metavol mesh and metavol animate --export against docs/cli.md (issue 4). Skipped in a build without the
+// metavol mesh and metavol animate --export against docs/cli.md. Skipped in a build without the
 // mesh module.
 #include "cli/cli_support.h"
 #include "test_support.h"

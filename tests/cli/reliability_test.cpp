@@ -1,4 +1,4 @@
-// Bounded work and clean failure (issue 15): budgets on kernel terms and edges, bounded reads of devices and
+// Bounded work and clean failure: budgets on kernel terms and edges, bounded reads of devices and
 // FIFOs, atomic writes beside the target (never through $TMPDIR), stale temporaries removed, multi-file outputs
 // whole or absent, Ctrl+C, and meshes at the extremes of the documented magnitudes.
 #include "cli/cli_support.h"

@@ -1,4 +1,4 @@
-// libFuzzer target (issue 6): bytes -> mv::parseScene; a scene that parses runs a bounded subdivision volume
+// libFuzzer target: bytes -> mv::parseScene; a scene that parses runs a bounded subdivision volume
 // and the metaball graph, and the results are checked for what must hold on any valid scene. A bad file may
 // only ever throw InputError; any other exception, a sanitizer report or a broken invariant is a crash.
 #include "error.h"

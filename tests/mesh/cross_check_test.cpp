@@ -1,4 +1,4 @@
-// The cross-check of issue 4: every volume the core reports against the CGAL volume of the extracted surface,
+// The surface cross-check: every volume the core reports against the CGAL volume of the extracted surface,
 // and the surfaces against the metaball graph's components (Sect. 4.1, Figs. 3 and 4).
 #include "test_support.h"
 

@@ -153,7 +153,8 @@ TEST(SampleGrid, PadsEverySideAndRefusesWhatPassesTheBudget)
     EXPECT_THROW(sampleGrid(bounds, o), BudgetError);
 }
 
-// The plain VTK pipeline (issue 2's baseline) measures what the module's extraction and vtkMassProperties do.
+// The plain VTK pipeline (metavol_volume_bench's baseline) measures what the module's extraction and
+// vtkMassProperties do.
 TEST(VtkPipelineVolume, MatchesExtractionAndMassProperties)
 {
     const Scene scene = test::loadData("sphere-murakami.json");

@@ -1,4 +1,4 @@
-// Exports (issue 4): each format written with VTK's writer and read back with VTK's reader, the time series
+// Exports: each format written with VTK's writer and read back with VTK's reader, the time series
 // parsed, the scene of a frame loaded again, the volumes CSV.
 #include "test_support.h"
 

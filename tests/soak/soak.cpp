@@ -1,4 +1,4 @@
-// Soak (issue 6): runs a scene's animation for many frames headless, the tracks played forward and back
+// Soak: runs a scene's animation for many frames headless, the tracks played forward and back
 // (ping-pong) as often as needed, and reports resident memory at the start and the end and the volume drift.
 // Not a ctest test: it runs for minutes. Usage: metavol_soak [SCENE] [FRAMES] [THREADS]
 // (defaults: data/drops-38.json, 10000, all cores).

@@ -1,4 +1,4 @@
-// Capsules drawn as capsules (issue 13): the capsule surfaces lie at R from their segment, turned onto the
+// Capsules drawn as capsules: the capsule surfaces lie at R from their segment, turned onto the
 // axis, and the window picks a capsule where it is drawn.
 #include "ui_test_support.h"
 

@@ -1,4 +1,4 @@
-// A frame of the window on a work budget (issue 15): each part that passes its share, or that Cancel stops, is
+// A frame of the window on a work budget: each part that passes its share, or that Cancel stops, is
 // left out and named, the frame is still drawn with its root cube, and the computation runs off the GUI thread.
 #include "ui_test_support.h"
 

@@ -1,4 +1,4 @@
-// The window (issue 5): it opens on the default scene, each layer toggles, undo restores the scene exactly,
+// The window: it opens on the default scene, each layer toggles, undo restores the scene exactly,
 // open then save round-trips the file, a bad file leaves the scene untouched.
 #include "ui_test_support.h"
 
@@ -216,7 +216,7 @@ TEST_F(MainWindowTest, ABadFileIsReportedAndLeavesTheSceneUntouched)
     EXPECT_EQ(window->snapshot().balls.size(), 5u);
 }
 
-// Issue 15: 4,500 coincident balls have 10.1 million overlapping pairs, past the graph's edge budget. The
+// Work budgets: 4,500 coincident balls have 10.1 million overlapping pairs, past the graph's edge budget. The
 // frame is still drawn, with its one set found without edges, and the status bar says what was left out.
 TEST_F(MainWindowTest, AGraphPastTheEdgeBudgetLeavesOutTheEdgesAndSaysSo)
 {
@@ -246,7 +246,7 @@ TEST_F(MainWindowTest, AGraphPastTheEdgeBudgetLeavesOutTheEdgesAndSaysSo)
         EXPECT_TRUE(notice->text().contains("volume not computed")) << notice->text().toStdString();
 }
 
-// Issue 15: the window's preservation runs on a work budget like the command line's. Past it the worker
+// Work budgets: the window's preservation runs on a work budget like the command line's. Past it the worker
 // fails with the budget's message (the window shows it) instead of running on.
 TEST(SeriesWorkerBudget, PastTheTermBudgetTheRunFailsNamingIt)
 {

@@ -1,4 +1,4 @@
-// Certified bounds (issue 14, docs/method.md "Certified bounds"): each finest cell's interval holds the true
+// Certified bounds (docs/method.md "Certified bounds"): each finest cell's interval holds the true
 // fraction of the cell, and the summed bounds hold the independent oracle's volume at every depth.
 #include "test_support.h"
 
@@ -118,7 +118,7 @@ TEST_P(CertifiedCells, PlaneModelsHoldPointwise)
 
 INSTANTIATE_TEST_SUITE_P(Kernels, CertifiedCells, ::testing::Values("murakami", "wyvill", "nishimura", "blender"));
 
-// Sect. 3 with issue 14's bounds: on scenes of every kernel, at every depth from 4 to 8, the certified
+// Sect. 3 with certified bounds: on scenes of every kernel, at every depth from 4 to 8, the certified
 // bounds hold the oracle's volume, sit inside the paper's enclosure, hold the estimate, and narrow by about
 // four per level (order 2 against the paper's order 1).
 TEST(CertifiedBoundsSect3, HoldTheOracleAtEveryDepthAndNarrowAtOrderTwo)
@@ -163,7 +163,7 @@ TEST(CertifiedBoundsSect3, HoldTheOracleAtEveryDepthAndNarrowAtOrderTwo)
     }
 }
 
-// Issue 14's goal for the bounds --certified computes: at the default depth, with wide cells split, they
+// The goal for the bounds --certified computes: at the default depth, with wide cells split, they
 // are over fifty times narrower than the paper's enclosure on sheet-38 (145x measured).
 TEST(CertifiedBoundsSect3, SplitCellsFiftyTimesNarrowerThanThePapersOnTheSheet)
 {

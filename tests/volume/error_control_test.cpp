@@ -1,4 +1,4 @@
-// --rel-error (Sect. 3 with error control, issue 10): the true error, against the independent oracle, stays
+// --rel-error (Sect. 3 with error control): the true error, against the independent oracle, stays
 // within the target, the estimate covers it, and the failures of the single-lattice control are gone.
 #include "test_support.h"
 
@@ -142,7 +142,7 @@ TEST(CertifiedControlSect3, StopsOnBoundsThatHoldTheTruth)
     }
 }
 
-// Budgets on real cost (issue 15) under certified control: every pass, split ones included, is predicted
+// Budgets on real cost under certified control: every pass, split ones included, is predicted
 // before it starts, so a run under any term budget either converges or stops between passes with the reason,
 // never part-way through a pass.
 TEST(CertifiedControlSect3, ATermBudgetStopsBetweenPassesNeverInOne)

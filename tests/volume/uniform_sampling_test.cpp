@@ -1,4 +1,4 @@
-// The uniform-sampling baseline the subdivision of Sect. 3 is compared with (issue 2's benchmark).
+// The uniform-sampling baseline the subdivision of Sect. 3 is compared with (metavol_volume_bench).
 #include "test_support.h"
 
 #include "bench/baselines/uniform_sampling.h"

@@ -13,7 +13,7 @@ struct VtkPipelineVolume {
     double cellEdge = 0; // scene units
 };
 
-// The volume the plain VTK pipeline gives, a baseline for the subdivision (issue 2's benchmark):
+// The volume the plain VTK pipeline gives, a baseline for the subdivision (metavol_volume_bench):
 // vtkSampleFunction of -F on the grid of sampleGrid(resolution) (resolution cells along the longest axis, a pad
 // cell on each side), vtkFlyingEdges3D at 0, vtkMassProperties. Its error is that of the extraction, of the
 // order of area * cellEdge^2 / (radius of curvature). Throws as sampleGrid does.
