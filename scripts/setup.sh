@@ -10,7 +10,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev    # scene files, command line
   libtbb-dev libeigen3-dev           # parallel subdivision, vectors
   libgtest-dev libbenchmark-dev      # tests and benchmarks
-  xvfb xauth libgl1-mesa-dri         # windows under Xvfb on llvmpipe
+  xvfb xauth libgl1-mesa-dri openbox # windows under Xvfb on llvmpipe, openbox decorating them
   clang libclang-rt-14-dev           # libFuzzer and sanitizers
   dpkg-dev file                      # cpack -G DEB: dpkg-shlibdeps finds the runtime dependencies
   clang-format clang-tidy            # scripts/lint.sh: style (CI) and static checks
