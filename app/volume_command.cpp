@@ -167,7 +167,7 @@ int run(VolumeOptions& o)
     s.cellBudget = o.cellBudget;
     s.meter = &job.meter;
     s.eps = o.eps;
-    s.depth = o.depth >= 0 ? o.depth : 8;
+    s.depth = o.depth >= 0 ? o.depth : kDefaultDepth;
 
     ControlledVolume controlled;
     const Report report = o.relError > 0 ? controlledRun(field, s, o, controlled) : fixedRun(field, s, o);
@@ -189,7 +189,7 @@ Action addVolumeCommand(CLI::App& app)
     cmd->add_option("--eps", o->eps,
                     "smallest cell edge (scene units, rounded to 12 significant bits); one pass on a fixed lattice")
         ->check(positiveNumber());
-    cmd->add_option("--depth", o->depth, "smallest cell = root cube / 2^D; one pass")->check(CLI::Range(0, 40));
+    cmd->add_option("--depth", o->depth, "smallest cell = root cube / 2^D; one pass")->check(CLI::Range(0, kMaxDepth));
     cmd->add_option("--rel-error", o->relError,
                     "refine until the estimated relative error is at most R (the default, with R = 1e-4). Each "
                     "depth runs on two unrelated tilted lattices; the volume is their mean. The error estimate is "

@@ -16,12 +16,14 @@ namespace mv {
 constexpr uint64_t kDefaultCellBudget = 1'000'000'000;
 // Cell indices stay exact in int64 and doubles down to this level.
 constexpr int kMaxDepth = 40;
+// The depth of a fixed run when none is given: finest cells of 1/256 of the root's edge.
+constexpr int kDefaultDepth = 8;
 // Estimates at depth - 1 .. depth - kCoarseLevels come with every run (VolumeResult::coarser).
 constexpr int kCoarseLevels = 3;
 
 struct SubdivisionOptions {
-    int depth = 8;  // smallest cell = root edge / 2^depth (used when eps <= 0)
-    double eps = 0; // > 0: smallest cell edge in scene units, on one fixed lattice of space
+    int depth = kDefaultDepth; // smallest cell = root edge / 2^depth (used when eps <= 0)
+    double eps = 0;            // > 0: smallest cell edge in scene units, on one fixed lattice of space
     Criterion criterion = Criterion::Tight;
     LeafRule leaf = LeafRule::Quadratic;
     LatticePlacement placement = generalPlacement(0);
