@@ -2,6 +2,7 @@
 
 #include "error.h"
 #include "graph/connection_matrix.h"
+#include "graph/duty_coefficients.h"
 
 #include <string>
 
@@ -18,7 +19,7 @@ std::vector<std::vector<double>> dutyMatrix(const MetaballGraph& graph, const st
     std::vector<std::vector<double>> power(n, std::vector<double>(n, 0.0));
     for (size_t i = 0; i < n; ++i)
         power[i][i] = 1.0;
-    for (size_t s = 0; s < coefficients.size(); ++s) {
+    for (size_t s = 0; s < dutyTerms(coefficients.size(), n); ++s) {
         if (s > 0) {
             std::vector<std::vector<double>> next(n, std::vector<double>(n, 0.0));
             for (size_t i = 0; i < n; ++i)

@@ -1,5 +1,7 @@
 #include "graph/weights.h"
 
+#include "graph/duty_coefficients.h"
+
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
@@ -80,8 +82,7 @@ std::vector<double> walkDuties(const LocalGraph& g, const std::vector<char>& m, 
     for (size_t k = 0; k < n; ++k)
         v[k] = m[k] ? 1.0 : 0.0;
     double logV = 0, logD = 0;
-    // G stops at A^(N-1), N the balls of the whole graph; coefficients past the list are 0.
-    const size_t steps = std::min(c.size(), graphBalls);
+    const size_t steps = dutyTerms(c.size(), graphBalls);
     for (size_t s = 0; s < steps; ++s) {
         if (s > 0) {
             double peak = 0;

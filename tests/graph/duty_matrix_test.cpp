@@ -2,6 +2,7 @@
 #include "graph/duty_matrix.h"
 
 #include "graph/connection_matrix.h"
+#include "graph/weights.h"
 
 #include <gtest/gtest.h>
 
@@ -36,6 +37,27 @@ TEST(DutyMatrix, CoefficientsWeighThePowers)
     EXPECT_DOUBLE_EQ(g[0][3], 2);
     EXPECT_DOUBLE_EQ(g[0][2], 0);
     EXPECT_DOUBLE_EQ(g[1][1], 4 + 2 * 2);
+}
+
+// Sect. 4.2 with more coefficients than balls: the G the matrices panel shows stops at A^(N-1), as the solver's
+// weights do, so the row of a moving ball, normalised, is the weights the solver uses.
+TEST(DutyMatrix, WithMoreCoefficientsThanBallsGivesTheSolversWeights)
+{
+    MetaballGraph chain; // 0 - 1 - 2
+    chain.balls = 3;
+    chain.edges = {{0, 1}, {1, 2}};
+    chain.neighbours = {{1}, {0, 2}, {1}};
+    const std::vector<double> c{4, 4, 2, 1, 1};
+    const auto g = dutyMatrix(chain, c);
+    const std::vector<double> w = setWeights(chain, {0, 1, 2}, {1, 0, 0}, {WeightScheme::Walks, c});
+    const double sum = g[0][0] + g[0][1] + g[0][2];
+    ASSERT_EQ(w.size(), 3u);
+    for (size_t j = 0; j < 3; ++j)
+        EXPECT_DOUBLE_EQ(g[0][j] / sum, w[j]) << j;
+    // c_3 A^3 and c_4 A^4 are left out: G = 4 I + 4 A + 2 A^2, so ball 0's row is (4 + 2, 4, 2).
+    EXPECT_DOUBLE_EQ(g[0][0], 6);
+    EXPECT_DOUBLE_EQ(g[0][1], 4);
+    EXPECT_DOUBLE_EQ(g[0][2], 2);
 }
 
 } // namespace
