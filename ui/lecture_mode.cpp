@@ -1,5 +1,7 @@
 #include "ui/lecture_mode.h"
 
+#include "preserve/moving_balls.h"
+
 #include "ui/main_window.h"
 #include "ui/matrices_panel.h"
 #include "ui/scene_view.h"
@@ -12,6 +14,7 @@
 #include <QTabWidget>
 #include <QToolBar>
 
+#include <algorithm>
 #include <array>
 
 namespace mv::ui {
@@ -148,12 +151,8 @@ void LectureMode::decorate(SceneView& view, const Scene& scene, const FrameSnaps
         return;
     QString caption = QString::fromUtf8(kStepTable[size_t(step_ - 1)].caption);
     if (step_ == 1 && snapshot.frame > 0) {
-        // The moving balls: the ones whose centre differs from the previous frame's.
-        const std::vector<Ball> previous = scene.ballsAtFrame(snapshot.frame - 1);
-        int moving = 0;
-        for (size_t i = 0; i < snapshot.balls.size() && i < previous.size(); ++i)
-            moving += snapshot.balls[i].center != previous[i].center;
-        caption += QString(": %1 moving").arg(moving);
+        const std::vector<char> moving = movingBalls(scene.ballsAtFrame(snapshot.frame - 1), snapshot.balls);
+        caption += QString(": %1 moving").arg(std::count(moving.begin(), moving.end(), 1));
     }
     if (step_ == 3 && result) {
         // Colour by the union partition that preservation adjusts, not by this frame's components.

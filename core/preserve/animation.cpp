@@ -6,6 +6,7 @@
 #include "field/field.h"
 #include "field/kernel.h"
 #include "graph/partition_union.h"
+#include "preserve/moving_balls.h"
 #include "preserve/set_solve.h"
 
 #include <tbb/parallel_for.h>
@@ -110,16 +111,13 @@ struct PreservingAnimation::State {
         return assemble(0, sets, std::vector<char>(balls.size(), 0));
     }
 
-    // Step 2: the frame's centres; R and q carry over from the previous frame. A ball whose centre changed is
-    // moving.
+    // Step 2: the frame's centres; R and q carry over from the previous frame.
     std::vector<Ball> moveBalls(const std::vector<Ball>& placed, std::vector<char>& moving) const
     {
+        moving = movingBalls(balls, placed);
         std::vector<Ball> now = balls;
-        moving.assign(now.size(), 0);
-        for (size_t i = 0; i < now.size(); ++i) {
-            moving[i] = placed[i].center != now[i].center ? 1 : 0;
+        for (size_t i = 0; i < now.size(); ++i)
             now[i].center = placed[i].center;
-        }
         return now;
     }
 
