@@ -2,8 +2,9 @@
 // benchmark family (tests/bench/scene_family.h) and targets 1e-3 to 1e-6 it runs error control and compares
 // the volume with the independent ray oracle's (tests/oracle), then prints per target: the worst ratio of
 // true to requested error, the share of runs whose true error lands in [target / 30, target], the share
-// whose estimated error covers the true one, the worst under-estimate and the time. Exit 1 when some true error passes
-// its target. Usage: metavol_error_estimate_bench [--small] [--rows] [--certified] [NAME ...]
+// whose estimated error covers the true one, the worst under-estimate and the time. Exit 1 when some true
+// error passes its target.
+// Usage: metavol_error_estimate_bench [--small] [--rows] [--certified] [NAME ...]
 //   --small leaves out the scenes over 2,000 balls; --rows prints every run; NAME picks scenes by name.
 #include "bench/scene_family.h"
 #include "oracle/reference_cache.h"
@@ -32,7 +33,7 @@ constexpr double kLandingWindow = 30;
 
 struct Tally {
     int runs = 0, covered = 0, over = 0, unconverged = 0;
-    int landed = 0; // true error in [target / 30, target]: accurate enough, and not bought with needless work
+    int landed = 0; // true error in [target / kLandingWindow, target]
     double worstRatio = 0, worstUnder = 1, seconds = 0;
 };
 

@@ -19,7 +19,6 @@
 #include <ctime>
 #include <memory>
 #include <string>
-#include <tuple>
 #include <vector>
 
 namespace {
@@ -83,6 +82,13 @@ double referenceVolume(const Scene& scene, const std::vector<BallResult>& balls)
     return oracle::referenceVolume(oracle::oracleScene(scene.kernel, scene.threshold, b));
 }
 
+// The true volume's drift from the first frame's balls to the last's.
+double referenceDrift(const Scene& scene, const std::vector<BallResult>& first, const std::vector<BallResult>& last)
+{
+    const double v0 = referenceVolume(scene, first);
+    return (referenceVolume(scene, last) - v0) / v0;
+}
+
 struct TrueDrift {
     double leafEdge = 0, latticeDrift = 0, referenceDrift = 0, msPerFrame = 0;
 };
@@ -107,8 +113,7 @@ TrueDrift trueDrift(const Scene& scene, double latticeRelError, PreserveMode mod
     TrueDrift d;
     d.leafEdge = animation.leafEdge();
     d.latticeDrift = (last.totalVolume - first.totalVolume) / first.totalVolume;
-    const double v0 = referenceVolume(scene, first.balls);
-    d.referenceDrift = (referenceVolume(scene, last.balls) - v0) / v0;
+    d.referenceDrift = referenceDrift(scene, first.balls, last.balls);
     d.msPerFrame = 1000 * seconds / std::max(1, animation.frames() - 1);
     return d;
 }
@@ -166,10 +171,8 @@ Row measure(const std::string& name, const Scene& scene, SolverMethod method)
     row.meanMs = row.frames ? 1000 * seconds / row.frames : 0;
     row.cpuMs = row.frames ? 1000 * cpuSeconds / row.frames : 0;
     row.leafEdge = animation.leafEdge();
-    if (scene.balls.size() <= kOracleBalls) {
-        const double v0 = referenceVolume(scene, firstBalls);
-        row.trueDrift = (referenceVolume(scene, lastBalls) - v0) / v0;
-    }
+    if (scene.balls.size() <= kOracleBalls)
+        row.trueDrift = referenceDrift(scene, firstBalls, lastBalls);
     return row;
 }
 
@@ -199,14 +202,16 @@ int main(int argc, char** argv)
         "| scene | solver | frames | leaf edge | ms/frame (mean) | ms/frame (max) | CPU ms/frame | solved set-frames | "
         "evaluations per solved set | evaluations per set-frame | largest drift | true drift | missed |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    struct Case {
+        std::string name;
+        const Scene* scene;
+        std::vector<SolverMethod> methods;
+    };
+    const std::vector<SolverMethod> both{SolverMethod::Bisection, SolverMethod::Illinois};
     // cloud-10k runs the default solver only: bisection there takes minutes a frame.
     for (const auto& [name, scene, methods] :
-         {std::tuple<std::string, const Scene*, std::vector<SolverMethod>>{
-              "drops-38", &drops, {SolverMethod::Bisection, SolverMethod::Illinois}},
-          std::tuple<std::string, const Scene*, std::vector<SolverMethod>>{
-              "blob-1000, 10 moving", &blob, {SolverMethod::Bisection, SolverMethod::Illinois}},
-          std::tuple<std::string, const Scene*, std::vector<SolverMethod>>{
-              "cloud-10k, 100 moving", &cloud, {SolverMethod::Illinois}}})
+         {Case{"drops-38", &drops, both}, Case{"blob-1000, 10 moving", &blob, both},
+          Case{"cloud-10k, 100 moving", &cloud, {SolverMethod::Illinois}}})
         for (SolverMethod m : methods) {
             const Row r = measure(name, *scene, m);
             char truth[32] = "—";
