@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "graph/duty_coefficients.h"
 #include "metered_job.h"
+#include "wall_clock.h"
 
 #include "error.h"
 #include "io/atomic_file.h"
@@ -115,7 +116,7 @@ int run(const AnimateOptions& o)
     MeteredJob job(o.termBudget, "animate", o.quiet);
     PreserveOptions options = optionsFrom(o, scene);
     options.meter = &job.meter;
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     PreservingAnimation animation(scene, options);
     ExportReport exported;
 #ifdef METAVOL_WITH_MESH
@@ -132,7 +133,7 @@ int run(const AnimateOptions& o)
 #endif
 
     std::string setsCsv = setsCsvHeader();
-    // The axis columns only for a scene with capsules: a point scene's table is as it always was.
+    // The axis columns only for a scene with capsules: a point scene's table has no columns it cannot fill.
     const bool axes = scene.hasCapsules();
     std::string ballsCsv = ballsCsvHeader(axes);
     AnimateTotals totals;
@@ -161,7 +162,7 @@ int run(const AnimateOptions& o)
 #endif
     writeAnimationTables(o.csvPath, setsCsv, o.paramsPath, ballsCsv);
 
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = secondsSince(start);
     const AnimateRun report{scene,  o.common.scenePath, options, animation, totals, exportedAny ? &exported : nullptr,
                             seconds};
     if (o.common.json)

@@ -55,8 +55,10 @@ auto namingScene(const std::string& scenePath, Fn&& fn)
 {
     try {
         return fn();
-    } catch (const BudgetError& e) {
-        throw BudgetError(scenePath + ": " + e.what());
+    } catch (const BudgetRefused& e) {
+        throw BudgetRefused(scenePath + ": " + e.what());
+    } catch (const BudgetExhausted& e) {
+        throw BudgetExhausted(scenePath + ": " + e.what());
     } catch (const InputError& e) {
         throw InputError(scenePath + ": " + e.what());
     }

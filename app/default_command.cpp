@@ -5,7 +5,7 @@
 #include <iostream>
 
 #ifdef METAVOL_WITH_GUI
-#include "ui/gui.h"
+#include "ui/window/gui.h"
 #endif
 
 namespace mv::app {

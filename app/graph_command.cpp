@@ -1,5 +1,6 @@
-// metavol graph: the metaball graph of a frame (paper Sect. 4.1): Condition I edges, components, and for small
-// scenes the adjacency matrix and the connection matrix C = I + A + ... + A^(n-1) with its block form.
+// metavol graph: the metaball graph of a frame (paper Sect. 4.1): Condition I edges, sets (printed as
+// "components"), and for small scenes the adjacency matrix and the connection matrix C = I + A + ... + A^(n-1)
+// with its block form.
 #include "command_common.h"
 #include "commands.h"
 
@@ -40,19 +41,19 @@ void writeList(std::ostream& out, const List& list)
     out << "]";
 }
 
-void writeJson(std::ostream& out, const MetaballGraph& g, const Partition& components)
+void writeJson(std::ostream& out, const MetaballGraph& g, const Partition& sets)
 {
     out << "{\n  \"balls\": " << g.balls << ",\n  \"edges\": [";
     for (size_t e = 0; e < g.edges.size(); ++e)
         out << (e ? ", " : "") << "[" << g.edges[e].first << ", " << g.edges[e].second << "]";
     out << "],\n  \"components\": [";
-    for (size_t c = 0; c < components.size(); ++c) {
+    for (size_t c = 0; c < sets.size(); ++c) {
         out << (c ? ", " : "");
-        writeList(out, components[c]);
+        writeList(out, sets[c]);
     }
     out << "]";
     if (g.balls <= kMaxDenseBalls) {
-        const std::vector<uint32_t> order = blockOrder(components);
+        const std::vector<uint32_t> order = setOrder(sets);
         const BigMatrix c = connectionMatrix(g);
         out << ",\n  \"adjacency\": ";
         writeMatrix(out, adjacencyMatrix(g), "  ");
@@ -66,24 +67,24 @@ void writeJson(std::ostream& out, const MetaballGraph& g, const Partition& compo
     out << "\n}\n";
 }
 
-void writeText(std::ostream& out, const std::string& path, int frame, const MetaballGraph& g,
-               const Partition& components, bool capsules)
+void writeText(std::ostream& out, const std::string& path, int frame, const MetaballGraph& g, const Partition& sets,
+               bool capsules)
 {
-    // With capsules the distance is between skeletons (docs/cli.md); a point scene's line is as it was.
+    // With capsules the distance is between skeletons (docs/cli.md); a point scene's line names the centres'.
     out << "scene " << path << ", frame " << frame << ": " << g.balls << " balls, " << g.edges.size()
         << (capsules ? " edges (Condition I: the skeletons closer than R_i + R_j), "
                      : " edges (Condition I: |c_i - c_j| < R_i + R_j), ")
-        << components.size() << " component(s)\n";
-    for (size_t c = 0; c < components.size(); ++c) {
+        << sets.size() << " component(s)\n";
+    for (size_t c = 0; c < sets.size(); ++c) {
         out << "  component " << c << ": ";
-        writeList(out, components[c]);
+        writeList(out, sets[c]);
         out << "\n";
     }
     if (g.balls > kMaxDenseBalls) {
         out << "(matrices are shown for at most " << kMaxDenseBalls << " balls)\n";
         return;
     }
-    const std::vector<uint32_t> order = blockOrder(components);
+    const std::vector<uint32_t> order = setOrder(sets);
     const BigMatrix c = connectionMatrix(g);
     auto print = [&](const char* title, const auto& m) {
         out << title << "\n";
@@ -108,12 +109,12 @@ int run(const GraphOptions& o)
     const Scene scene = loadScene(o.common);
     const MetaballGraph g = namingScene(
         o.common.scenePath, [&] { return buildMetaballGraph(scene.ballsAtFrame(o.common.frame), o.edgeBudget); });
-    const Partition components = connectedComponents(g);
+    const Partition sets = connectedComponents(g);
     std::ostringstream out;
     if (o.common.json)
-        writeJson(out, g, components);
+        writeJson(out, g, sets);
     else
-        writeText(out, o.common.scenePath, o.common.frame, g, components, scene.hasCapsules());
+        writeText(out, o.common.scenePath, o.common.frame, g, sets, scene.hasCapsules());
     std::cout << out.str();
     return 0;
 }

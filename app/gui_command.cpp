@@ -3,7 +3,7 @@
 #include "command_common.h"
 #include "commands.h"
 
-#include "ui/gui.h"
+#include "ui/window/gui.h"
 
 namespace mv::app {
 
@@ -11,8 +11,6 @@ namespace {
 
 struct GuiCommandOptions {
     std::string scenePath;
-    int measureDrag = 0;
-    int dragBall = 0;
     std::string screenshot;
     int frame = 0;
     std::string layers;
@@ -28,13 +26,6 @@ Action addGuiCommand(CLI::App& app)
     auto o = std::make_shared<GuiCommandOptions>();
     CLI::App* cmd = app.add_subcommand("gui", "open the window, on SCENE or on the bundled default scene");
     cmd->add_option("scene", o->scenePath, "scene file (metavol-scene JSON); default: " + defaultScenePath());
-    cmd->add_option("--measure-drag", o->measureDrag,
-                    "drag a ball N steps around a circle through the same path as the mouse (edit, recompute, "
-                    "redraw), print the updates per second and quit")
-        ->check(CLI::Range(1, 100000));
-    cmd->add_option("--ball", o->dragBall, "ball dragged by --measure-drag")
-        ->check(CLI::NonNegativeNumber)
-        ->capture_default_str();
     cmd->add_option("--screenshot", o->screenshot,
                     "save a PNG of the whole window once the preserved frames are computed, and quit");
     cmd->add_option("--raise", o->raiseDock,
@@ -48,8 +39,6 @@ Action addGuiCommand(CLI::App& app)
     return [o] {
         ui::GuiOptions g;
         g.scenePath = o->scenePath.empty() ? defaultScenePath() : o->scenePath;
-        g.measureDragSteps = o->measureDrag;
-        g.measureDragBall = o->dragBall;
         g.screenshotPath = o->screenshot;
         g.frame = o->frame;
         g.preserve = !o->noPreserve;

@@ -1,6 +1,7 @@
 #include "job_progress.h"
 
 #include "number_text.h"
+#include "wall_clock.h"
 
 #include <chrono>
 #include <cmath>
@@ -11,7 +12,6 @@ namespace mv::app {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 constexpr auto kQuietStart = std::chrono::seconds(2);
 constexpr auto kTerminalPeriod = std::chrono::milliseconds(200);
 constexpr auto kLogPeriod = std::chrono::seconds(5);
@@ -69,7 +69,7 @@ void JobProgress::run()
     if (wake_.wait_until(lock, start + kQuietStart, [this] { return done_; }))
         return;
     for (;;) {
-        const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+        const double seconds = secondsSince(start);
         if (terminal_)
             std::fprintf(stderr, "\r\033[K%s", line(seconds).c_str());
         else

@@ -77,7 +77,7 @@ int runParsed(const Commands& commands)
         for (const auto& [cmd, action] : commands)
             if (cmd->parsed())
                 return action();
-    } catch (const mv::BudgetError& e) { // a valid request, but too much work for its budget: not bad input
+    } catch (const mv::BudgetRefused& e) { // a valid request, but too much work for its budget: not bad input
         std::cerr << "metavol: " << e.what() << "\n";
         return kExitFailure;
     } catch (const mv::InputError& e) {

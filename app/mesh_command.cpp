@@ -12,12 +12,11 @@
 #include "mesh/mesh_io.h"
 #include "scene/scene_io.h"
 #include "volume/error_control.h"
+#include "wall_clock.h"
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 
 namespace mv::app {
@@ -85,8 +84,8 @@ nlohmann::json resultJson(const FrameCrossCheck& c, const Isosurface& surface, c
                              {"corrected_volume", c.extraction.correctedVolume}};
     j["allowed_difference"] = c.allowedDifference;
     j["within_expected_error"] = c.withinExpectedError;
-    j["graph"] = {{"components", c.components.graphComponents},
-                  {"surfaces_per_component", c.components.surfacesPerComponent},
+    j["graph"] = {{"components", c.components.sets},
+                  {"surfaces_per_component", c.components.surfacesPerSet},
                   {"several_surfaces", c.components.severalSurfaces},
                   {"no_surface", c.components.noSurface}};
     return j;
@@ -114,8 +113,7 @@ void printSummary(const Scene& scene, const FrameCrossCheck& c, const Isosurface
                   << human(c.extraction.expected / std::max(1e-300, c.volumeVtk))
                   << " relative), corrected mesh volume " << human(c.extraction.correctedVolume) << ": "
                   << (c.withinExpectedError ? "within" : "NOT within") << " the expected error\n";
-    std::cout << c.components.graphComponents << " graph component(s) (Sect. 4.1), " << c.components.surfaces
-              << " surface(s)";
+    std::cout << c.components.sets << " graph component(s) (Sect. 4.1), " << c.components.surfaces << " surface(s)";
     if (!c.components.severalSurfaces.empty())
         std::cout << "; component(s) " << indexList(c.components.severalSurfaces)
                   << " hold several isolated surfaces (Fig. 4)";
@@ -149,7 +147,7 @@ int run(MeshOptions& o)
                                                          " x " + std::to_string(grid.cells[1]) + " x " +
                                                          std::to_string(grid.cells[2]) + " cells");
 
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     ErrorControlOptions control;
     control.relError = o.relError;
     SubdivisionOptions subdivision;
@@ -163,26 +161,17 @@ int run(MeshOptions& o)
                   << ": the subdivision stopped short of --rel-error " << human(o.relError) << ": " << v.stopReason
                   << "\n";
     const SubdivisionVolume sub{v.estimate.volume, v.estimate.lower, v.estimate.upper, v.estimate.estimatedError};
-    const double subdivisionSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double subdivisionSeconds = secondsSince(start);
 
     const Isosurface surface = extractIsosurface(field, iso);
     job.meter.add(uint64_t(extractionTerms));
     job.meter.throwIfStopped(); // Ctrl+C during the extraction: nothing is written
     const FrameCrossCheck c = crossCheckSurface(field, surface, sub);
-    // Two outputs: when the second cannot be written, the first is taken back (if it is new), so that a failed
-    // run leaves nothing behind.
-    std::error_code ec;
-    const bool meshExisted = std::filesystem::exists(o.outPath, ec);
-    writeMesh(surface.mesh, o.outPath, format);
-    if (!o.scenePath.empty()) {
-        try {
-            writeScene(frameScene(scene, o.common.frame, field.balls()), o.scenePath);
-        } catch (...) {
-            if (!meshExisted)
-                std::filesystem::remove(o.outPath, ec);
-            throw;
-        }
-    }
+    // Two outputs that change together: a failed run leaves both as they were.
+    std::vector<FileToWrite> outputs{meshFile(surface.mesh, o.outPath, format)};
+    if (!o.scenePath.empty())
+        outputs.push_back(fileWithContent(o.scenePath, sceneToJson(frameScene(scene, o.common.frame, field.balls()))));
+    writeFilesTogether(outputs);
 
     if (!o.quiet) {
         if (!c.closed)

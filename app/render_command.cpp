@@ -5,8 +5,9 @@
 
 #include "error.h"
 #include "preserve/animation.h"
-#include "ui/offscreen_render.h"
-#include "ui/video_export.h"
+#include "ui/view/layer.h"
+#include "ui/view/offscreen_render.h"
+#include "ui/view/video_export.h"
 
 #include <iostream>
 #include <regex>

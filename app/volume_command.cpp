@@ -137,9 +137,9 @@ Report fixedRun(const Field& field, SubdivisionOptions s, const VolumeOptions& o
     return namingScene(o.common.scenePath, [&] {
         const PredictedWork predicted = predictWork(field, s);
         if (predicted.cells > double(s.cellBudget))
-            throw BudgetError("this subdivision would visit about " + human(predicted.cells) +
-                              " cells, past the budget of " + std::to_string(s.cellBudget) +
-                              " (--cell-budget); use a smaller --depth, a larger --eps or --rel-error");
+            throw BudgetRefused("this subdivision would visit about " + human(predicted.cells) +
+                                " cells, past the budget of " + std::to_string(s.cellBudget) +
+                                " (--cell-budget); use a smaller --depth, a larger --eps or --rel-error");
         s.meter->setExpected(double(s.meter->terms()) + predicted.terms);
         s.meter->refuseIfPredictedOver(predicted.terms, "this subdivision");
         const VolumeResult r = subdivisionVolume(field, s);

@@ -14,6 +14,6 @@ target_link_libraries(metavol_core
   PRIVATE nlohmann_json::nlohmann_json metavol_warnings)
 set_target_properties(metavol_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-if((METAVOL_MESH OR METAVOL_GUI) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/CMakeLists.txt)
+if(METAVOL_MESH)
   add_subdirectory(mesh)
 endif()

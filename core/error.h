@@ -19,7 +19,7 @@ public:
 // A job refused up front because it would pass a cell, memory, work or edge budget (exit code 1: the request
 // is valid, and a larger budget would run it). It is an InputError to everything but the exit code: the
 // job was asked for with options that do not fit.
-class BudgetError : public InputError {
+class BudgetRefused : public InputError {
 public:
     using InputError::InputError;
 };
@@ -32,7 +32,7 @@ public:
 
 // A job stopped while running because it passed its work budget (exit code 1: unlike a refusal up front,
 // the request looked affordable when it started). Nothing was written.
-class BudgetStop : public Error {
+class BudgetExhausted : public Error {
 public:
     using Error::Error;
 };

@@ -1,15 +1,12 @@
 #pragma once
-#include <cstdio>
 #include <string>
 
 namespace mv {
 
-// A number as messages and reports print it: six significant digits, no trailing zeros ("%g").
-inline std::string human(double v)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
+// A number as messages and reports print it: `digits` significant digits, no trailing zeros (printf's %g).
+std::string human(double v, int digits = 6);
+
+// The shortest text that reads back to the same double: for the files other programs read.
+std::string exactNumber(double v);
 
 } // namespace mv

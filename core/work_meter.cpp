@@ -48,11 +48,11 @@ void WorkMeter::throwIfStopped() const
         throw Interrupted("stopped on request after " + human(double(terms())) + " kernel terms; nothing was written");
     if (terms() > budget_) {
         const double need = expected();
-        throw BudgetStop("stopped after " + human(double(terms())) + " kernel terms summed, past the work budget of " +
-                         human(double(budget_)) + " (" + option_ + ")" +
-                         (need > double(budget_) ? "; the job needs about " + human(need) : "") + "; raise " + option_ +
-                         (need > double(budget_) ? " to " + raisedBudget(need) : "") +
-                         " or ask for less work; nothing was written");
+        throw BudgetExhausted("stopped after " + human(double(terms())) +
+                              " kernel terms summed, past the work budget of " + human(double(budget_)) + " (" +
+                              option_ + ")" + (need > double(budget_) ? "; the job needs about " + human(need) : "") +
+                              "; raise " + option_ + (need > double(budget_) ? " to " + raisedBudget(need) : "") +
+                              " or ask for less work; nothing was written");
     }
 }
 
@@ -60,9 +60,9 @@ void WorkMeter::refuseIfPredictedOver(double predicted, const std::string& what)
 {
     const double total = double(terms()) + predicted;
     if (total > double(budget_))
-        throw BudgetError(what + " would sum about " + human(predicted) + " kernel terms, past the work budget of " +
-                          human(double(budget_)) + " (" + option_ + "); raise " + option_ + " to at least " +
-                          raisedBudget(total) + " or ask for less work; nothing was written");
+        throw BudgetRefused(what + " would sum about " + human(predicted) + " kernel terms, past the work budget of " +
+                            human(double(budget_)) + " (" + option_ + "); raise " + option_ + " to at least " +
+                            raisedBudget(total) + " or ask for less work; nothing was written");
 }
 
 } // namespace mv

@@ -5,9 +5,9 @@
 
 namespace mv {
 
-// Default ceiling on the kernel terms one job may sum: under a minute on 2 cores where terms dominate the
-// cost (10,000 coincident balls with the certified leaf: 1.1e8 terms/s on 2 cores, measured). Where cells
-// dominate (a few balls per cell) the cell budget is the one that binds.
+// Default ceiling on the kernel terms one job may sum: sized for under a minute on 2 cores where terms
+// dominate the cost (10,000 coincident balls with the certified leaf, every cell summing every ball). Where
+// cells dominate (a few balls per cell) the cell budget is the one that binds.
 constexpr uint64_t kDefaultTermBudget = 5'000'000'000;
 
 // The real cost of a job, counted as it is done: kernel terms summed (one ball's contribution to one field
@@ -24,9 +24,10 @@ public:
 
     // Adds terms; false once the job must stop (budget passed or stop requested). Thread-safe, lock-free.
     bool add(uint64_t terms);
-    // Throws what stopped the job: BudgetError past the budget, Interrupted after requestStop(). No-op otherwise.
+    // Throws what stopped the job: BudgetExhausted past the budget, Interrupted after requestStop(). No-op
+    // otherwise.
     void throwIfStopped() const;
-    // Refuses up front (BudgetError) a job predicted to sum `predicted` more terms than are left; `what`
+    // Refuses up front (BudgetRefused) a job predicted to sum `predicted` more terms than are left; `what`
     // names the job ("depth 7 of the subdivision").
     void refuseIfPredictedOver(double predicted, const std::string& what) const;
 

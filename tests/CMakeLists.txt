@@ -16,27 +16,34 @@ add_library(metavol_baselines STATIC ${CMAKE_CURRENT_SOURCE_DIR}/bench/baselines
 target_include_directories(metavol_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(metavol_baselines PUBLIC metavol_core TBB::tbb PRIVATE metavol_warnings)
 
+# Scenes shared by tests and benchmarks: the oracle family and the moving copies of bundled scenes.
+add_library(metavol_test_fixtures STATIC ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/scene_family.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+target_include_directories(metavol_test_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(metavol_test_fixtures PUBLIC metavol_core PRIVATE metavol_warnings)
+target_compile_definitions(metavol_test_fixtures PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
 # Core tests: they mirror core/ and name the paper's section or figure each one checks.
 file(GLOB METAVOL_CORE_TESTS CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/field/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/volume/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/graph/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/preserve/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/oracle/*_test.cpp)
-add_executable(metavol_core_tests ${METAVOL_CORE_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/bench/scene_family.cpp)
+add_executable(metavol_core_tests ${METAVOL_CORE_TESTS})
 target_include_directories(metavol_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(metavol_core_tests PRIVATE metavol_core metavol_baselines metavol_oracle GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(metavol_core_tests PRIVATE metavol_test_fixtures metavol_core metavol_baselines metavol_oracle GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(metavol_core_tests PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(metavol_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
 # The command line against its contract (exit codes, JSON keys, messages).
 file(GLOB METAVOL_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 if(METAVOL_CLI_TESTS)
-  add_executable(metavol_cli_tests ${METAVOL_CLI_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+  add_executable(metavol_cli_tests ${METAVOL_CLI_TESTS})
   target_include_directories(metavol_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(metavol_cli_tests PRIVATE metavol_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(metavol_cli_tests PRIVATE metavol_test_fixtures metavol_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(metavol_cli_tests PRIVATE
     METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data" METAVOL_EXE="$<TARGET_FILE:metavol>")
   add_dependencies(metavol_cli_tests metavol)
@@ -44,17 +51,15 @@ if(METAVOL_CLI_TESTS)
 endif()
 
 # Not run by ctest: how honest --rel-error's estimate is, against runs refined to 1e-9.
-add_executable(metavol_error_estimate_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/error_estimate_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/bench/scene_family.cpp)
+add_executable(metavol_error_estimate_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/error_estimate_bench.cpp)
 target_include_directories(metavol_error_estimate_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(metavol_error_estimate_bench PRIVATE metavol_core metavol_oracle)
+target_link_libraries(metavol_error_estimate_bench PRIVATE metavol_test_fixtures metavol_core metavol_oracle)
 target_compile_definitions(metavol_error_estimate_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # Not run by ctest: the mu solver's benchmark table (per-frame time, volume evaluations; bisection vs Illinois).
-add_executable(metavol_preserve_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/preserve_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/bench/scene_family.cpp)
+add_executable(metavol_preserve_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/preserve_bench.cpp)
 target_include_directories(metavol_preserve_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(metavol_preserve_bench PRIVATE metavol_core metavol_oracle)
+target_link_libraries(metavol_preserve_bench PRIVATE metavol_test_fixtures metavol_core metavol_oracle)
 target_compile_definitions(metavol_preserve_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # Every seed and every crash the fuzzer ever found (tests/fuzz/corpus) replays through the fuzz target.
@@ -88,21 +93,21 @@ if(TARGET metavol_mesh)
   vtk_module_autoinit(TARGETS metavol_vtk_baseline MODULES ${VTK_LIBRARIES})
 
   file(GLOB METAVOL_MESH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp)
-  add_executable(metavol_mesh_tests ${METAVOL_MESH_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+  add_executable(metavol_mesh_tests ${METAVOL_MESH_TESTS})
   target_include_directories(metavol_mesh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(metavol_mesh_tests PRIVATE metavol_mesh metavol_vtk_baseline GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(metavol_mesh_tests PRIVATE metavol_test_fixtures metavol_mesh metavol_vtk_baseline GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(metavol_mesh_tests PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   gtest_discover_tests(metavol_mesh_tests PROPERTIES LABELS mesh DISCOVERY_TIMEOUT 60)
 
   # Not run by ctest: prints the extraction and cross-check times per frame.
   # The subdivision against uniform sampling and the VTK pipeline at equal error.
-  add_executable(metavol_volume_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/volume_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+  add_executable(metavol_volume_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/volume_bench.cpp)
   target_include_directories(metavol_volume_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(metavol_volume_bench PRIVATE metavol_mesh metavol_vtk_baseline metavol_baselines metavol_oracle)
+  target_link_libraries(metavol_volume_bench PRIVATE metavol_test_fixtures metavol_mesh metavol_vtk_baseline metavol_baselines metavol_oracle)
   target_compile_definitions(metavol_volume_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data" METAVOL_WITH_MESH=1)
-  add_executable(metavol_mesh_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/mesh_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+  add_executable(metavol_mesh_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/mesh_bench.cpp)
   target_include_directories(metavol_mesh_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(metavol_mesh_bench PRIVATE metavol_mesh)
+  target_link_libraries(metavol_mesh_bench PRIVATE metavol_test_fixtures metavol_mesh)
   target_compile_definitions(metavol_mesh_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
 
@@ -119,10 +124,10 @@ if(TARGET metavol_ui)
     METAVOL_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/ui/baselines")
   gtest_discover_tests(metavol_ui_tests PROPERTIES LABELS ui TIMEOUT 60 DISCOVERY_TIMEOUT 60)
   # Not run by ctest: the window's first picture, drag and playback rates on drops-38 and blob-1000.
-  add_executable(metavol_window_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/window_bench.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/scene_family.cpp)
+  add_executable(metavol_window_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/window_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/drag_rate.cpp
+   )
   target_include_directories(metavol_window_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(metavol_window_bench PRIVATE metavol_ui Qt5::Widgets VTK::GUISupportQt)
+  target_link_libraries(metavol_window_bench PRIVATE metavol_test_fixtures metavol_ui Qt5::Widgets VTK::GUISupportQt)
   target_compile_definitions(metavol_window_bench PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   # The window on a projector's and a large screen, decorated by a window manager (openbox).
   foreach(size 1280x720 1920x1080)

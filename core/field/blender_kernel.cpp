@@ -1,5 +1,5 @@
-#include "field/kernel_with.h"
 #include "field/kernels.h"
+#include "field/profile_kernel.h"
 
 #include <boost/numeric/interval.hpp>
 
@@ -15,7 +15,7 @@ using Interval = boost::numeric::interval<double>;
 // f(s) = (1 - s^2)^3: Blender's metaball field (each element's stiffness times this, summed against the
 // object's threshold), so a Blender scene's R is the element's radius and q its stiffness. It is C^2 at
 // s = 1, where the paper's kernels are C^1.
-class BlenderKernel final : public KernelWith<BlenderKernel> {
+class BlenderKernel final : public ProfileKernel<BlenderKernel> {
 public:
     static double f(double u)
     {
@@ -31,7 +31,7 @@ public:
         return -6 * t * t;
     }
     static double dg(double u) { return u < 1 ? 12 * (1 - u) : 0.0; }
-    Range naturalRangeSq(double uLo, double uHi) const override
+    Range naturalRangeOverU(double uLo, double uHi) const override
     {
         // The expanded polynomial 1 - 3U + 3U^2 - U^3, as plain interval arithmetic would take it.
         const Interval u(uLo, uHi);

@@ -8,14 +8,14 @@
 namespace mv {
 
 template <typename Derived>
-class KernelWith;
+class ProfileKernel;
 
 // The loops for a field with capsules (BallView::ax non-null), which CapsuleKernel runs: a ball's term is
 // q f(D / R), D the distance to its segment c + t a, t in [-1, 1]. A point ball in such a field
 // (1 / |a|^2 = 0) gets t = 0 and the point ball's own arithmetic, so its term is the same to the bit.
 template <typename Derived>
 struct CapsuleSums {
-    using Base = KernelWith<Derived>;
+    using Base = ProfileKernel<Derived>;
 
     static void skeleton(const BallView& b, uint32_t i, double c[3], double a[3])
     {
@@ -43,7 +43,7 @@ struct CapsuleSums {
     // One ball's share of TermSums: its value, gradient and Hessian at p, with d = p - (its skeleton's nearest
     // point) and u = |d|^2 / R^2, and the enclosure of its Hessian over a box where d_a lies in [dl[a], dh[a]]
     // (d_a^2 in [near2, far2]) and u in [uLo, uHi]: the sphere's form, q / R^2 (g I + 2 / R^2 dg d d^T)
-    // (kernel.h). It is KernelWith::termSums's loop body, arithmetic for arithmetic (see there); a capsule's
+    // (kernel.h). It is ProfileKernel::termSums's loop body, arithmetic for arithmetic (see there); a capsule's
     // term beside its segment also has -g a a^T / |a|^2, added by addProjection. Returns g's range.
     static Range addTerm(TermSums& s, double eLo[6], double eHi[6], double q, double inv, const double d[3], double u,
                          double uLo, double uHi, const double dl[3], const double dh[3], const double near2[3],
@@ -80,7 +80,7 @@ struct CapsuleSums {
         }
         return g;
     }
-    // A point ball's terms on each of the eight octants of [lo, hi] split at mid (KernelWith::tightSumOctants's loop
+    // A point ball's terms on each of the eight octants of [lo, hi] split at mid (ProfileKernel::tightSumOctants's loop
     // body, arithmetic for arithmetic).
     static void addPointOctants(const double lo[3], const double mid[3], const double hi[3], const double c[3],
                                 double q, double inv, double r2, double lb[8], double ub[8], uint32_t m[8])
@@ -330,7 +330,7 @@ struct CapsuleSums {
 };
 
 // A kernel with the capsule loops: Derived's f, g and dg over the distance to each ball's segment. Field
-// uses it (Kernel::withCapsules) when some ball has an axis; point-only fields keep KernelWith's own loops,
+// uses it (Kernel::withCapsules) when some ball has an axis; point-only fields keep ProfileKernel's own loops,
 // which test nothing for capsules. Everything that is a function of u alone is the point kernel's.
 template <typename Derived>
 class CapsuleKernel final : public Kernel {
@@ -340,10 +340,10 @@ public:
     explicit CapsuleKernel(const Kernel& points) : points_(points) {}
 
     const char* name() const override { return points_.name(); }
-    double valueSq(double u) const override { return points_.valueSq(u); }
-    double weightedSampleSq(const double* u, const double* q, size_t n, double* factor) const override
+    double valueAtU(double u) const override { return points_.valueAtU(u); }
+    double weightedSampleAtU(const double* u, const double* q, size_t n, double* factor) const override
     {
-        return points_.weightedSampleSq(u, q, n, factor);
+        return points_.weightedSampleAtU(u, q, n, factor);
     }
     Range tightSum(const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids,
                    size_t n) const override
@@ -365,12 +365,12 @@ public:
     {
         return Sums::sampleSecondOrderSum(p, b, ids, n, gradient, hessian);
     }
-    double gradientFactorSq(double u) const override { return points_.gradientFactorSq(u); }
-    double gradientFactorSlopeSq(double u) const override { return points_.gradientFactorSlopeSq(u); }
-    Range naturalRangeSq(double uLo, double uHi) const override { return points_.naturalRangeSq(uLo, uHi); }
-    void factorRangesSq(double uLo, double uHi, Range& factor, Range& slope) const override
+    double gradientFactorAtU(double u) const override { return points_.gradientFactorAtU(u); }
+    double gradientFactorSlopeAtU(double u) const override { return points_.gradientFactorSlopeAtU(u); }
+    Range naturalRangeOverU(double uLo, double uHi) const override { return points_.naturalRangeOverU(uLo, uHi); }
+    void factorRangesOverU(double uLo, double uHi, Range& factor, Range& slope) const override
     {
-        points_.factorRangesSq(uLo, uHi, factor, slope);
+        points_.factorRangesOverU(uLo, uHi, factor, slope);
     }
     void termSums(const double p[3], const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids,
                   size_t n, TermSums& out) const override

@@ -50,7 +50,7 @@ double Field::valueOver(const Vec3& p, const uint32_t* ids, size_t count) const
         const double dx = p.x() - arrays_.x[i], dy = p.y() - arrays_.y[i], dz = p.z() - arrays_.z[i];
         const double u = (dx * dx + dy * dy + dz * dz) * arrays_.invRadiusSq[i];
         if (u < 1)
-            sum += arrays_.density[i] * kernel_->valueSq(u);
+            sum += arrays_.density[i] * kernel_->valueAtU(u);
     }
     return sum - threshold_;
 }

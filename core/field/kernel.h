@@ -52,10 +52,10 @@ public:
     virtual const char* name() const = 0;
 
     // f at u = s^2; 0 for u >= 1.
-    virtual double valueSq(double u) const = 0;
+    virtual double valueAtU(double u) const = 0;
     // sum_k q[k] f(u[k]): the subdivision's inner loop, one virtual call per cell instead of one per ball.
-    // The same sum, and factor[k] = q[k] * gradientFactorSq(u[k]) for the gradient.
-    virtual double weightedSampleSq(const double* u, const double* q, size_t n, double* factor) const = 0;
+    // The same sum, and factor[k] = q[k] * gradientFactorAtU(u[k]) for the gradient.
+    virtual double weightedSampleAtU(const double* u, const double* q, size_t n, double* factor) const = 0;
     // Sect. 3.2 over the box [lo, hi] for the balls ids[0..n): sum of q f at each ball's farthest point (lb)
     // and nearest point (ub). One virtual call per cell, with f inlined in the loop over balls.
     virtual Range tightSum(const double lo[3], const double hi[3], const BallView& balls, const uint32_t* ids,
@@ -72,15 +72,15 @@ public:
     virtual double sampleSecondOrderSum(const double p[3], const BallView& balls, const uint32_t* ids, size_t n,
                                         double gradient[3], double hessian[6]) const = 0;
     // f'(s) / s at u = s^2 (finite at 0 for a C1 kernel with f'(0) = 0); 0 for u >= 1.
-    // The gradient of q f(|p - c| / R) is q * gradientFactorSq(u) * (p - c) / R^2.
-    virtual double gradientFactorSq(double u) const = 0;
-    // d/du of gradientFactorSq. With d = p - c, the Hessian of q f(|d| / R) is
-    // q / R^2 * (gradientFactorSq(u) I + 2 / R^2 * gradientFactorSlopeSq(u) d d^T).
-    virtual double gradientFactorSlopeSq(double u) const = 0;
+    // The gradient of q f(|p - c| / R) is q * gradientFactorAtU(u) * (p - c) / R^2.
+    virtual double gradientFactorAtU(double u) const = 0;
+    // d/du of gradientFactorAtU. With d = p - c, the Hessian of q f(|d| / R) is
+    // q / R^2 * (gradientFactorAtU(u) I + 2 / R^2 * gradientFactorSlopeAtU(u) d d^T).
+    virtual double gradientFactorSlopeAtU(double u) const = 0;
     // The natural interval extension of the formula (Sect. 3.1) over u in [uLo, uHi]: valid, often loose.
-    virtual Range naturalRangeSq(double uLo, double uHi) const = 0;
-    // Exact ranges of gradientFactorSq and of gradientFactorSlopeSq over u in [uLo, uHi] (both 0 for u >= 1).
-    virtual void factorRangesSq(double uLo, double uHi, Range& factor, Range& slope) const = 0;
+    virtual Range naturalRangeOverU(double uLo, double uHi) const = 0;
+    // Exact ranges of gradientFactorAtU and of gradientFactorSlopeAtU over u in [uLo, uHi] (both 0 for u >= 1).
+    virtual void factorRangesOverU(double uLo, double uHi, Range& factor, Range& slope) const = 0;
     // The sums over the balls ids[0..n) that the certified bounds build their Taylor model from (TermSums),
     // for p in the box [lo, hi].
     virtual void termSums(const double p[3], const double lo[3], const double hi[3], const BallView& balls,
@@ -90,10 +90,8 @@ public:
     // each ball's segment. Field picks it when some ball has an axis; it is its own withCapsules().
     virtual const Kernel& withCapsules() const = 0;
 
-    double value(double s) const { return s >= 1 ? 0.0 : valueSq(s * s); }
-    double derivative(double s) const { return s >= 1 ? 0.0 : gradientFactorSq(s * s) * s; }
-    // Exact range of f over s in [sMin, sMax], from monotonicity (Sect. 3.2): two evaluations.
-    Range range(double sMin, double sMax) const { return {value(sMax), value(sMin)}; }
+    double value(double s) const { return s >= 1 ? 0.0 : valueAtU(s * s); }
+    double derivative(double s) const { return s >= 1 ? 0.0 : gradientFactorAtU(s * s) * s; }
     // s0 in [0, 1] with f(s0) = level, for 0 < level < 1; the radius of one ball alone is s0 R
     // at level = T0 / q. The default bisects; kernels with a closed form override it.
     virtual double radiusAtLevel(double level) const;

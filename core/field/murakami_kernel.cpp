@@ -1,5 +1,5 @@
-#include "field/kernel_with.h"
 #include "field/kernels.h"
+#include "field/profile_kernel.h"
 
 #include <boost/numeric/interval.hpp>
 
@@ -14,7 +14,7 @@ namespace {
 using Interval = boost::numeric::interval<double>;
 
 // f(s) = (1 - s^2)^2: the kernel of all the paper's examples (Eq. 2).
-class MurakamiKernel final : public KernelWith<MurakamiKernel> {
+class MurakamiKernel final : public ProfileKernel<MurakamiKernel> {
 public:
     static double f(double u)
     {
@@ -25,7 +25,7 @@ public:
     const char* name() const override { return "murakami"; }
     static double g(double u) { return u < 1 ? -4 * (1 - u) : 0.0; }
     static double dg(double u) { return u < 1 ? 4.0 : 0.0; }
-    Range naturalRangeSq(double uLo, double uHi) const override
+    Range naturalRangeOverU(double uLo, double uHi) const override
     {
         // The polynomial 1 - 2U + U * U by the rules of Eqs. (6)-(8), as plain interval arithmetic would.
         const Interval u(uLo, uHi);

@@ -1,5 +1,5 @@
-#include "field/kernel_with.h"
 #include "field/kernels.h"
+#include "field/profile_kernel.h"
 
 #include <boost/numeric/interval.hpp>
 
@@ -15,7 +15,7 @@ using Interval = boost::numeric::interval<double>;
 
 // f(s) = 1 - 3 s^2 on [0, 1/3] and 3/2 (1 - s)^2 on [1/3, 1] (Eq. 4 as corrected in docs/method.md:
 // the printed 3/2 (1 - s^2) is discontinuous at s = 1/3).
-class NishimuraKernel final : public KernelWith<NishimuraKernel> {
+class NishimuraKernel final : public ProfileKernel<NishimuraKernel> {
 public:
     static double f(double u)
     {
@@ -44,7 +44,7 @@ public:
             return 0;
         return 1.5 / (u * std::sqrt(u));
     }
-    Range naturalRangeSq(double uLo, double uHi) const override
+    Range naturalRangeOverU(double uLo, double uHi) const override
     {
         // Each piece by interval arithmetic on the part of [uLo, uHi] where it applies, then the hull.
         constexpr double kJoin = 1.0 / 9.0;

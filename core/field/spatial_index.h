@@ -21,8 +21,6 @@ public:
     template <typename Fn>
     void forEachInBox(const Box& box, Fn&& fn) const;
 
-    double binSize() const { return binSize_; }
-
 private:
     int binOf(double x, int axis) const;
     // The bins are stored x fastest; indices are non-negative once binOf clamped them.

@@ -1,5 +1,5 @@
-#include "field/kernel_with.h"
 #include "field/kernels.h"
+#include "field/profile_kernel.h"
 
 #include <boost/numeric/interval.hpp>
 
@@ -12,7 +12,7 @@ namespace {
 using Interval = boost::numeric::interval<double>;
 
 // f(s) = -4/9 s^6 + 17/9 s^4 - 22/9 s^2 + 1 (Eq. 3).
-class WyvillKernel final : public KernelWith<WyvillKernel> {
+class WyvillKernel final : public ProfileKernel<WyvillKernel> {
 public:
     static double f(double u)
     {
@@ -28,7 +28,7 @@ public:
         return u < 1 ? p : 0.0;
     }
     static double dg(double u) { return u < 1 ? -48.0 / 9.0 * u + 68.0 / 9.0 : 0.0; }
-    Range naturalRangeSq(double uLo, double uHi) const override
+    Range naturalRangeOverU(double uLo, double uHi) const override
     {
         const Interval u(uLo, uHi);
         const Interval f =

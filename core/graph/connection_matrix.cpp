@@ -52,11 +52,11 @@ BigMatrix connectionMatrix(const MetaballGraph& graph)
     return c;
 }
 
-std::vector<uint32_t> blockOrder(const Partition& partition)
+std::vector<uint32_t> setOrder(const Partition& partition)
 {
     std::vector<uint32_t> order;
-    for (const auto& block : partition)
-        order.insert(order.end(), block.begin(), block.end());
+    for (const auto& set : partition)
+        order.insert(order.end(), set.begin(), set.end());
     return order;
 }
 

@@ -22,9 +22,9 @@ std::vector<std::vector<int>> adjacencyMatrix(const MetaballGraph& graph);
 // one sparse product with the neighbour lists, O(n^2 * edges) in all. Throws InputError past kMaxDenseBalls.
 BigMatrix connectionMatrix(const MetaballGraph& graph);
 
-// The order that lists the blocks one after another (blocks in their order, balls ascending within each);
-// permuting rows and columns of C by it gives the block-diagonal form of Sect. 4.1.
-std::vector<uint32_t> blockOrder(const Partition& partition);
+// The order that lists the sets one after another (sets in their order, balls ascending within each);
+// permuting rows and columns of C by it gives the block-diagonal form of Sect. 4.1, one block per set.
+std::vector<uint32_t> setOrder(const Partition& partition);
 
 // m[order[r]][order[c]] at (r, c).
 BigMatrix permuteSymmetric(const BigMatrix& m, const std::vector<uint32_t>& order);

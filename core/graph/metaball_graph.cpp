@@ -19,10 +19,11 @@ constexpr uint64_t kCountPastBudget = 100;
 
 [[noreturn]] void refuseEdges(uint64_t counted, bool complete, uint64_t budget)
 {
-    throw BudgetError("the metaball graph has " + std::string(complete ? "" : "more than ") + std::to_string(counted) +
-                      " edges (overlapping influence spheres), past the edge budget of " + std::to_string(budget) +
-                      " (--edge-budget); raise it to " + (complete ? std::to_string(counted) : "more than that") +
-                      " (about 16 bytes and a few nanoseconds per edge) or spread the balls apart");
+    throw BudgetRefused("the metaball graph has " + std::string(complete ? "" : "more than ") +
+                        std::to_string(counted) + " edges (overlapping influence spheres), past the edge budget of " +
+                        std::to_string(budget) + " (--edge-budget); raise it to " +
+                        (complete ? std::to_string(counted) : "more than that") +
+                        " (about 16 bytes and a few nanoseconds per edge) or spread the balls apart");
 }
 
 } // namespace
@@ -70,53 +71,53 @@ Partition connectedComponents(const std::vector<Ball>& balls)
             return true;
         });
     }
-    std::vector<uint32_t> blockOfRoot(balls.size(), UINT32_MAX);
-    Partition blocks;
-    for (uint32_t v = 0; v < balls.size(); ++v) { // ascending, so blocks come ordered by their smallest index
-        uint32_t& b = blockOfRoot[root(v)];
+    std::vector<uint32_t> setOfRoot(balls.size(), UINT32_MAX);
+    Partition sets;
+    for (uint32_t v = 0; v < balls.size(); ++v) { // ascending, so sets come ordered by their smallest index
+        uint32_t& b = setOfRoot[root(v)];
         if (b == UINT32_MAX) {
-            b = uint32_t(blocks.size());
-            blocks.emplace_back();
+            b = uint32_t(sets.size());
+            sets.emplace_back();
         }
-        blocks[b].push_back(v);
+        sets[b].push_back(v);
     }
-    return blocks;
+    return sets;
 }
 
 Partition connectedComponents(const MetaballGraph& graph)
 {
-    Partition blocks;
+    Partition sets;
     std::vector<char> seen(graph.balls, 0);
     std::vector<uint32_t> stack;
     for (uint32_t start = 0; start < graph.balls; ++start) {
         if (seen[start])
             continue;
-        std::vector<uint32_t> block;
+        std::vector<uint32_t> set;
         seen[start] = 1;
         stack.push_back(start);
         while (!stack.empty()) {
             const uint32_t v = stack.back();
             stack.pop_back();
-            block.push_back(v);
+            set.push_back(v);
             for (uint32_t w : graph.neighbours[v])
                 if (!seen[w]) {
                     seen[w] = 1;
                     stack.push_back(w);
                 }
         }
-        std::sort(block.begin(), block.end());
-        blocks.push_back(std::move(block));
+        std::sort(set.begin(), set.end());
+        sets.push_back(std::move(set));
     }
-    return blocks; // starts ascend, so blocks are ordered by their smallest index
+    return sets; // starts ascend, so sets are ordered by their smallest index
 }
 
-std::vector<uint32_t> blockIndex(const Partition& partition, size_t balls)
+std::vector<uint32_t> setIndex(const Partition& partition, size_t balls)
 {
-    std::vector<uint32_t> blockOf(balls, 0);
+    std::vector<uint32_t> setOf(balls, 0);
     for (uint32_t b = 0; b < partition.size(); ++b)
         for (uint32_t i : partition[b])
-            blockOf[i] = b;
-    return blockOf;
+            setOf[i] = b;
+    return setOf;
 }
 
 } // namespace mv

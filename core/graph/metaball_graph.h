@@ -20,20 +20,21 @@ struct MetaballGraph {
 // about 200 MB printed as JSON. 25,000 coincident balls have 3.1e8 edges and are refused.
 constexpr uint64_t kDefaultEdgeBudget = 10'000'000;
 
-// Edges found through the spatial index: O(N * neighbours), never an O(N^2) scan. Throws BudgetError, naming
+// Edges found through the spatial index: O(N * neighbours), never an O(N^2) scan. Throws BudgetRefused, naming
 // the number of edges the scene has (or a lower bound when even counting them would take long), when they
 // are more than edgeBudget; nothing past the budget is stored.
 MetaballGraph buildMetaballGraph(const std::vector<Ball>& balls, uint64_t edgeBudget = kDefaultEdgeBudget);
 
-// A partition of the balls into blocks (sets): each block sorted, blocks ordered by their smallest index.
+// A partition of the balls into sets: each set sorted, sets ordered by their smallest index.
 using Partition = std::vector<std::vector<uint32_t>>;
 
-// Connected components: the sets of balls that may generate one isolated surface (or several, Fig. 4).
+// The sets: the connected components of the graph, each the balls that may generate one isolated surface
+// (or several, Fig. 4).
 Partition connectedComponents(const MetaballGraph& graph);
 // The same straight from the balls, storing no edge: memory O(N) however many spheres overlap.
 Partition connectedComponents(const std::vector<Ball>& balls);
 
-// blockOf[i] = index of the block holding ball i.
-std::vector<uint32_t> blockIndex(const Partition& partition, size_t balls);
+// setOf[i] = index of the set holding ball i.
+std::vector<uint32_t> setIndex(const Partition& partition, size_t balls);
 
 } // namespace mv

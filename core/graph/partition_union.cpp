@@ -39,14 +39,14 @@ private:
     std::vector<uint32_t> parent_;
 };
 
-void joinBlocks(DisjointSets& sets, const Partition& p, size_t balls, const char* name)
+void joinSets(DisjointSets& sets, const Partition& p, size_t balls, const char* name)
 {
-    for (const auto& block : p)
-        for (uint32_t v : block) {
+    for (const auto& set : p)
+        for (uint32_t v : set) {
             if (v >= balls)
                 throw InputError(std::string("partition ") + name + ": ball " + std::to_string(v) +
                                  " is out of range (" + std::to_string(balls) + " balls)");
-            sets.join(block.front(), v);
+            sets.join(set.front(), v);
         }
 }
 
@@ -55,27 +55,27 @@ void joinBlocks(DisjointSets& sets, const Partition& p, size_t balls, const char
 Partition unionPartitions(const Partition& a, const Partition& b, size_t balls)
 {
     DisjointSets sets(balls);
-    joinBlocks(sets, a, balls, "a");
-    joinBlocks(sets, b, balls, "b");
-    std::vector<int64_t> blockOfRoot(balls, -1);
+    joinSets(sets, a, balls, "a");
+    joinSets(sets, b, balls, "b");
+    std::vector<int64_t> setOfRoot(balls, -1);
     Partition out;
     for (uint32_t v = 0; v < balls; ++v) {
         const uint32_t r = sets.find(v);
-        if (blockOfRoot[r] < 0) {
-            blockOfRoot[r] = int64_t(out.size());
+        if (setOfRoot[r] < 0) {
+            setOfRoot[r] = int64_t(out.size());
             out.emplace_back();
         }
-        out[size_t(blockOfRoot[r])].push_back(v);
+        out[size_t(setOfRoot[r])].push_back(v);
     }
-    return out; // v ascends, so each block is sorted and blocks are ordered by their smallest index
+    return out; // v ascends, so each set is sorted and sets are ordered by their smallest index
 }
 
 bool refines(const Partition& fine, const Partition& coarse, size_t balls)
 {
-    const std::vector<uint32_t> blockOf = blockIndex(coarse, balls);
-    for (const auto& block : fine)
-        for (uint32_t v : block)
-            if (blockOf[v] != blockOf[block.front()])
+    const std::vector<uint32_t> setOf = setIndex(coarse, balls);
+    for (const auto& set : fine)
+        for (uint32_t v : set)
+            if (setOf[v] != setOf[set.front()])
                 return false;
     return true;
 }

@@ -10,32 +10,32 @@ namespace mv {
 
 namespace {
 
-// Local index of each ball of the block, and the block's adjacency in local indices.
+// Local index of each ball of the set, and the set's adjacency in local indices.
 struct LocalGraph {
     std::vector<std::vector<uint32_t>> neighbours;
 };
 
-LocalGraph localGraph(const MetaballGraph& graph, const std::vector<uint32_t>& block)
+LocalGraph localGraph(const MetaballGraph& graph, const std::vector<uint32_t>& set)
 {
     std::unordered_map<uint32_t, uint32_t> local;
-    local.reserve(block.size() * 2);
-    for (uint32_t k = 0; k < block.size(); ++k)
-        local.emplace(block[k], k);
+    local.reserve(set.size() * 2);
+    for (uint32_t k = 0; k < set.size(); ++k)
+        local.emplace(set[k], k);
     LocalGraph g;
-    g.neighbours.resize(block.size());
-    for (uint32_t k = 0; k < block.size(); ++k)
-        for (uint32_t n : graph.neighbours[block[k]])
+    g.neighbours.resize(set.size());
+    for (uint32_t k = 0; k < set.size(); ++k)
+        for (uint32_t n : graph.neighbours[set[k]])
             if (auto it = local.find(n); it != local.end())
                 g.neighbours[k].push_back(it->second);
     return g;
 }
 
-std::vector<char> movingInBlock(const std::vector<uint32_t>& block, const std::vector<char>& moving)
+std::vector<char> movingInSet(const std::vector<uint32_t>& set, const std::vector<char>& moving)
 {
-    std::vector<char> m(block.size(), 0);
+    std::vector<char> m(set.size(), 0);
     bool any = false;
-    for (size_t k = 0; k < block.size(); ++k)
-        any |= (m[k] = block[k] < moving.size() && moving[block[k]] ? 1 : 0) != 0;
+    for (size_t k = 0; k < set.size(); ++k)
+        any |= (m[k] = set[k] < moving.size() && moving[set[k]] ? 1 : 0) != 0;
     if (!any)
         std::fill(m.begin(), m.end(), 1);
     return m;
@@ -116,29 +116,29 @@ std::vector<double> walkDuties(const LocalGraph& g, const std::vector<char>& m, 
 
 } // namespace
 
-std::vector<int> hopDistances(const MetaballGraph& graph, const std::vector<uint32_t>& block,
+std::vector<int> hopDistances(const MetaballGraph& graph, const std::vector<uint32_t>& set,
                               const std::vector<char>& moving)
 {
-    std::vector<char> m(block.size(), 0);
-    for (size_t k = 0; k < block.size(); ++k)
-        m[k] = block[k] < moving.size() && moving[block[k]] ? 1 : 0;
-    return localHops(localGraph(graph, block), m);
+    std::vector<char> m(set.size(), 0);
+    for (size_t k = 0; k < set.size(); ++k)
+        m[k] = set[k] < moving.size() && moving[set[k]] ? 1 : 0;
+    return localHops(localGraph(graph, set), m);
 }
 
-std::vector<double> setWeights(const MetaballGraph& graph, const std::vector<uint32_t>& block,
-                               const std::vector<char>& moving, const WeightOptions& options)
+std::vector<double> weightsOfSet(const MetaballGraph& graph, const std::vector<uint32_t>& set,
+                                 const std::vector<char>& moving, const WeightOptions& options)
 {
-    if (block.empty())
+    if (set.empty())
         return {};
     if (options.scheme == WeightScheme::Equal)
-        return std::vector<double>(block.size(), 1.0 / double(block.size()));
-    const LocalGraph g = localGraph(graph, block);
-    const std::vector<char> m = movingInBlock(block, moving);
+        return std::vector<double>(set.size(), 1.0 / double(set.size()));
+    const LocalGraph g = localGraph(graph, set);
+    const std::vector<char> m = movingInSet(set, moving);
     if (options.scheme == WeightScheme::Walks)
         return normalized(walkDuties(g, m, options.coefficients, graph.balls));
     const std::vector<int> hops = localHops(g, m);
-    std::vector<double> d(block.size(), 0.0);
-    for (size_t k = 0; k < block.size(); ++k)
+    std::vector<double> d(set.size(), 0.0);
+    for (size_t k = 0; k < set.size(); ++k)
         if (hops[k] >= 0 && size_t(hops[k]) < options.coefficients.size())
             d[k] = options.coefficients[size_t(hops[k])];
     return normalized(d);

@@ -22,9 +22,9 @@ bool isRegularOrAbsent(const std::string& path, bool& exists)
     return !exists || S_ISREG(st.st_mode);
 }
 
-void writeTo(const TempFile& tmp, const std::string& content)
+void writeTo(const std::string& file, const std::string& target, const std::string& content)
 {
-    const int fd = ::open(tmp.path().c_str(), O_WRONLY | O_TRUNC);
+    const int fd = ::open(file.c_str(), O_WRONLY | O_TRUNC);
     bool ok = fd >= 0;
     for (size_t done = 0; ok && done < content.size();) {
         const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
@@ -35,9 +35,9 @@ void writeTo(const TempFile& tmp, const std::string& content)
     }
     const int err = errno;
     if (fd >= 0 && ::close(fd) != 0 && ok)
-        throw IoError("cannot write " + tmp.target() + ": " + std::strerror(errno));
+        throw IoError("cannot write " + target + ": " + std::strerror(errno));
     if (!ok)
-        throw IoError("cannot write " + tmp.target() + ": " + std::strerror(err));
+        throw IoError("cannot write " + target + ": " + std::strerror(err));
 }
 
 // One regular target: its new content's temporary and, when it existed, a second name for its old file.
@@ -72,20 +72,33 @@ void putBack(std::vector<Staged>& staged)
 
 } // namespace
 
-void writeFilesTogether(const std::vector<std::pair<std::string, std::string>>& files)
+FileToWrite fileWithContent(std::string target, std::string content)
+{
+    FileToWrite f;
+    f.target = target;
+    f.write = [target, content = std::move(content)](const std::string& file) {
+        if (file == target)
+            writeFileAtomically(target, content);
+        else
+            writeTo(file, target, content);
+    };
+    return f;
+}
+
+void writeFilesTogether(const std::vector<FileToWrite>& files)
 {
     std::vector<Staged> staged;
-    std::vector<const std::pair<std::string, std::string>*> inPlace;
-    for (const auto& file : files) {
+    std::vector<const FileToWrite*> inPlace;
+    for (const FileToWrite& file : files) {
         bool exists = false;
-        if (!isRegularOrAbsent(file.first, exists)) {
+        if (!isRegularOrAbsent(file.target, exists)) {
             inPlace.push_back(&file);
             continue;
         }
         Staged s;
         s.existed = exists;
-        s.fresh = std::make_unique<TempFile>(file.first);
-        writeTo(*s.fresh, file.second);
+        s.fresh = std::make_unique<TempFile>(file.target);
+        file.write(s.fresh->path());
         if (exists)
             keepOld(s);
         staged.push_back(std::move(s));
@@ -95,12 +108,21 @@ void writeFilesTogether(const std::vector<std::pair<std::string, std::string>>& 
             s.fresh->commit();
             s.replaced = true;
         }
+        for (const FileToWrite* file : inPlace)
+            file->write(file->target);
     } catch (...) {
         putBack(staged);
         throw;
     }
-    for (const auto* file : inPlace)
-        writeFileAtomically(file->first, file->second);
+}
+
+void writeFilesTogether(const std::vector<std::pair<std::string, std::string>>& files)
+{
+    std::vector<FileToWrite> set;
+    set.reserve(files.size());
+    for (const auto& [target, content] : files)
+        set.push_back(fileWithContent(target, content));
+    writeFilesTogether(set);
 }
 
 } // namespace mv

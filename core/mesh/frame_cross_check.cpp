@@ -3,6 +3,7 @@
 #include "graph/metaball_graph.h"
 #include "mesh/cgal_mesh_check.h"
 #include "mesh/mass_properties.h"
+#include "wall_clock.h"
 
 #include <chrono>
 #include <cmath>
@@ -16,7 +17,7 @@ SubdivisionVolume subdivisionVolumeOf(const VolumeResult& result, double estimat
 
 FrameCrossCheck crossCheckSurface(const Field& field, const Isosurface& surface, const SubdivisionVolume& subdivision)
 {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     const TriangleMesh& mesh = surface.mesh;
     FrameCrossCheck c;
     c.subdivision = subdivision;
@@ -57,7 +58,7 @@ FrameCrossCheck crossCheckSurface(const Field& field, const Isosurface& surface,
         c.libraryDifference = v != 0 ? std::abs(v - c.volumeVtk) / std::abs(v) : std::abs(c.volumeVtk);
         c.withinExpectedError = diff <= c.allowedDifference;
     }
-    c.checkSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    c.checkSeconds = secondsSince(start);
     return c;
 }
 

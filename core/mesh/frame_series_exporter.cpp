@@ -4,6 +4,7 @@
 #include "field/kernel.h"
 #include "io/atomic_file.h"
 #include "mesh/mesh_io.h"
+#include "number_text.h"
 #include "scene/scene_io.h"
 
 #include <cmath>
@@ -17,11 +18,7 @@ namespace {
 // Exact for a double; empty for a value that is not known (NaN).
 std::string number(double v)
 {
-    if (std::isnan(v))
-        return "";
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
+    return std::isnan(v) ? std::string() : exactNumber(v);
 }
 
 std::string frameName(int frame, const char* ending)
@@ -66,7 +63,7 @@ std::string volumesCsvRow(int frame, size_t balls, const FrameCrossCheck& c)
     row += "," + number(c.allowedDifference);
     row += std::string(",") + (c.withinExpectedError ? "1" : "0") + "," + (c.closed ? "1" : "0");
     row += "," + std::to_string(c.triangles) + "," + std::to_string(c.components.surfaces) + "," +
-           std::to_string(c.components.graphComponents) + "," + several;
+           std::to_string(c.components.sets) + "," + several;
     row += "," + number(c.cellEdge) + "," + number(c.extractionSeconds) + "," + number(c.checkSeconds);
     return row;
 }

@@ -3,6 +3,7 @@
 #include "mesh/internal/field_implicit_function.h"
 #include "mesh/internal/vtk_conversion.h"
 #include "volume/inclusion.h"
+#include "wall_clock.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -24,11 +25,6 @@
 namespace mv {
 
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point start)
-{
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 void fillNormals(const Field& field, TriangleMesh& mesh)
 {
@@ -141,7 +137,7 @@ Isosurface extractIsosurface(const Field& field, const IsosurfaceOptions& option
     const SampleGrid& g = out.grid;
     const Box box = g.box();
 
-    auto start = std::chrono::steady_clock::now();
+    auto start = Clock::now();
     vtkSmartPointer<vtkImageData> image;
     if (options.narrowBand) {
         image = sampleNarrowBand(field, g, out.evaluations);
@@ -161,7 +157,7 @@ Isosurface extractIsosurface(const Field& field, const IsosurfaceOptions& option
     }
     out.sampleSeconds = secondsSince(start);
 
-    start = std::chrono::steady_clock::now();
+    start = Clock::now();
     vtkNew<vtkFlyingEdges3D> contour;
     contour->SetInputData(image);
     contour->SetNumberOfContours(1);
@@ -178,7 +174,7 @@ Isosurface extractIsosurface(const Field& field, const IsosurfaceOptions& option
     out.contourSeconds = secondsSince(start);
 
     if (options.normals) {
-        start = std::chrono::steady_clock::now();
+        start = Clock::now();
         fillNormals(field, out.mesh);
         out.evaluations += out.mesh.pointCount();
         out.normalSeconds = secondsSince(start);

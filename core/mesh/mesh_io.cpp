@@ -171,6 +171,24 @@ void writeMesh(const TriangleMesh& mesh, const std::string& path)
     writeMesh(mesh, path, meshFormatOf(path));
 }
 
+FileToWrite meshFile(const TriangleMesh& mesh, const std::string& target, MeshFormat format)
+{
+    FileToWrite f;
+    f.target = target;
+    f.write = [&mesh, target, format](const std::string& file) {
+        if (file == target) {
+            writeMesh(mesh, target, format);
+            return;
+        }
+        if (!mesh.isValid())
+            throw IoError("cannot write " + target + ": the mesh is malformed (sizes or indices out of range)");
+        if (!writeFormat(toPolyData(mesh), file, format))
+            throw IoError("cannot write " + target + ": VTK's " + std::string(extensionOf(format)) +
+                          " writer failed (the disk may be full or the folder not writable)");
+    };
+    return f;
+}
+
 TriangleMesh readMesh(const std::string& path)
 {
     const MeshFormat format = meshFormatOf(path);

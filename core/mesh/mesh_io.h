@@ -1,4 +1,5 @@
 #pragma once
+#include "io/file_set.h"
 #include "mesh/triangle_mesh.h"
 
 #include <string>
@@ -22,6 +23,10 @@ const char* extensionOf(MeshFormat format); // ".vtp", ...
 // path when it cannot.
 void writeMesh(const TriangleMesh& mesh, const std::string& path, MeshFormat format);
 void writeMesh(const TriangleMesh& mesh, const std::string& path);
+
+// The mesh as one file of a set written together (io/file_set.h): VTK writes it into the set's temporary, or
+// in place when the target is a device.
+FileToWrite meshFile(const TriangleMesh& mesh, const std::string& target, MeshFormat format);
 
 // Reads a mesh with VTK's reader for its ending (STL corners merged); throws InputError when it cannot.
 TriangleMesh readMesh(const std::string& path);

@@ -42,8 +42,8 @@ SampleGrid sampleGrid(const Box& bounds, const SampleGridOptions& options)
         const double across = std::ceil(extent[a] / grid.cellEdge * (1 - 1e-12));
         const double cells = std::max(across, 2.0) + 2.0;
         if (cells > 1e6)
-            throw BudgetError("isosurface: a cell edge of " + std::to_string(grid.cellEdge) + " makes " +
-                              std::to_string(cells) + " cells along one axis");
+            throw BudgetRefused("isosurface: a cell edge of " + std::to_string(grid.cellEdge) + " makes " +
+                                std::to_string(cells) + " cells along one axis");
         grid.cells[a] = int(cells);
     }
     const Vec3 size(grid.cells[0] * grid.cellEdge, grid.cells[1] * grid.cellEdge, grid.cells[2] * grid.cellEdge);
@@ -51,10 +51,10 @@ SampleGrid sampleGrid(const Box& bounds, const SampleGridOptions& options)
     grid.origin = centre - 0.5 * size;
     const uint64_t bytes = predictedMemory(grid);
     if (bytes > options.memoryBudget)
-        throw BudgetError("isosurface: a grid of " + std::to_string(grid.cells[0]) + " x " +
-                          std::to_string(grid.cells[1]) + " x " + std::to_string(grid.cells[2]) +
-                          " cells needs about " + std::to_string(bytes / 1000000) + " MB, past the budget of " +
-                          std::to_string(options.memoryBudget / 1000000) + " MB; use a smaller resolution");
+        throw BudgetRefused("isosurface: a grid of " + std::to_string(grid.cells[0]) + " x " +
+                            std::to_string(grid.cells[1]) + " x " + std::to_string(grid.cells[2]) +
+                            " cells needs about " + std::to_string(bytes / 1000000) + " MB, past the budget of " +
+                            std::to_string(options.memoryBudget / 1000000) + " MB; use a smaller resolution");
     return grid;
 }
 

@@ -31,7 +31,7 @@ struct SampleGrid {
 uint64_t predictedMemory(const SampleGrid& grid);
 
 // The grid for these bounds (the field's influence bounds). Throws InputError for a resolution below 4 or a
-// cell edge that is not positive and finite, and BudgetError when predictedMemory passes the budget.
+// cell edge that is not positive and finite, and BudgetRefused when predictedMemory passes the budget.
 SampleGrid sampleGrid(const Box& bounds, const SampleGridOptions& options);
 
 } // namespace mv

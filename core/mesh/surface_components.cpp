@@ -7,19 +7,18 @@
 
 namespace mv {
 
-SurfaceComponents matchSurfacesToGraph(const Field& field, const Partition& components,
-                                       const std::vector<Vec3>& surfacePoint)
+SurfaceComponents matchSurfacesToGraph(const Field& field, const Partition& sets, const std::vector<Vec3>& surfacePoint)
 {
     SurfaceComponents r;
-    r.graphComponents = components.size();
+    r.sets = sets.size();
     r.surfaces = surfacePoint.size();
-    r.surfacesPerComponent.assign(components.size(), 0);
-    const std::vector<uint32_t> blockOf = blockIndex(components, field.balls().size());
+    r.surfacesPerSet.assign(sets.size(), 0);
+    const std::vector<uint32_t> setOf = setIndex(sets, field.balls().size());
     const BallArrays& balls = field.arrays();
     for (size_t s = 0; s < surfacePoint.size(); ++s) {
         const Vec3& p = surfacePoint[s];
         // The nearest skeleton (centre or capsule segment) in units of R decides; any ball whose sphere holds p gives
-        // the same block. A surface point stored in single precision can fall just outside the sphere it lies on (a
+        // the same set. A surface point stored in single precision can fall just outside the sphere it lies on (a
         // surface at the spheres themselves, as when T0 is tiny), so the nearest centre counts even when it is past R;
         // a point whose grid bin lists no ball is matched against every ball.
         const auto units = [&](uint32_t i) {
@@ -29,12 +28,12 @@ SurfaceComponents matchSurfacesToGraph(const Field& field, const Partition& comp
             const double a[3] = {balls.ax[i], balls.ay[i], balls.az[i]};
             return pointSegmentSq(d, a, balls.invAxisSq[i]) * balls.invRadiusSq[i];
         };
-        uint32_t block = UINT32_MAX;
+        uint32_t set = UINT32_MAX;
         double best = INFINITY;
         const auto consider = [&](uint32_t i) {
             if (const double u = units(i); u < best) {
                 best = u;
-                block = blockOf[i];
+                set = setOf[i];
             }
         };
         const std::vector<uint32_t>& near = field.index().candidatesAt(p);
@@ -43,15 +42,15 @@ SurfaceComponents matchSurfacesToGraph(const Field& field, const Partition& comp
         if (near.empty())
             for (uint32_t i = 0; i < field.balls().size(); ++i)
                 consider(i);
-        if (block == UINT32_MAX)
+        if (set == UINT32_MAX)
             throw Error("surface " + std::to_string(s) + " was found in a scene without balls");
-        r.surfaceComponent.push_back(block);
-        ++r.surfacesPerComponent[block];
+        r.surfaceSet.push_back(set);
+        ++r.surfacesPerSet[set];
     }
-    for (uint32_t b = 0; b < r.surfacesPerComponent.size(); ++b) {
-        if (r.surfacesPerComponent[b] >= 2)
+    for (uint32_t b = 0; b < r.surfacesPerSet.size(); ++b) {
+        if (r.surfacesPerSet[b] >= 2)
             r.severalSurfaces.push_back(b);
-        if (r.surfacesPerComponent[b] == 0)
+        if (r.surfacesPerSet[b] == 0)
             r.noSurface.push_back(b);
     }
     return r;

@@ -1,6 +1,7 @@
 #include "preserve/animation.h"
 
 #include "graph/duty_coefficients.h"
+#include "wall_clock.h"
 
 #include "error.h"
 #include "field/field.h"
@@ -19,13 +20,6 @@
 namespace mv {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start)
-{
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 std::vector<Ball> gather(const std::vector<Ball>& balls, const std::vector<uint32_t>& ids)
 {
@@ -72,8 +66,8 @@ struct PreservingAnimation::State {
     int frames = 1;
     int frame = 0;           // the next frame to compute
     std::vector<Ball> balls; // after the last computed frame
-    Partition blocks;        // components of the last frame's final graph
-    std::vector<double> blockTarget, blockVolume;
+    Partition lastSets;      // the sets of the last frame's final graph
+    std::vector<double> lastTargets, lastVolumes;
 
     State(const Scene& s, PreserveOptions o)
         : scene(s), options(std::move(o)), solver(kernelByName(s.kernel), s.threshold, options)
@@ -92,22 +86,22 @@ struct PreservingAnimation::State {
     {
         balls = scene.ballsAtFrame(0);
         latticeError = solver.chooseLattice(balls);
-        blocks = connectedComponents(balls);
-        std::vector<SolvedSet> sets(blocks.size());
-        tbb::parallel_for(size_t(0), blocks.size(), [&](size_t b) {
+        lastSets = connectedComponents(balls);
+        std::vector<SolvedSet> sets(lastSets.size());
+        tbb::parallel_for(size_t(0), lastSets.size(), [&](size_t b) {
             const auto start = Clock::now();
             SolvedSet& s = sets[b];
-            s.result.balls = blocks[b];
-            s.balls = gather(balls, blocks[b]);
-            s.weights.assign(blocks[b].size(), 0.0);
+            s.result.balls = lastSets[b];
+            s.balls = gather(balls, lastSets[b]);
+            s.weights.assign(lastSets[b].size(), 0.0);
             s.result.volume = s.result.target = solver.measure(s.balls);
             s.result.evaluations = 1;
             s.result.seconds = secondsSince(start);
         });
-        blockTarget.assign(blocks.size(), 0.0);
-        blockVolume.assign(blocks.size(), 0.0);
-        for (size_t b = 0; b < blocks.size(); ++b)
-            blockTarget[b] = blockVolume[b] = sets[b].result.volume;
+        lastTargets.assign(lastSets.size(), 0.0);
+        lastVolumes.assign(lastSets.size(), 0.0);
+        for (size_t b = 0; b < lastSets.size(); ++b)
+            lastTargets[b] = lastVolumes[b] = sets[b].result.volume;
         return assemble(0, sets, std::vector<char>(balls.size(), 0));
     }
 
@@ -121,48 +115,48 @@ struct PreservingAnimation::State {
         return now;
     }
 
-    // What each block of the union partition must keep: the previous blocks' targets it contains (or their
-    // reached volumes, for the paper's rule), and its known volume when it is one unchanged previous block.
+    // What each set of the union partition must keep: the previous sets' targets it contains (or their
+    // reached volumes, for the paper's rule), and its known volume when it is one unchanged previous set.
     struct Targets {
         std::vector<double> target;
         std::vector<const double*> known;
     };
 
-    Targets unitedTargets(const Partition& united, const std::vector<char>& moving) const
+    Targets unionSetTargets(const Partition& unionSets, const std::vector<char>& moving) const
     {
-        const std::vector<uint32_t> unitedOf = blockIndex(united, balls.size());
+        const std::vector<uint32_t> unionSetOf = setIndex(unionSets, balls.size());
         Targets t;
-        t.target.assign(united.size(), 0.0);
-        t.known.assign(united.size(), nullptr);
-        std::vector<int> previousCount(united.size(), 0);
-        std::vector<int> previousIndex(united.size(), -1);
-        for (size_t b = 0; b < blocks.size(); ++b) {
-            const uint32_t u = unitedOf[blocks[b].front()];
-            t.target[u] += options.target == TargetRule::Carried ? blockTarget[b] : blockVolume[b];
+        t.target.assign(unionSets.size(), 0.0);
+        t.known.assign(unionSets.size(), nullptr);
+        std::vector<int> previousCount(unionSets.size(), 0);
+        std::vector<int> previousIndex(unionSets.size(), -1);
+        for (size_t b = 0; b < lastSets.size(); ++b) {
+            const uint32_t u = unionSetOf[lastSets[b].front()];
+            t.target[u] += options.target == TargetRule::Carried ? lastTargets[b] : lastVolumes[b];
             ++previousCount[u];
             previousIndex[u] = int(b);
         }
-        // A previous block whose balls are all still in place kept its field, hence its volume.
-        for (size_t u = 0; u < united.size(); ++u)
-            if (previousCount[u] == 1 && !anyMoving(united[u], moving))
-                t.known[u] = &blockVolume[size_t(previousIndex[u])];
+        // A previous set whose balls are all still in place kept its field, hence its volume.
+        for (size_t u = 0; u < unionSets.size(); ++u)
+            if (previousCount[u] == 1 && !anyMoving(unionSets[u], moving))
+                t.known[u] = &lastVolumes[size_t(previousIndex[u])];
         return t;
     }
 
     // Grown radii may join sets solved apart: join them and solve the joined set again from this frame's
     // balls. Each round lowers the number of sets, so this ends.
-    void joinGrownSets(Partition& united, std::vector<SolvedSet>& sets, const std::vector<Ball>& now,
+    void joinGrownSets(Partition& unionSets, std::vector<SolvedSet>& sets, const std::vector<Ball>& now,
                        const MetaballGraph& graph, const std::vector<char>& moving) const
     {
         for (;;) {
             const Partition grown = connectedComponents(withSolved(now, sets));
-            if (refines(grown, united, now.size()))
+            if (refines(grown, unionSets, now.size()))
                 return;
-            const Partition joined = unionPartitions(united, grown, now.size());
-            const std::vector<uint32_t> joinedOf = blockIndex(joined, now.size());
+            const Partition joined = unionPartitions(unionSets, grown, now.size());
+            const std::vector<uint32_t> joinedOf = setIndex(joined, now.size());
             std::vector<std::vector<size_t>> parts(joined.size());
-            for (size_t u = 0; u < united.size(); ++u)
-                parts[joinedOf[united[u].front()]].push_back(u);
+            for (size_t u = 0; u < unionSets.size(); ++u)
+                parts[joinedOf[unionSets[u].front()]].push_back(u);
             std::vector<SolvedSet> next(joined.size());
             std::vector<size_t> redo;
             for (size_t j = 0; j < joined.size(); ++j) {
@@ -185,45 +179,45 @@ struct PreservingAnimation::State {
                 next[j].result.merges = before.merges + int(parts[j].size()) - 1;
                 next[j].result.seconds += before.seconds;
             });
-            united = joined;
+            unionSets = joined;
             sets = std::move(next);
         }
     }
 
-    // The next frame's previous partition: the final graph's components, each with its target. A set that
-    // came apart (Sect. 4.1, Fig. 6a) leaves each piece in which no ball moved its own measured volume, so a
-    // still part stays still (Sect. 4.2); the rest of the set's target goes to the pieces that hold moving
+    // The next frame's previous partition: the final graph's sets, each with its target. A set that came
+    // apart (Sect. 4.1, Fig. 6a) leaves each of its new sets in which no ball moved its own measured volume, so
+    // a still part stays still (Sect. 4.2); the rest of the set's target goes to the new sets that hold moving
     // balls, in proportion to their volumes, so the total target is unchanged.
-    void carryTargets(const Partition& united, std::vector<SolvedSet>& sets, const std::vector<char>& moving)
+    void carryTargets(const Partition& unionSets, std::vector<SolvedSet>& sets, const std::vector<char>& moving)
     {
-        blocks = connectedComponents(balls);
-        blockTarget.assign(blocks.size(), 0.0);
-        blockVolume.assign(blocks.size(), 0.0);
-        const std::vector<uint32_t> setOf = blockIndex(united, balls.size());
-        std::vector<std::vector<size_t>> pieces(united.size());
-        for (size_t b = 0; b < blocks.size(); ++b)
-            pieces[setOf[blocks[b].front()]].push_back(b);
-        tbb::parallel_for(size_t(0), united.size(), [&](size_t u) {
+        lastSets = connectedComponents(balls);
+        lastTargets.assign(lastSets.size(), 0.0);
+        lastVolumes.assign(lastSets.size(), 0.0);
+        const std::vector<uint32_t> unionSetOf = setIndex(unionSets, balls.size());
+        std::vector<std::vector<size_t>> setsIn(unionSets.size());
+        for (size_t b = 0; b < lastSets.size(); ++b)
+            setsIn[unionSetOf[lastSets[b].front()]].push_back(b);
+        tbb::parallel_for(size_t(0), unionSets.size(), [&](size_t u) {
             SetResult& r = sets[u].result;
-            if (pieces[u].size() == 1) {
-                blockTarget[pieces[u].front()] = r.target;
-                blockVolume[pieces[u].front()] = r.volume;
+            if (setsIn[u].size() == 1) {
+                lastTargets[setsIn[u].front()] = r.target;
+                lastVolumes[setsIn[u].front()] = r.volume;
                 return;
             }
             double still = 0, active = 0;
-            for (size_t b : pieces[u]) {
-                blockVolume[b] = solver.measure(gather(balls, blocks[b]));
+            for (size_t b : setsIn[u]) {
+                lastVolumes[b] = solver.measure(gather(balls, lastSets[b]));
                 ++r.evaluations;
-                (anyMoving(blocks[b], moving) ? active : still) += blockVolume[b];
+                (anyMoving(lastSets[b], moving) ? active : still) += lastVolumes[b];
             }
-            // With nothing left for the moving pieces (a target below the still pieces' volume), share it all.
+            // With nothing left for the moving sets (a target below the still sets' volume), share it all.
             const bool split = active > 0 && r.target > still;
             const double rest = r.target - (split ? still : 0);
             const double share = split ? active : still + active;
-            for (size_t b : pieces[u]) {
-                const bool keeps = split && !anyMoving(blocks[b], moving);
-                blockTarget[b] = keeps ? blockVolume[b]
-                                       : (share > 0 ? rest * blockVolume[b] / share : rest / double(pieces[u].size()));
+            for (size_t b : setsIn[u]) {
+                const bool keeps = split && !anyMoving(lastSets[b], moving);
+                lastTargets[b] = keeps ? lastVolumes[b]
+                                       : (share > 0 ? rest * lastVolumes[b] / share : rest / double(setsIn[u].size()));
             }
         });
     }
@@ -232,7 +226,7 @@ struct PreservingAnimation::State {
     struct Solved {
         std::vector<Ball> now;
         std::vector<char> moving;
-        Partition united;
+        Partition unionSets;
         std::vector<SolvedSet> sets;
     };
 
@@ -240,16 +234,16 @@ struct PreservingAnimation::State {
     {
         Solved f;
         f.now = moveBalls(placed, f.moving);
-        // Step 3: classify (Sect. 4.1) and unite with the previous partition (Appendix).
+        // Step 3: classify (Sect. 4.1) and take the union with the previous partition (Appendix).
         const MetaballGraph graph = buildMetaballGraph(f.now);
-        f.united = unionPartitions(blocks, connectedComponents(graph), f.now.size());
-        const Targets targets = unitedTargets(f.united, f.moving);
+        f.unionSets = unionPartitions(lastSets, connectedComponents(graph), f.now.size());
+        const Targets targets = unionSetTargets(f.unionSets, f.moving);
         // Step 4: solve every set; they share no ball, so they run side by side.
-        f.sets.resize(f.united.size());
-        tbb::parallel_for(size_t(0), f.united.size(), [&](size_t u) {
-            f.sets[u] = solver.solve(f.united[u], targets.target[u], targets.known[u], f.now, graph, f.moving);
+        f.sets.resize(f.unionSets.size());
+        tbb::parallel_for(size_t(0), f.unionSets.size(), [&](size_t u) {
+            f.sets[u] = solver.solve(f.unionSets[u], targets.target[u], targets.known[u], f.now, graph, f.moving);
         });
-        joinGrownSets(f.united, f.sets, f.now, graph, f.moving);
+        joinGrownSets(f.unionSets, f.sets, f.now, graph, f.moving);
         return f;
     }
 
@@ -258,7 +252,7 @@ struct PreservingAnimation::State {
         const auto start = Clock::now();
         Solved solved = solveFrame(scene.ballsAtFrame(frame));
         balls = withSolved(solved.now, solved.sets);
-        carryTargets(solved.united, solved.sets, solved.moving);
+        carryTargets(solved.unionSets, solved.sets, solved.moving);
         FrameResult f = assemble(frame, solved.sets, solved.moving);
         f.seconds = secondsSince(start);
         return f;

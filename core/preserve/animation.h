@@ -13,9 +13,9 @@ namespace mv {
 
 // What a set must keep from one frame to the next (docs/method.md, "Targets").
 enum class TargetRule {
-    Carried,  // the targets are carried forward: a union block's target is the sum of the previous blocks'
-              // targets, split among new blocks in proportion to their measured volumes. Errors do not pile up.
-    Measured, // the paper's V(t-1): the volume the previous blocks reached with their t-1 parameters
+    Carried,  // the targets are carried forward: a union set's target is the sum of the previous sets'
+              // targets, split among new sets in proportion to their measured volumes. Errors do not pile up.
+    Measured, // the paper's V(t-1): the volume the previous sets reached with their t-1 parameters
 };
 
 template <>
@@ -60,7 +60,7 @@ struct BallResult {
 };
 
 struct SetResult {
-    std::vector<uint32_t> balls; // a block of the frame's union partition (after merges), sorted
+    std::vector<uint32_t> balls; // a set of the frame's union partition (after merges), sorted
     double target = 0;           // the volume the set must keep
     double volume = 0;           // reached
     double mu = 0;

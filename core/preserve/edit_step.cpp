@@ -50,8 +50,8 @@ PreserveOptions previewOptions(PreserveOptions options, double leafEdge, const S
 {
     constexpr double kPreviewLatticeFactor = 4.0;
     options.measureLeaf = LeafRule::Linear;
-    const SetVolumeOptions probe = setMeasure(options, kPreviewLatticeFactor * leafEdge);
-    const double cells = double(setVolume(frame, kernelByName(scene.kernel), scene.threshold, probe).cells);
+    const SetVolumeOptions probe = volumeOptionsForSet(options, kPreviewLatticeFactor * leafEdge);
+    const double cells = double(volumeOfSet(frame, kernelByName(scene.kernel), scene.threshold, probe).cells);
     // Visited cells lie mostly along the surface, so they fall at least as fast as eps^-2: the square root
     // brings a frame past the budget to it or below.
     options.eps = probe.eps * std::max(1.0, std::sqrt(cells / double(kPreviewCells)));

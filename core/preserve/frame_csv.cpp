@@ -1,15 +1,6 @@
 #include "preserve/frame_csv.h"
 
-#include <charconv>
-
 namespace mv {
-
-std::string exactNumber(double v)
-{
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
 
 std::string joinedIndices(const std::vector<uint32_t>& ids)
 {

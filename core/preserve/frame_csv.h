@@ -1,4 +1,5 @@
 #pragma once
+#include "number_text.h"
 #include "preserve/animation.h"
 
 #include <string>
@@ -21,8 +22,5 @@ void appendBallRows(std::string& csv, const FrameResult& frame, bool axes = fals
 
 // "0;4;7": ball indices joined by ';'.
 std::string joinedIndices(const std::vector<uint32_t>& ids);
-
-// Shortest text that reads back to the same double.
-std::string exactNumber(double v);
 
 } // namespace mv

@@ -2,6 +2,7 @@
 
 #include "error.h"
 #include "field/field.h"
+#include "wall_clock.h"
 
 #include <chrono>
 #include <cmath>
@@ -10,8 +11,6 @@
 namespace mv {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // dlog V / dlog s for one ball alone when the controlled parameters grow by s: R scales the sphere (3), q
 // lowers the level T0 / q at which the kernel is cut. The first step of the faster solver uses it.
@@ -44,7 +43,7 @@ WeightOptions weightOptions(const PreserveOptions& o)
 
 } // namespace
 
-SetVolumeOptions setMeasure(const PreserveOptions& options, double eps)
+SetVolumeOptions volumeOptionsForSet(const PreserveOptions& options, double eps)
 {
     SetVolumeOptions v;
     v.eps = eps;
@@ -57,7 +56,7 @@ SetVolumeOptions setMeasure(const PreserveOptions& options, double eps)
 SetSolver::SetSolver(const Kernel& kernel, double threshold, const PreserveOptions& options)
     : kernel_(kernel), threshold_(threshold), options_(options),
       tolerance_(kSolverShareOfTolerance * options.solver.tolerance),
-      volume_(setMeasure(options, SetVolumeOptions{}.eps)) // its lattice comes with chooseLattice
+      volume_(volumeOptionsForSet(options, SetVolumeOptions{}.eps)) // its lattice comes with chooseLattice
 {
 }
 
@@ -77,7 +76,7 @@ double SetSolver::chooseLattice(const std::vector<Ball>& frame0)
                           "a lattice of leaf edge %g would visit about %.3g cells to measure frame 0, past the "
                           "budget of %llu cells; use a larger eps",
                           options_.eps, predicted, (unsigned long long)options_.cellBudget);
-            throw BudgetError(text);
+            throw BudgetRefused(text);
         }
         return 0;
     }
@@ -92,7 +91,7 @@ double SetSolver::chooseLattice(const std::vector<Ball>& frame0)
 
 double SetSolver::measure(const std::vector<Ball>& set) const
 {
-    return setVolume(set, kernel_, threshold_, volume_).volume;
+    return volumeOfSet(set, kernel_, threshold_, volume_).volume;
 }
 
 bool SetSolver::reached(double v, double target) const
@@ -120,7 +119,7 @@ SolvedSet SetSolver::solve(const std::vector<uint32_t>& ids, double target, cons
     }
     out.result.volume = v0;
     if (options_.mode != PreserveMode::None && !reached(v0, target) && target > 0) {
-        out.weights = setWeights(graph, ids, moving, weightOptions(options_));
+        out.weights = weightsOfSet(graph, ids, moving, weightOptions(options_));
         SolverOptions solver = options_.solver;
         solver.tolerance = tolerance_;
         solver.volumeExponent = volumeExponent(kernel_, threshold_, out.balls, solver.control);
@@ -135,7 +134,7 @@ SolvedSet SetSolver::solve(const std::vector<uint32_t>& ids, double target, cons
         out.balls = scaledBalls(base, out.weights, r.mu, solver.control);
     }
     out.result.reached = target > 0 ? reached(out.result.volume, target) : out.result.volume == 0;
-    out.result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    out.result.seconds = secondsSince(start);
     return out;
 }
 

@@ -8,7 +8,7 @@
 namespace mv {
 
 // The measure of a set under these options (leaf rule and budgets) on the eps lattice.
-SetVolumeOptions setMeasure(const PreserveOptions& options, double eps);
+SetVolumeOptions volumeOptionsForSet(const PreserveOptions& options, double eps);
 
 // A set after this frame's solve: its result, its weights and its balls with their new R and q.
 struct SolvedSet {

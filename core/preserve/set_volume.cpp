@@ -8,8 +8,8 @@
 
 namespace mv {
 
-SetVolume setVolume(const std::vector<Ball>& balls, const Kernel& kernel, double threshold,
-                    const SetVolumeOptions& options)
+SetVolume volumeOfSet(const std::vector<Ball>& balls, const Kernel& kernel, double threshold,
+                      const SetVolumeOptions& options)
 {
     if (!(options.eps > 0))
         throw InputError("the lattice's leaf edge must be > 0, got " + std::to_string(options.eps));

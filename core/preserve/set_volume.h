@@ -26,8 +26,8 @@ struct SetVolume {
 
 // Volume of the field of these balls alone (a set's influence spheres meet no other set's, so the other
 // balls add nothing there), on the eps lattice.
-SetVolume setVolume(const std::vector<Ball>& balls, const Kernel& kernel, double threshold,
-                    const SetVolumeOptions& options);
+SetVolume volumeOfSet(const std::vector<Ball>& balls, const Kernel& kernel, double threshold,
+                      const SetVolumeOptions& options);
 
 // The lattice for an animation: error control on frame 0 to an estimated relative error of `relError`,
 // whose finest edge becomes eps. estimatedError gets the relative error reached there.

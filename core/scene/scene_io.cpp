@@ -11,13 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include <cctype>
-#include <cerrno>
 #include <climits>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <set>
-#include <sys/stat.h>
 
 namespace mv {
 
@@ -312,7 +308,7 @@ std::string sceneToJson(const Scene& scene)
 {
     json doc;
     doc["format"] = "metavol-scene";
-    // Version 1 unless a ball needs the axis, so that point scenes are written as they always were.
+    // Version 1 unless a ball needs the axis, so that a reader of version 1 still reads every point scene.
     doc["version"] = scene.hasCapsules() ? kCapsuleVersion : 1;
     if (!scene.name.empty())
         doc["name"] = scene.name;

@@ -1,10 +1,10 @@
 #include "volume/error_control.h"
 
 #include "error.h"
+#include "number_text.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace mv {
 
@@ -17,17 +17,15 @@ constexpr int kSecondLattice = 1;
 constexpr int kSplitLevels = 3;
 constexpr double kFirstSplitCost = 4;
 // The noise (the part of the error that depends on where the lattice lies) is taken to fall at least this
-// much per level when a coarser level's spread stands in for the finest one's; it falls 8 to 15 times on
-// the benchmark's scenes once the cells resolve the surface.
+// much per level when a coarser level's spread stands in for the finest one's; it falls faster on the
+// benchmark's scenes once the cells resolve the surface, so this errs on the side of a larger estimate.
 constexpr double kNoiseFallPerLevel = 4;
 // The finest edge that resolves a ball: its influence sphere is then at least eight cells across.
 constexpr double kResolvingEdgePerRadius = 0.25;
 
 std::string number(double v)
 {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g", v);
-    return text;
+    return human(v, 3);
 }
 
 // Why a scene whose extent and smallest ball cannot both be resolved is refused.
@@ -63,7 +61,7 @@ void refuseFirstDepthOverBudget(const Field& field, SubdivisionOptions options, 
     options.successiveDepths = false;
     try {
         subdivisionVolume(field, options);
-    } catch (const BudgetStop&) {
+    } catch (const BudgetExhausted&) {
     }
     meter->add(probe.terms());
     if (meter->stopRequested())
@@ -143,7 +141,7 @@ int resolutionDepth(const Field& field, const LatticePlacement& placement)
     for (const Ball& b : field.balls())
         smallest = std::min(smallest, b.radius);
     int depth = 0;
-    const LatticeFrame frame = latticeFrame(field.balls(), placement, 0, depth, kMaxDepth);
+    const LatticeBasis frame = latticeFrame(field.balls(), placement, 0, depth, kMaxDepth);
     int d = 0;
     while (d < kMaxDepth && std::ldexp(frame.rootEdge, -d) > kResolvingEdgePerRadius * smallest)
         ++d;

@@ -50,7 +50,7 @@ Range intervalInclusion(const Field& field, const Box& box, const uint32_t* ids,
         const double uLo = u.lower();
         Range f{0, 0};
         if (uLo < 1) {
-            f = kernel.naturalRangeSq(uLo, std::min(1.0, u.upper()));
+            f = kernel.naturalRangeOverU(uLo, std::min(1.0, u.upper()));
             if (u.upper() >= 1)
                 f.lo = std::min(f.lo, 0.0);
         }

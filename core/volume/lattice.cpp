@@ -1,11 +1,11 @@
 #include "volume/lattice.h"
 
 #include "error.h"
+#include "number_text.h"
 
 #include <Eigen/Geometry>
 
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -51,11 +51,11 @@ LatticePlacement generalPlacement(int k)
     return p;
 }
 
-LatticeFrame latticeFrame(const std::vector<Ball>& balls, const LatticePlacement& placement, double eps, int& depth,
+LatticeBasis latticeFrame(const std::vector<Ball>& balls, const LatticePlacement& placement, double eps, int& depth,
                           int maxDepth)
 {
     // depth is the request on entry for a depth run, the levels the eps lattice needs on return.
-    LatticeFrame frame;
+    LatticeBasis frame;
     frame.axes = placement.axes;
     if (balls.empty()) {
         depth = 0;
@@ -92,9 +92,7 @@ LatticeFrame latticeFrame(const std::vector<Ball>& balls, const LatticePlacement
                 return frame;
             }
         }
-        char text[64];
-        std::snprintf(text, sizeof text, "%g", asked);
-        throw InputError("eps " + std::string(text) + " is too small for the scene: it would need more than " +
+        throw InputError("eps " + human(asked) + " is too small for the scene: it would need more than " +
                          std::to_string(maxDepth) + " levels");
     }
     if (placement.centred) {
@@ -107,7 +105,7 @@ LatticeFrame latticeFrame(const std::vector<Ball>& balls, const LatticePlacement
     return frame;
 }
 
-std::vector<Ball> ballsInLattice(const std::vector<Ball>& balls, const LatticeFrame& frame)
+std::vector<Ball> ballsInLattice(const std::vector<Ball>& balls, const LatticeBasis& frame)
 {
     std::vector<Ball> out = balls;
     for (Ball& b : out) {

@@ -11,9 +11,9 @@ namespace mv {
 // Where a subdivision's cells lie in space. The paper's pictures use an axis-aligned octree; MetaVol
 // measures on generic lattices instead. Scenes are mostly built on axis-aligned grids and planes, and a
 // lattice aligned with a flat face cuts it at the same height in every cell, so the cells' errors add up
-// instead of cancelling: a flat sheet is 10 to 40 times less accurate at one depth on an aligned lattice
-// than on a tilted one, and its error there changes sign with the lattice's offset, so that successive
-// depths cannot estimate it (docs/method.md, "Lattices").
+// instead of cancelling: a flat sheet is an order of magnitude less accurate at one depth on an aligned
+// lattice than on a tilted one, and its error there changes sign with the lattice's offset, so that
+// successive depths cannot estimate it (docs/method.md, "Lattices").
 struct LatticePlacement {
     Eigen::Matrix3d axes = Eigen::Matrix3d::Identity(); // the lattice's axes in scene coordinates (columns)
     Vec3 shift = Vec3::Zero(); // in [0, 1)^3: the root's offset within its margin, or the lattice's in eps
@@ -31,7 +31,7 @@ constexpr int kGeneralPlacements = 4;
 // axes^T (p - anchor) - rootLo, so the root is [0, rootEdge]^3 and a cell's corners are integer multiples
 // of its edge. The anchor is a point of the scene (a ball's centre), so coordinates stay small wherever the
 // scene lies; on an eps lattice it is the origin, so that the lattice is one fixed grid of space.
-struct LatticeFrame {
+struct LatticeBasis {
     Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
     Vec3 anchor = Vec3::Zero();
     Vec3 rootLo = Vec3::Zero();
@@ -50,11 +50,11 @@ double exactLatticeEdge(double edge);
 constexpr double kLatticeMargin = 1.0 / 16.0;
 
 // The frame for a subdivision to the given depth (eps <= 0) or on the eps lattice (eps > 0, depth chosen
-// so that the root holds the balls). Throws BudgetError when eps would need more than maxDepth levels.
-LatticeFrame latticeFrame(const std::vector<Ball>& balls, const LatticePlacement& placement, double eps, int& depth,
+// so that the root holds the balls). Throws BudgetRefused when eps would need more than maxDepth levels.
+LatticeBasis latticeFrame(const std::vector<Ball>& balls, const LatticePlacement& placement, double eps, int& depth,
                           int maxDepth);
 
 // The balls in lattice coordinates (centres moved, capsules' axes turned; radius and density as they are).
-std::vector<Ball> ballsInLattice(const std::vector<Ball>& balls, const LatticeFrame& frame);
+std::vector<Ball> ballsInLattice(const std::vector<Ball>& balls, const LatticeBasis& frame);
 
 } // namespace mv

@@ -41,7 +41,9 @@ PredictedWork predictWork(const Field& field, const SubdivisionOptions& options)
         probe.meter = coarseMeter ? &*coarseMeter : nullptr;
         probe.depth = kProbe - 1;
         coarse = subdivisionVolume(field, probe);
-    } catch (const BudgetStop&) {
+    } catch (const BudgetExhausted&) {
+        if (!options.meter)
+            throw; // the cell budget, not the work meter: nothing to predict from
         options.meter->add(fineMeter->terms() + coarseMeter->terms());
         return {0, double(fineMeter->terms()) * std::pow(4.5, depth - kProbe)};
     }
@@ -67,7 +69,7 @@ OctreeRecord recordOctree(const Field& field, const SubdivisionOptions& options,
     OctreeRecord record;
     try {
         record.result = detail::subdivide(field, options, &record, maxCells);
-    } catch (const BudgetError&) {
+    } catch (const BudgetExhausted&) {
         if (!record.truncated)
             throw;
     }
@@ -76,14 +78,14 @@ OctreeRecord recordOctree(const Field& field, const SubdivisionOptions& options,
 
 void moveToScene(OctreeRecord& record)
 {
-    const LatticeFrame& frame = record.result.lattice;
+    const LatticeBasis& frame = record.result.lattice;
     if (!frame.axes.isIdentity(0))
         throw std::invalid_argument("only an axis-aligned lattice maps its cells to boxes of the scene");
     for (OctreeCell& c : record.cells)
         c.box = Box{frame.toScene(c.box.lo), frame.toScene(c.box.hi)};
 }
 
-Box sceneRoot(const LatticeFrame& frame)
+Box sceneRoot(const LatticeBasis& frame)
 {
     return Box{frame.toScene(Vec3::Zero()), frame.toScene(Vec3::Constant(frame.rootEdge))};
 }

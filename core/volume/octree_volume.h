@@ -61,7 +61,7 @@ struct VolumeResult {
     uint64_t ballTerms = 0;          // kernel terms summed in those evaluations
     int depth = 0;                   // levels below the root
     double leafEdge = 0;             // edge of the finest cells
-    LatticeFrame lattice;            // where the cells lie
+    LatticeBasis lattice;            // where the cells lie
     double seconds = 0;
     // The estimates that runs at depth - 1, depth - 2, depth - 3 on the same lattice would give (NaN above
     // the root, or when not asked for), gathered in the same pass: successive depths for error control.
@@ -71,7 +71,7 @@ struct VolumeResult {
 // Volume of {F > 0} by recursive subdivision (Sect. 3), parallel over subtrees with TBB, in the lattice
 // coordinates of options.placement. The criterion only decides where subdivision may stop early; each
 // finest cell is judged with the tight inclusion, so the three criteria give the same estimate at one
-// depth and differ in work. The result is bit-identical for any thread count. Throws BudgetError when the
+// depth and differ in work. The result is bit-identical for any thread count. Throws BudgetRefused when the
 // job would pass options.cellBudget.
 VolumeResult subdivisionVolume(const Field& field, const SubdivisionOptions& options);
 
@@ -108,6 +108,6 @@ OctreeRecord recordOctree(const Field& field, const SubdivisionOptions& options,
 // The record's boxes moved from lattice to scene coordinates, and the root cube there. Only an axis-aligned
 // placement (paperPlacement) maps boxes to boxes; other placements throw std::invalid_argument.
 void moveToScene(OctreeRecord& record);
-Box sceneRoot(const LatticeFrame& frame);
+Box sceneRoot(const LatticeBasis& frame);
 
 } // namespace mv

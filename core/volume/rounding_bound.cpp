@@ -28,7 +28,7 @@ double RoundingBound::gradient(size_t n) const
     return balls * maxDensity / minRadius * (balls + 40) * 8 * kEps;
 }
 
-RoundingBound roundingBound(const std::vector<Ball>& scene, const std::vector<Ball>& local, const LatticeFrame& frame,
+RoundingBound roundingBound(const std::vector<Ball>& scene, const std::vector<Ball>& local, const LatticeBasis& frame,
                             double threshold)
 {
     RoundingBound r;

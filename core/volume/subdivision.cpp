@@ -3,6 +3,7 @@
 #include "error.h"
 #include "volume/compensated_sum.h"
 #include "volume/pod_stack.h"
+#include "wall_clock.h"
 
 #include <tbb/task_group.h>
 
@@ -61,7 +62,7 @@ struct CellKey {
     int level = 0;
 };
 
-LatticeFrame frameFor(const Field& field, const SubdivisionOptions& options, int& depth)
+LatticeBasis frameFor(const Field& field, const SubdivisionOptions& options, int& depth)
 {
     if (options.eps <= 0 && (options.depth < 0 || options.depth > kMaxDepth))
         throw InputError("depth " + std::to_string(options.depth) + " is out of range (0 to " +
@@ -100,7 +101,7 @@ public:
 
     VolumeResult run()
     {
-        const auto start = std::chrono::steady_clock::now();
+        const auto start = Clock::now();
         Scratch scratch;
         scratch.ids.resize(local_.balls().size());
         for (uint32_t i = 0; i < scratch.ids.size(); ++i)
@@ -112,11 +113,11 @@ public:
         if (options_.meter)
             options_.meter->throwIfStopped();
         if (overBudget_.load())
-            throw BudgetError("the subdivision passed its budget of " + std::to_string(options_.cellBudget) +
-                              " cells at depth " + std::to_string(depth_) +
-                              "; use a smaller depth, a larger eps or a looser relative error");
+            throw BudgetExhausted("the subdivision passed its budget of " + std::to_string(options_.cellBudget) +
+                                  " cells at depth " + std::to_string(depth_) +
+                                  "; use a smaller depth, a larger eps or a looser relative error");
         VolumeResult r = assemble(sums);
-        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        r.seconds = secondsSince(start);
         return r;
     }
 
@@ -460,7 +461,7 @@ private:
     OctreeRecord* record_;
     size_t maxCells_;
     int depth_ = 0;
-    LatticeFrame frame_;
+    LatticeBasis frame_;
     Field local_; // the balls in lattice coordinates
     RoundingBound rounding_;
     double edges_[kMaxDepth + 2] = {}; // cell edge per level

@@ -6,9 +6,10 @@
 // error passes its target.
 // Usage: metavol_error_estimate_bench [--small] [--rows] [--certified] [NAME ...]
 //   --small leaves out the scenes over 2,000 balls; --rows prints every run; NAME picks scenes by name.
-#include "bench/scene_family.h"
+#include "fixtures/scene_family.h"
 #include "oracle/reference_cache.h"
 #include "oracle/scene_oracle.h"
+#include "wall_clock.h"
 
 #include "field/kernel.h"
 #include "volume/error_control.h"
@@ -80,9 +81,9 @@ int main(int argc, char** argv)
             ErrorControlOptions control;
             control.relError = target;
             control.certified = certified;
-            const auto start = std::chrono::steady_clock::now();
+            const auto start = Clock::now();
             const ControlledVolume v = refineToRelativeError(field, SubdivisionOptions{}, control);
-            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const double seconds = secondsSince(start);
             const double error = std::fabs(v.estimate.volume - truth) / truth;
             const double estimate = v.estimate.estimatedError / truth;
             Tally& t = tally[target];

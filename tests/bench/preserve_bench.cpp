@@ -3,8 +3,8 @@
 // cloud-10k with a hundred moving; each row's true drift (the ray oracle) where the oracle can check it.
 //
 // Run: build/bin/metavol_preserve_bench [--threads N] [--frames-blob N] [--frames-cloud N]
-#include "bench/scene_family.h"
 #include "field/kernel.h"
+#include "fixtures/scene_family.h"
 #include "oracle/reference_cache.h"
 #include "oracle/scene_oracle.h"
 #include "preserve/animation.h"
@@ -208,7 +208,7 @@ int main(int argc, char** argv)
         std::vector<SolverMethod> methods;
     };
     const std::vector<SolverMethod> both{SolverMethod::Bisection, SolverMethod::Illinois};
-    // cloud-10k runs the default solver only: bisection there takes minutes a frame.
+    // cloud-10k runs the default solver only: bisection's extra volume evaluations are too slow there.
     for (const auto& [name, scene, methods] :
          {Case{"drops-38", &drops, both}, Case{"blob-1000, 10 moving", &blob, both},
           Case{"cloud-10k, 100 moving", &cloud, {SolverMethod::Illinois}}})

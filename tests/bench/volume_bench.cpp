@@ -50,7 +50,7 @@ auto fastestOf(int runs, Fn&& fn)
 }
 
 // The ray oracle's volume to 1e-8; NaN for scenes over 100 balls, on which the oracle does not converge in
-// reasonable time (blob-1000: over a quarter of an hour even to 1e-6). Those get times and bounds only.
+// reasonable time (its rays meet too many silhouettes). Those get times and bounds only.
 double referenceVolume(const Scene& scene)
 {
     if (scene.balls.size() > 100)

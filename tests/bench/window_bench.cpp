@@ -1,20 +1,20 @@
-// Not run by ctest: how interactive the window is (window issue, item 7) on drops-38, blob-1000, an animated
+// Not run by ctest: how interactive the window is on drops-38, blob-1000, an animated
 // copy of blob-1000 (every 100th ball moving, for playback: the bundled one has one frame) and cloud-10k.
 // Under xvfb-run, per scene and window size (a laptop's or projector's 1280 x 720, and 1500 x 950): the time
 // from opening the file to the first picture, the drag rate (a ball moved through the mouse's path: edit,
 // re-solve, preview snapshot, render) and the playback rate once the preserved series is computed (the Play
 // button at its fastest speed: each frame's preview and render). The machine's load average is printed
-// beside, since a busy 2-core machine halves every rate.
+// beside, since other work on a 2-core machine lowers every rate.
 //   xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/metavol_window_bench [--steps N] [--size WxH ...]
 //   [SCENE.json ...]
 // On llvmpipe a frame's drawing and Qt's compositing of the window cost in proportion to its pixels, so the
 // rates fall with the window's size.
-#include "bench/scene_family.h"
+#include "bench/drag_rate.h"
+#include "fixtures/scene_family.h"
 #include "scene/scene_io.h"
-#include "ui/drag_rate.h"
-#include "ui/main_window.h"
-#include "ui/series_worker.h"
-#include "ui/timeline.h"
+#include "ui/frame/series_worker.h"
+#include "ui/panels/timeline.h"
+#include "ui/window/main_window.h"
 
 #include <QApplication>
 #include <QComboBox>

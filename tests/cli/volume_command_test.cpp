@@ -1,5 +1,6 @@
-// metavol volume and animate on the accuracy issue's failures (docs/cli.md; paper Sect. 3): zero, converged
-// and wrong; a scene that double precision cannot resolve; --certified bounds that meet the target.
+// metavol volume and animate on scenes that are easy to measure wrongly (docs/cli.md; paper Sect. 3): never
+// zero, converged and wrong; a scene that double precision cannot resolve; --certified bounds that meet the
+// target.
 #include "cli/cli_support.h"
 
 #include <gtest/gtest.h>
@@ -42,7 +43,8 @@ nlohmann::json volumeJson(const std::string& scene, std::vector<std::string> ext
     return nlohmann::json::parse(r.out);
 }
 
-// Two unit balls 1000 apart were "0, converged" and animate's frame 0 was -280695.
+// Two unit balls 1000 apart: each is far smaller than the root cell, and volume and animate's frame 0 still
+// find both (neither "0, converged" nor a negative volume).
 TEST(VolumeCommand, BallsFarApartAreMeasuredByVolumeAndAnimate)
 {
     TempDir dir;
@@ -60,7 +62,7 @@ TEST(VolumeCommand, BallsFarApartAreMeasuredByVolumeAndAnimate)
     EXPECT_NEAR(j["volume_first"].get<double>(), exact, 1e-4 * exact);
 }
 
-// T0 = 0.9999999 leaves a liquid of radius 2.2e-4: it was exactly 0, converged.
+// T0 = 0.9999999 leaves a liquid of radius 2.2e-4: it is found, not reported as exactly 0, converged.
 TEST(VolumeCommand, ATinyLiquidIsFound)
 {
     TempDir dir;
@@ -83,8 +85,8 @@ TEST(VolumeCommand, AnUnresolvableSceneIsRefused)
     EXPECT_TRUE(r.out.empty());
 }
 
-// The certified-volume issue's done-when: bounds 1e-3 apart around sheet-38's volume (the oracle's
-// 43.151094, tests/oracle/references.txt).
+// --certified --rel-error 1e-3: bounds around sheet-38's volume (the oracle's 43.151094,
+// tests/oracle/references.txt) whose half-width is at most 1e-3 of it.
 TEST(VolumeCommand, CertifiedBoundsMeetTheTargetAndHoldTheVolume)
 {
     const nlohmann::json v = volumeJson(data("sheet-38.json"), {"--rel-error", "1e-3", "--certified"});

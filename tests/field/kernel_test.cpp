@@ -45,11 +45,11 @@ TEST_P(KernelFig1, NaturalExtensionEnclosesTheRange)
     const Kernel& k = kernelByName(GetParam());
     for (double lo = 0; lo < 1; lo += 0.07)
         for (double hi = lo; hi <= 1; hi += 0.05) {
-            const Range r = k.naturalRangeSq(lo, hi);
+            const Range r = k.naturalRangeOverU(lo, hi);
             for (int i = 0; i <= 50; ++i) {
                 const double u = lo + (hi - lo) * i / 50;
-                EXPECT_LE(r.lo, k.valueSq(u) + 1e-15);
-                EXPECT_GE(r.hi, k.valueSq(u) - 1e-15);
+                EXPECT_LE(r.lo, k.valueAtU(u) + 1e-15);
+                EXPECT_GE(r.hi, k.valueAtU(u) - 1e-15);
             }
         }
 }
@@ -76,23 +76,23 @@ TEST_P(KernelFig1, SlopeOfTheGradientFactorMatchesADifference)
     const Kernel& k = kernelByName(GetParam());
     for (double u : {0.02, 0.2, 0.35, 0.5, 0.8, 0.97}) {
         const double h = 1e-6;
-        const double difference = (k.gradientFactorSq(u + h) - k.gradientFactorSq(u - h)) / (2 * h);
-        EXPECT_NEAR(k.gradientFactorSlopeSq(u), difference, 1e-5 * std::max(1.0, std::fabs(difference))) << u;
+        const double difference = (k.gradientFactorAtU(u + h) - k.gradientFactorAtU(u - h)) / (2 * h);
+        EXPECT_NEAR(k.gradientFactorSlopeAtU(u), difference, 1e-5 * std::max(1.0, std::fabs(difference))) << u;
     }
-    EXPECT_EQ(k.gradientFactorSlopeSq(1.2), 0.0);
+    EXPECT_EQ(k.gradientFactorSlopeAtU(1.2), 0.0);
 }
 
 // The certified bounds rest on two facts about each kernel, checked here densely: |f_u| <= 4, |g| <= 8 and
-// |dg| <= 64 on [0, 1) (RoundingBound's constants), and factorRangesSq gives the exact range of g and dg
+// |dg| <= 64 on [0, 1) (RoundingBound's constants), and factorRangesOverU gives the exact range of g and dg
 // over any interval (each piece between joins is monotone in both).
 TEST_P(KernelFig1, DerivativesStayWithinTheRoundingBoundsConstants)
 {
     const Kernel& k = kernelByName(GetParam());
     for (int i = 0; i < 100000; ++i) {
         const double u = i / 100000.0;
-        EXPECT_LE(std::fabs(0.5 * k.gradientFactorSq(u)), 4.0) << u; // f_u = g / 2
-        EXPECT_LE(std::fabs(k.gradientFactorSq(u)), 8.0) << u;
-        EXPECT_LE(std::fabs(k.gradientFactorSlopeSq(u)), 64.0) << u;
+        EXPECT_LE(std::fabs(0.5 * k.gradientFactorAtU(u)), 4.0) << u; // f_u = g / 2
+        EXPECT_LE(std::fabs(k.gradientFactorAtU(u)), 8.0) << u;
+        EXPECT_LE(std::fabs(k.gradientFactorSlopeAtU(u)), 64.0) << u;
     }
 }
 
@@ -105,11 +105,11 @@ TEST_P(KernelFig1, FactorRangesAreExactOverEveryInterval)
             if (!(hi >= lo) || lo >= 1)
                 continue;
             Range g, dg;
-            k.factorRangesSq(lo, hi, g, dg);
+            k.factorRangesOverU(lo, hi, g, dg);
             Range seenG{INFINITY, -INFINITY}, seenDg{INFINITY, -INFINITY};
             for (int i = 0; i <= 4000; ++i) {
                 const double u = lo + (hi - lo) * i / 4000;
-                const double a = k.gradientFactorSq(u), b = k.gradientFactorSlopeSq(u);
+                const double a = k.gradientFactorAtU(u), b = k.gradientFactorSlopeAtU(u);
                 seenG = {std::min(seenG.lo, a), std::max(seenG.hi, a)};
                 seenDg = {std::min(seenDg.lo, b), std::max(seenDg.hi, b)};
             }

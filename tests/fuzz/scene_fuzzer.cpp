@@ -40,8 +40,10 @@ void checkVolume(const mv::Field& field)
     mv::VolumeResult r;
     try {
         r = mv::subdivisionVolume(field, options);
-    } catch (const mv::BudgetError&) {
+    } catch (const mv::BudgetRefused&) {
         return; // refusing a job past the budget is the promised behaviour
+    } catch (const mv::BudgetExhausted&) {
+        return; // and so is stopping one that passes it while running
     }
     if (!std::isfinite(r.volume) || !std::isfinite(r.lower) || !std::isfinite(r.upper))
         broken("volume, lower and upper are finite");
@@ -68,10 +70,10 @@ void checkGraph(const std::vector<mv::Ball>& balls)
              !((a.center - b.center).norm() < (reach + a.axis.norm() + b.axis.norm()) * (1 + 1e-12))))
             broken("every capsule edge satisfies Condition I");
     }
-    const mv::Partition parts = mv::connectedComponents(g);
+    const mv::Partition sets = mv::connectedComponents(g);
     std::vector<int> seen(balls.size(), 0);
-    for (const auto& block : parts)
-        for (uint32_t i : block) {
+    for (const auto& set : sets)
+        for (uint32_t i : set) {
             if (i >= balls.size() || seen[i]++)
                 broken("components partition the balls");
         }

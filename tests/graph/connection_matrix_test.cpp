@@ -27,7 +27,7 @@ TEST(ConnectionMatrix, Fig3MatchesThePrintedMatrices)
             EXPECT_EQ(computed[i][j], c[i][j]) << i << "," << j;
 }
 
-TEST(ConnectionMatrix, Fig3ComponentsAreS1AndS2)
+TEST(ConnectionMatrix, Fig3SetsAreS1AndS2)
 {
     const Scene scene = test::loadData("fig3-five-balls.json");
     const Partition p = connectedComponents(buildMetaballGraph(scene.balls));
@@ -40,7 +40,7 @@ TEST(ConnectionMatrix, Fig3BlockFormIsBlockDiagonal)
     const Scene scene = test::loadData("fig3-five-balls.json");
     const MetaballGraph g = buildMetaballGraph(scene.balls);
     const Partition p = connectedComponents(g);
-    const std::vector<uint32_t> order = blockOrder(p);
+    const std::vector<uint32_t> order = setOrder(p);
     EXPECT_EQ(order, (std::vector<uint32_t>{0, 1, 3, 2, 4}));
     const BigMatrix b = permuteSymmetric(connectionMatrix(g), order);
     for (size_t r = 0; r < 5; ++r)
@@ -94,8 +94,8 @@ TEST(ConnectionMatrix, RefusesMoreThanSixtyFourBalls)
     EXPECT_THROW(adjacencyMatrix(g), InputError);
 }
 
-// Sect. 4.1: c_ij > 0 exactly when i and j are in one component, on random graphs.
-TEST(ConnectionMatrix, NonZeroExactlyWithinComponents)
+// Sect. 4.1: c_ij > 0 exactly when i and j are in one set, on random graphs.
+TEST(ConnectionMatrix, NonZeroExactlyWithinSets)
 {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> pos(0, 8), rad(0.4, 1.2);
@@ -104,11 +104,11 @@ TEST(ConnectionMatrix, NonZeroExactlyWithinComponents)
         for (Ball& b : balls)
             b = Ball{Vec3(pos(rng), pos(rng), pos(rng)), rad(rng), 1.0};
         const MetaballGraph g = buildMetaballGraph(balls);
-        const std::vector<uint32_t> blockOf = blockIndex(connectedComponents(g), balls.size());
+        const std::vector<uint32_t> setOf = setIndex(connectedComponents(g), balls.size());
         const BigMatrix c = connectionMatrix(g);
         for (size_t i = 0; i < balls.size(); ++i)
             for (size_t j = 0; j < balls.size(); ++j)
-                EXPECT_EQ(c[i][j] != 0, blockOf[i] == blockOf[j]);
+                EXPECT_EQ(c[i][j] != 0, setOf[i] == setOf[j]);
     }
 }
 

@@ -49,7 +49,7 @@ TEST(DutyMatrix, WithMoreCoefficientsThanBallsGivesTheSolversWeights)
     chain.neighbours = {{1}, {0, 2}, {1}};
     const std::vector<double> c{4, 4, 2, 1, 1};
     const auto g = dutyMatrix(chain, c);
-    const std::vector<double> w = setWeights(chain, {0, 1, 2}, {1, 0, 0}, {WeightScheme::Walks, c});
+    const std::vector<double> w = weightsOfSet(chain, {0, 1, 2}, {1, 0, 0}, {WeightScheme::Walks, c});
     const double sum = g[0][0] + g[0][1] + g[0][2];
     ASSERT_EQ(w.size(), 3u);
     for (size_t j = 0; j < 3; ++j)

@@ -68,7 +68,7 @@ std::vector<Ball> cloud(size_t n, double side, const std::function<double(std::m
     return balls;
 }
 
-TEST(OverlapSearchSect41, EqualRadiiGiveThePairByPairEdges)
+TEST(OverlapSearchSect4_1, EqualRadiiGiveThePairByPairEdges)
 {
     const auto balls = cloud(
         1500, 20, [](std::mt19937&) { return 1.0; }, 1);
@@ -77,7 +77,7 @@ TEST(OverlapSearchSect41, EqualRadiiGiveThePairByPairEdges)
     EXPECT_EQ(searched(balls), expected);
 }
 
-TEST(OverlapSearchSect41, HeavyTailedRadiiGiveThePairByPairEdges)
+TEST(OverlapSearchSect4_1, HeavyTailedRadiiGiveThePairByPairEdges)
 {
     // Log-normal radii over three decades, and a few balls as wide as the scene.
     auto balls = cloud(
@@ -87,7 +87,7 @@ TEST(OverlapSearchSect41, HeavyTailedRadiiGiveThePairByPairEdges)
     EXPECT_EQ(searched(balls), everyPair(balls));
 }
 
-TEST(OverlapSearchSect41, CoincidentAndTinyBallsGiveThePairByPairEdges)
+TEST(OverlapSearchSect4_1, CoincidentAndTinyBallsGiveThePairByPairEdges)
 {
     auto balls = cloud(
         300, 5, [](std::mt19937& rng) { return std::uniform_real_distribution<double>(1e-9, 0.5)(rng); }, 3);
@@ -96,7 +96,7 @@ TEST(OverlapSearchSect41, CoincidentAndTinyBallsGiveThePairByPairEdges)
     EXPECT_EQ(searched(balls), everyPair(balls));
 }
 
-TEST(OverlapSearchSect41, CapsulesGiveThePairByPairEdges)
+TEST(OverlapSearchSect4_1, CapsulesGiveThePairByPairEdges)
 {
     auto balls = cloud(
         200, 12, [](std::mt19937& rng) { return std::uniform_real_distribution<double>(0.3, 0.9)(rng); }, 4);
@@ -107,7 +107,7 @@ TEST(OverlapSearchSect41, CapsulesGiveThePairByPairEdges)
     EXPECT_EQ(searched(balls), everyPair(balls));
 }
 
-TEST(OverlapSearchSect41, StopsWhenAskedAndSaysSo)
+TEST(OverlapSearchSect4_1, StopsWhenAskedAndSaysSo)
 {
     const auto balls = cloud(
         500, 5, [](std::mt19937&) { return 1.0; }, 6);

@@ -12,7 +12,7 @@
 namespace mv {
 namespace {
 
-// The Appendix's pseudocode, literally: grow W_N by any block of either partition that meets it.
+// The Appendix's pseudocode, literally: grow W_N by any set of either partition that meets it.
 Partition appendixUnion(Partition previous, Partition current)
 {
     Partition result;

@@ -33,7 +33,7 @@ TEST(Weights, WalkCountsOnAPathMatchHandCounts)
     const MetaballGraph g = pathGraph(5);
     std::vector<char> moving(5, 0);
     moving[0] = 1;
-    const std::vector<double> w = setWeights(g, allBalls(5), moving, {WeightScheme::Walks, {4, 4, 2, 1}});
+    const std::vector<double> w = weightsOfSet(g, allBalls(5), moving, {WeightScheme::Walks, {4, 4, 2, 1}});
     const std::vector<double> d = {6, 6, 2, 1, 0};
     for (size_t k = 0; k < 5; ++k)
         EXPECT_NEAR(w[k], d[k] / 15.0, 1e-15) << k;
@@ -50,7 +50,7 @@ TEST(Weights, WalkCountsOnATriangleWithATail)
     ASSERT_EQ(g.edges.size(), 4u);
     std::vector<char> moving(4, 0);
     moving[0] = 1;
-    const std::vector<double> w = setWeights(g, allBalls(4), moving, {WeightScheme::Walks, {4, 4, 2, 1}});
+    const std::vector<double> w = weightsOfSet(g, allBalls(4), moving, {WeightScheme::Walks, {4, 4, 2, 1}});
     const std::vector<double> d = {10, 9, 10, 3};
     for (size_t k = 0; k < 4; ++k)
         EXPECT_NEAR(w[k], d[k] / 32.0, 1e-15) << k;
@@ -62,7 +62,7 @@ TEST(Weights, DutiesOfSeveralMovingBallsAdd)
     const MetaballGraph g = pathGraph(5);
     std::vector<char> moving(5, 0);
     moving[0] = moving[4] = 1;
-    const std::vector<double> w = setWeights(g, allBalls(5), moving, {WeightScheme::Walks, {4, 4, 2, 1}});
+    const std::vector<double> w = weightsOfSet(g, allBalls(5), moving, {WeightScheme::Walks, {4, 4, 2, 1}});
     // [6,6,2,1,0] + its mirror [0,1,2,6,6].
     const std::vector<double> d = {6, 7, 4, 7, 6};
     for (size_t k = 0; k < 5; ++k)
@@ -74,7 +74,7 @@ TEST(Weights, GlobalModeGivesEqualWeights)
     const MetaballGraph g = pathGraph(7);
     std::vector<char> moving(7, 0);
     moving[2] = 1;
-    const std::vector<double> w = setWeights(g, allBalls(7), moving, {WeightScheme::Equal, {4, 4, 2, 1}});
+    const std::vector<double> w = weightsOfSet(g, allBalls(7), moving, {WeightScheme::Equal, {4, 4, 2, 1}});
     for (double v : w)
         EXPECT_DOUBLE_EQ(v, 1.0 / 7);
 }
@@ -90,7 +90,7 @@ TEST(Weights, HopsGiveFourFourTwoOneByDistanceClass)
     const MetaballGraph g = buildMetaballGraph(balls);
     std::vector<char> moving(25, 0);
     moving[0] = 1;
-    const std::vector<double> w = setWeights(g, allBalls(25), moving, {WeightScheme::Hops, {4, 4, 2, 1}});
+    const std::vector<double> w = weightsOfSet(g, allBalls(25), moving, {WeightScheme::Hops, {4, 4, 2, 1}});
     const std::vector<int> hops = hopDistances(g, allBalls(25), moving);
     const double unit = w[0] / 4;
     ASSERT_GT(unit, 0);
@@ -101,7 +101,7 @@ TEST(Weights, HopsGiveFourFourTwoOneByDistanceClass)
         EXPECT_NEAR(w[size_t(i)] / unit, h < 4 ? expected[h] : 0.0, 1e-12) << i;
     }
     // Walk counts only roughly follow the prose: on the same grid the two length-1 balls differ from ball 0.
-    const std::vector<double> walks = setWeights(g, allBalls(25), moving, {WeightScheme::Walks, {4, 4, 2, 1}});
+    const std::vector<double> walks = weightsOfSet(g, allBalls(25), moving, {WeightScheme::Walks, {4, 4, 2, 1}});
     EXPECT_NE(walks[1], walks[0]);
 }
 
@@ -112,7 +112,7 @@ TEST(Weights, NoMovingBallMeansAllMoving)
     const std::vector<char> none(6, 0);
     const std::vector<char> all(6, 1);
     const WeightOptions o{WeightScheme::Walks, {4, 4, 2, 1}};
-    EXPECT_EQ(setWeights(g, allBalls(6), none, o), setWeights(g, allBalls(6), all, o));
+    EXPECT_EQ(weightsOfSet(g, allBalls(6), none, o), weightsOfSet(g, allBalls(6), all, o));
 }
 
 // Long walks on a big set: normalizing as it goes keeps everything finite where A^s itself would overflow.
@@ -125,7 +125,7 @@ TEST(Weights, LongWalksStayFinite)
     std::vector<char> moving(400, 0);
     moving[7] = 1;
     const std::vector<double> c(400, 1.0); // the paper's "fluid" sequence: 399^399 overflows any double
-    const std::vector<double> w = setWeights(g, allBalls(400), moving, {WeightScheme::Walks, c});
+    const std::vector<double> w = weightsOfSet(g, allBalls(400), moving, {WeightScheme::Walks, c});
     double sum = 0;
     for (double v : w) {
         ASSERT_TRUE(std::isfinite(v));

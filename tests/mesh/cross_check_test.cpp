@@ -1,5 +1,5 @@
 // The surface cross-check: every volume the core reports against the CGAL volume of the extracted surface,
-// and the surfaces against the metaball graph's components (Sect. 4.1, Figs. 3 and 4).
+// and the surfaces against the metaball graph's sets (Sect. 4.1, Figs. 3 and 4).
 #include "test_support.h"
 
 #include "field/kernel.h"
@@ -104,38 +104,38 @@ TEST(CrossCheck, OpenMeshIsReportedNotMeasured)
     EXPECT_FALSE(c.withinExpectedError);
 }
 
-// Fig. 3: edges V1-V2, V2-V4, V3-V5 give two components, and each is one surface.
-TEST(SurfaceComponents, Fig3TwoComponentsTwoSurfaces)
+// Fig. 3: edges V1-V2, V2-V4, V3-V5 give two sets, and each is one surface.
+TEST(SurfaceComponents, Fig3TwoSetsTwoSurfaces)
 {
     const Field field = test::fieldOf(test::loadData("fig3-five-balls.json"));
     const FrameCrossCheck c = check(field, 96, SubdivisionVolume{});
-    EXPECT_EQ(c.components.graphComponents, 2u);
+    EXPECT_EQ(c.components.sets, 2u);
     EXPECT_EQ(c.components.surfaces, 2u);
-    EXPECT_EQ(c.components.surfacesPerComponent, (std::vector<uint32_t>{1, 1}));
+    EXPECT_EQ(c.components.surfacesPerSet, (std::vector<uint32_t>{1, 1}));
     EXPECT_TRUE(c.components.severalSurfaces.empty());
     EXPECT_TRUE(c.components.noSurface.empty());
 }
 
-// Fig. 4: two balls whose influence spheres overlap (one graph component, Condition I) while the field between
-// them stays below T0 (2 f(0.9) = 0.072 < 0.25), so the component holds two isolated surfaces.
-TEST(SurfaceComponents, Fig4OneComponentTwoSurfacesIsReported)
+// Fig. 4: two balls whose influence spheres overlap (one set, Condition I) while the field between them
+// stays below T0 (2 f(0.9) = 0.072 < 0.25), so the set holds two isolated surfaces.
+TEST(SurfaceComponents, Fig4OneSetTwoSurfacesIsReported)
 {
     const Field field({Ball{Vec3(0, 0, 0), 1.0, 1.0}, Ball{Vec3(1.8, 0, 0), 1.0, 1.0}, Ball{Vec3(0, 5, 0), 1.0, 1.0}},
                       kernelByName("murakami"), 0.25);
     const FrameCrossCheck c = check(field, 96, SubdivisionVolume{});
-    EXPECT_EQ(c.components.graphComponents, 2u);
+    EXPECT_EQ(c.components.sets, 2u);
     EXPECT_EQ(c.components.surfaces, 3u);
-    EXPECT_EQ(c.components.surfacesPerComponent, (std::vector<uint32_t>{2, 1}));
+    EXPECT_EQ(c.components.surfacesPerSet, (std::vector<uint32_t>{2, 1}));
     EXPECT_EQ(c.components.severalSurfaces, (std::vector<uint32_t>{0}));
-    EXPECT_EQ(c.components.surfaceComponent.size(), 3u);
+    EXPECT_EQ(c.components.surfaceSet.size(), 3u);
 }
 
-// A graph component whose balls cannot pass T0 has no surface, and that is reported too.
-TEST(SurfaceComponents, WeakComponentHasNoSurface)
+// A set whose balls cannot pass T0 has no surface, and that is reported too.
+TEST(SurfaceComponents, WeakSetHasNoSurface)
 {
     const Field field({Ball{Vec3(0, 0, 0), 1.0, 1.0}, Ball{Vec3(4, 0, 0), 1.0, 0.2}}, kernelByName("murakami"), 0.25);
     const FrameCrossCheck c = check(field, 64, SubdivisionVolume{});
-    EXPECT_EQ(c.components.graphComponents, 2u);
+    EXPECT_EQ(c.components.sets, 2u);
     EXPECT_EQ(c.components.surfaces, 1u);
     EXPECT_EQ(c.components.noSurface, (std::vector<uint32_t>{1}));
 }

@@ -102,7 +102,7 @@ TEST(Isosurface, IdenticalForAnyThreadCount)
 
 // Sampling only the blocks the tight inclusion (Sect. 3.2) cannot certify gives the same triangles, with far
 // fewer field evaluations.
-TEST(Isosurface, Sect32NarrowBandGivesTheSameMeshWithFewerEvaluations)
+TEST(Isosurface, Sect3_2NarrowBandGivesTheSameMeshWithFewerEvaluations)
 {
     for (const char* name : {"drops-38.json", "fig3-five-balls.json", "blob-1000.json"}) {
         const Scene scene = test::loadData(name);
@@ -150,7 +150,7 @@ TEST(SampleGrid, PadsEverySideAndRefusesWhatPassesTheBudget)
     o.resolution = 3;
     EXPECT_THROW(sampleGrid(bounds, o), InputError);
     o.resolution = 4000;
-    EXPECT_THROW(sampleGrid(bounds, o), BudgetError);
+    EXPECT_THROW(sampleGrid(bounds, o), BudgetRefused);
 }
 
 // The plain VTK pipeline (metavol_volume_bench's baseline) measures what the module's extraction and

@@ -511,7 +511,8 @@ constexpr double kNoiseFloor = 1e-12;
 
 // One GK15 panel on [a, b] of g, whose 15 values come from values(a, b, out). The error estimate is the raw
 // |K15 - G7|, the Gauss rule's error: conservative where the integrand has a kink (QUADPACK's scaled
-// estimate was tried and missed the kinks where an influence sphere crosses the surface by 1e5).
+// estimate assumes a smooth integrand and understates the error at the kinks where an influence sphere
+// crosses the surface).
 Quadrature panel(const std::function<void(const double* t, int n, double* out)>& values, double a, double b)
 {
     const double c = 0.5 * (a + b), h = 0.5 * (b - a);

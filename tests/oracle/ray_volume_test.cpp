@@ -2,8 +2,8 @@
 // way the rays run, and blind to no liquid however small.
 #include "test_support.h"
 
-#include "bench/scene_family.h"
 #include "field/kernel.h"
+#include "fixtures/scene_family.h"
 #include "oracle/scene_oracle.h"
 
 #include <gtest/gtest.h>

@@ -207,7 +207,7 @@ TEST(Animation, GrownRadiiJoinSetsAndTheyAreSolvedTogether)
     EXPECT_NEAR(f.sets[0].target, frames[0].totalVolume, 1e-12 * frames[0].totalVolume);
 }
 
-// The carried targets: a union block's target is the sum of the previous blocks' targets, so the total target
+// The carried targets: a union set's target is the sum of the previous sets' targets, so the total target
 // never moves. The measured targets: the previous frame's reached volumes.
 TEST(Animation, TargetRules)
 {

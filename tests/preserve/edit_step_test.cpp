@@ -96,7 +96,7 @@ TEST(PreserveEdit, ThePreviewLatticeVisitsAtMostItsBudgetOfCells)
         SetVolumeOptions measure;
         measure.eps = preview.eps;
         measure.leaf = preview.measureLeaf;
-        const SetVolume v = setVolume(frame, kernelByName(scene.kernel), scene.threshold, measure);
+        const SetVolume v = volumeOfSet(frame, kernelByName(scene.kernel), scene.threshold, measure);
         EXPECT_LE(v.cells, kPreviewCells) << name;
         if (std::string(name) == "fig3-five-balls.json")
             EXPECT_EQ(preview.eps, 4 * leaf);

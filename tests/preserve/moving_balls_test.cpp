@@ -10,7 +10,7 @@
 namespace mv {
 namespace {
 
-TEST(MovingBallsSect42, AreThoseWhoseCentreChanged)
+TEST(MovingBallsSect4_2, AreThoseWhoseCentreChanged)
 {
     std::vector<Ball> before(3), after(3);
     for (size_t i = 0; i < 3; ++i)
@@ -21,7 +21,7 @@ TEST(MovingBallsSect42, AreThoseWhoseCentreChanged)
     EXPECT_EQ(movingBalls({}, after), (std::vector<char>{0, 0, 0}));
 }
 
-TEST(MovingBallsSect42, AreTheOnesTheAnimationMarksOnDrops38)
+TEST(MovingBallsSect4_2, AreTheOnesTheAnimationMarksOnDrops38)
 {
     const Scene scene = test::loadData("drops-38.json");
     PreserveOptions o = preserveOptionsOf(scene);

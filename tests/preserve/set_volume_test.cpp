@@ -28,9 +28,9 @@ TEST(SetVolume, SetsAddUpToTheWholeScene)
     const SetVolumeOptions o{0.03};
     const Partition sets = connectedComponents(buildMetaballGraph(scene.balls));
     ASSERT_EQ(sets.size(), 2u);
-    const double whole = setVolume(scene.balls, k, scene.threshold, o).volume;
-    const double parts = setVolume(gather(scene.balls, sets[0]), k, scene.threshold, o).volume +
-                         setVolume(gather(scene.balls, sets[1]), k, scene.threshold, o).volume;
+    const double whole = volumeOfSet(scene.balls, k, scene.threshold, o).volume;
+    const double parts = volumeOfSet(gather(scene.balls, sets[0]), k, scene.threshold, o).volume +
+                         volumeOfSet(gather(scene.balls, sets[1]), k, scene.threshold, o).volume;
     EXPECT_NEAR(whole, parts, 1e-12 * whole);
 }
 
@@ -40,9 +40,9 @@ TEST(SetVolume, UnchangedSetGivesTheSameVolume)
     const Scene scene = test::loadData("fig3-animation.json");
     const Kernel& k = murakamiKernel();
     const SetVolumeOptions o{0.05};
-    const double first = setVolume(gather(scene.ballsAtFrame(0), {2, 4}), k, scene.threshold, o).volume;
+    const double first = volumeOfSet(gather(scene.ballsAtFrame(0), {2, 4}), k, scene.threshold, o).volume;
     for (int frame : {5, 12, 24})
-        EXPECT_EQ(setVolume(gather(scene.ballsAtFrame(frame), {2, 4}), k, scene.threshold, o).volume, first);
+        EXPECT_EQ(volumeOfSet(gather(scene.ballsAtFrame(frame), {2, 4}), k, scene.threshold, o).volume, first);
 }
 
 // One ball on a fine lattice is close to its exact sphere (docs/method.md), wherever it sits on the lattice.
@@ -51,13 +51,13 @@ TEST(SetVolume, OneBallIsNearTheExactSphere)
     const Kernel& k = murakamiKernel();
     const double exact = test::singleBallVolume(k, 1.0, 1.0, 0.25);
     for (double x : {0.0, 0.013, -3.31})
-        EXPECT_NEAR(setVolume({Ball{Vec3(x, 0.5, 7.7), 1.0, 1.0}}, k, 0.25, SetVolumeOptions{0.02}).volume, exact,
+        EXPECT_NEAR(volumeOfSet({Ball{Vec3(x, 0.5, 7.7), 1.0, 1.0}}, k, 0.25, SetVolumeOptions{0.02}).volume, exact,
                     1e-3 * exact);
 }
 
 TEST(SetVolume, RefusesANonPositiveLeafEdge)
 {
-    EXPECT_THROW(setVolume({Ball{}}, murakamiKernel(), 0.25, SetVolumeOptions{0.0}), InputError);
+    EXPECT_THROW(volumeOfSet({Ball{}}, murakamiKernel(), 0.25, SetVolumeOptions{0.0}), InputError);
 }
 
 } // namespace

@@ -1,9 +1,9 @@
-// Sect. 5 against the independent oracle (the accuracy issue, items 4 and 5): at --tolerance tau each set's
+// Sect. 5 against the independent oracle: at --tolerance tau each set's
 // true volume stays within tau of its target through pinch-offs and merges, and local preservation leaves
 // the balls beyond the last nonzero coefficient untouched, bit for bit, on every frame.
 #include "preserve/animation.h"
 
-#include "bench/scene_family.h"
+#include "fixtures/scene_family.h"
 #include "oracle/reference_cache.h"
 #include "oracle/scene_oracle.h"
 #include "test_support.h"
@@ -55,8 +55,8 @@ PreserveOptions options(PreserveMode mode, double tau)
     return o;
 }
 
-// The issue's pinch-off: three balls of the first column of a 10 x 4 sheet fall 4.5 and come apart. The
-// drift of the true volume was 4.6e-4 (global) and 3.4e-4 (local) at tau = 1e-4.
+// A pinch-off: three balls of the first column of a 10 x 4 sheet fall 4.5 and come apart. Both modes keep
+// the true volume of every set within tau = 1e-4 of its target on the checked frames.
 TEST(TrueVolumeSect5, PinchOffStaysWithinTheToleranceInBothModes)
 {
     const Scene scene = test::fallingSheet(10, 4, test::sheetColumn(4, 0, 3));

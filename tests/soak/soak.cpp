@@ -4,6 +4,7 @@
 // (defaults: data/drops-38.json, 10000, all cores).
 #include "preserve/animation.h"
 #include "scene/scene_io.h"
+#include "wall_clock.h"
 
 #include <tbb/global_control.h>
 
@@ -72,7 +73,7 @@ int main(int argc, char** argv)
     const mv::Scene scene = pingPong(original, frames);
     mv::PreserveOptions options = mv::preserveOptionsOf(scene);
     options.frames = frames;
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = mv::Clock::now();
     mv::PreservingAnimation animation(scene, options);
 
     double volume0 = 0, target0 = 0, worstDrift = 0, lastVolume = 0;
@@ -97,7 +98,7 @@ int main(int argc, char** argv)
                         (r.totalVolume - volume0) / volume0, residentKiB());
     }
     const long rssEnd = residentKiB();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = mv::secondsSince(start);
     std::printf("soak %s: %d frames (ping-pong of %d), %.1f s, %.2f ms per frame\n", path.c_str(), frames,
                 original.animation.frames, seconds, 1e3 * seconds / frames);
     std::printf("resident memory: start %ld KiB (after frame %d), end %ld KiB, peak %ld KiB, change %+ld KiB\n",

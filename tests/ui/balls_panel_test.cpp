@@ -2,7 +2,7 @@
 // and the column stays out of the way in frames of point balls.
 #include "ui_test_support.h"
 
-#include "ui/balls_panel.h"
+#include "ui/panels/balls_panel.h"
 
 #include <QTableWidget>
 

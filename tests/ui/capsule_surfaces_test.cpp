@@ -2,8 +2,9 @@
 // axis, and the window picks a capsule where it is drawn.
 #include "ui_test_support.h"
 
-#include "ui/capsule_surfaces.h"
-#include "ui/main_window.h"
+#include "ui/view/capsule_surfaces.h"
+#include "ui/view/layer.h"
+#include "ui/window/main_window.h"
 
 #include <vtkRenderer.h>
 

@@ -1,10 +1,10 @@
-// Big scenes stay interactive (window issue, item 7): balls drawn as instanced glyphs and picked by the
+// Big scenes stay interactive: balls drawn as instanced glyphs and picked by the
 // mouse's ray; a cheaper picture while a ball is dragged, which the window names, and the full frame after.
 #include "ui_test_support.h"
 
 #include "number_text.h"
-#include "ui/main_window.h"
-#include "ui/timeline.h"
+#include "ui/panels/timeline.h"
+#include "ui/window/main_window.h"
 
 #include <QAction>
 #include <QApplication>

@@ -4,8 +4,10 @@
 
 #include "error.h"
 #include "scene/scene_io.h"
-#include "ui/frame_job.h"
-#include "ui/frame_snapshot.h"
+#include "ui/frame/compute_snapshot.h"
+#include "ui/frame/frame_job.h"
+#include "ui/frame/frame_snapshot.h"
+#include "ui/frame/view_parameters.h"
 
 #include <gtest/gtest.h>
 
@@ -29,21 +31,19 @@ ViewParameters everything()
 {
     ViewParameters p;
     p.recordOctree = true;
-    p.surface = surfaceAvailable();
+    p.surface = true;
     return p;
 }
 
 TEST(FrameBudget, APartPastItsShareIsLeftOutAndNamedWithTheRootCubeKept)
 {
-    FrameWork work(200'000);
+    FrameBudget work(200'000);
     const FrameSnapshot s = computeSnapshot(coincident(300), 0, everything(), nullptr, &work);
     EXPECT_NE(s.notice.find("octree cells not drawn: past the window's frame budget"), std::string::npos) << s.notice;
     EXPECT_NE(s.notice.find("volume not computed: past the window's frame budget"), std::string::npos) << s.notice;
     EXPECT_FALSE(s.volumeKnown);
-    if (surfaceAvailable()) {
-        EXPECT_NE(s.notice.find("isosurface not drawn"), std::string::npos) << s.notice;
-        EXPECT_FALSE(s.hasSurface);
-    }
+    EXPECT_NE(s.notice.find("isosurface not drawn"), std::string::npos) << s.notice;
+    EXPECT_FALSE(s.hasSurface);
     EXPECT_GT(s.octreeRoot.size().minCoeff(), 0); // the outline and the camera still have their cube
     EXPECT_EQ(s.sets.size(), 1u);
     // Each part kept to its own share: the picture passed it by at most what two threads sum between reports
@@ -54,7 +54,7 @@ TEST(FrameBudget, APartPastItsShareIsLeftOutAndNamedWithTheRootCubeKept)
 TEST(FrameBudget, WithinTheBudgetTheFrameIsWholeAndTheSameAsUnmetered)
 {
     const Scene scene = bundled("fig3-five-balls.json");
-    FrameWork work;
+    FrameBudget work;
     const FrameSnapshot metered = computeSnapshot(scene, 0, everything(), nullptr, &work);
     const FrameSnapshot plain = computeSnapshot(scene, 0, everything());
     EXPECT_TRUE(metered.notice.empty()) << metered.notice;
@@ -66,7 +66,7 @@ TEST(FrameBudget, WithinTheBudgetTheFrameIsWholeAndTheSameAsUnmetered)
 
 TEST(FrameBudget, CancelStopsEveryPartAndSaysSo)
 {
-    FrameWork work;
+    FrameBudget work;
     work.requestStop();
     const FrameSnapshot s = computeSnapshot(coincident(50), 0, everything(), nullptr, &work);
     EXPECT_NE(s.notice.find("octree cells not drawn: stopped by Cancel"), std::string::npos) << s.notice;

@@ -1,12 +1,13 @@
-// `metavol gui` options shape the window a person gets, not only a batch screenshot (window issue, item 5);
+// `metavol gui` options shape the window a person gets, not only a batch screenshot;
 // batch runs read the user's settings but never write them.
 #include "ui_test_support.h"
 
-#include "ui/gui.h"
-#include "ui/lecture_mode.h"
-#include "ui/main_window.h"
-#include "ui/matrices_panel.h"
-#include "ui/timeline.h"
+#include "ui/panels/matrices_panel.h"
+#include "ui/panels/timeline.h"
+#include "ui/view/layer.h"
+#include "ui/window/gui.h"
+#include "ui/window/lecture_mode.h"
+#include "ui/window/main_window.h"
 
 #include <QAction>
 #include <QApplication>
@@ -119,8 +120,8 @@ TEST(GuiOptions, NoPreserveOpensWithPreservationOff)
     runAsUser(on, [](MainWindow& w) { EXPECT_TRUE(w.findChild<QAction*>("preserve")->isChecked()); });
 }
 
-// A batch run (--screenshot with a floated panel, --measure-drag) leaves the settings as they were: no window
-// state, no recent files. A person's run writes both, so the test can fail.
+// A batch run (--screenshot of a floated panel, and one of the whole window) leaves the settings as they were: no
+// window state, no recent files. A person's run writes both, so the test can fail.
 TEST(GuiOptions, BatchRunsNeverWriteSettings)
 {
     test::ensureApplication();
@@ -132,10 +133,10 @@ TEST(GuiOptions, BatchRunsNeverWriteSettings)
     shot.raiseDock = "matrices";
     EXPECT_EQ(runWindow(shot), 0);
     EXPECT_TRUE(QFileInfo::exists(dir.filePath("shot.png")));
-    GuiOptions drag;
-    drag.scenePath = test::dataFile("fig3-five-balls.json").toStdString();
-    drag.measureDragSteps = 3;
-    EXPECT_EQ(runWindow(drag), 0);
+    GuiOptions whole;
+    whole.scenePath = test::dataFile("fig3-five-balls.json").toStdString();
+    whole.screenshotPath = dir.filePath("whole.png").toStdString();
+    EXPECT_EQ(runWindow(whole), 0);
     QSettings settings;
     settings.sync();
     EXPECT_TRUE(settings.allKeys().isEmpty()) << settings.allKeys().join(", ").toStdString();

@@ -5,17 +5,19 @@
 #include "test_support.h"
 
 #include "scene/scene_io.h"
-#include "ui/balls_panel.h"
-#include "ui/criteria_view.h"
-#include "ui/export_controller.h"
-#include "ui/lecture_mode.h"
-#include "ui/main_window.h"
-#include "ui/octree_panel.h"
-#include "ui/parameters_panel.h"
-#include "ui/scene_view.h"
-#include "ui/screen_fit.h"
-#include "ui/series_worker.h"
-#include "ui/volume_plot.h"
+#include "ui/frame/series_worker.h"
+#include "ui/frame/view_parameters.h"
+#include "ui/panels/balls_panel.h"
+#include "ui/panels/criteria_view.h"
+#include "ui/panels/octree_panel.h"
+#include "ui/panels/parameters_panel.h"
+#include "ui/panels/volume_plot.h"
+#include "ui/view/layer.h"
+#include "ui/view/scene_view.h"
+#include "ui/window/export_controller.h"
+#include "ui/window/lecture_mode.h"
+#include "ui/window/main_window.h"
+#include "ui/window/screen_fit.h"
 
 #include <QAction>
 #include <QApplication>
@@ -109,8 +111,8 @@ TEST_F(MainWindowTest, OpensOnTheDefaultScene)
     EXPECT_TRUE(varied);
 }
 
-// The window issue: every panel fits a 1280 x 720 projector beside the view (the docks' minimum sizes summed
-// to 1500 x 1062), a first start fills the screen it has without passing it, and the first picture shows the
+// Every panel fits a 1280 x 720 projector beside the view (the window's minimum size, the docks' summed, is
+// within it), a first start fills the screen it has without passing it, and the first picture shows the
 // liquid, not the influence spheres.
 TEST_F(MainWindowTest, FitsA1280x720ScreenAndOpensOnTheLiquid)
 {

@@ -2,7 +2,7 @@
 // size and memory do not grow with N squared, and every edge shows in it.
 #include "ui_test_support.h"
 
-#include "ui/matrices_panel.h"
+#include "ui/panels/matrices_panel.h"
 
 #include <QLabel>
 #include <QScrollArea>
@@ -29,7 +29,7 @@ FrameSnapshot chainOf(size_t n)
     return s;
 }
 
-TEST(MatricesPanelSect41, ABigFramesAdjacencyIsABoundedPictureOfBlocks)
+TEST(MatricesPanelSect4_1, ABigFramesAdjacencyIsABoundedPictureOfBlocks)
 {
     test::ensureApplication();
     const size_t n = 20'000;

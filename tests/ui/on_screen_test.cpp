@@ -1,12 +1,12 @@
-// The window on the screen it has (window issue, items 1, 3 and 9): its frame and the timeline inside the
+// The window on the screen it has: its frame and the timeline inside the
 // screen in normal and lecture mode, and in lecture mode the 3D view over 60 % of the window with one panel
 // beside it. ctest runs these on 1280 x 720 and 1920 x 1080 virtual screens with openbox decorating the
 // window (tests/ui/on_screen.sh sets METAVOL_TEST_WM), and once more on the screen the other UI tests use.
 #include "ui_test_support.h"
 
-#include "ui/main_window.h"
-#include "ui/screen_fit.h"
-#include "ui/timeline.h"
+#include "ui/panels/timeline.h"
+#include "ui/window/main_window.h"
+#include "ui/window/screen_fit.h"
 
 #include <QApplication>
 #include <QDockWidget>

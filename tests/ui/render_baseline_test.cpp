@@ -4,7 +4,8 @@
 #include "ui_test_support.h"
 
 #include "scene/scene_io.h"
-#include "ui/offscreen_render.h"
+#include "ui/view/layer.h"
+#include "ui/view/offscreen_render.h"
 
 #include <QDir>
 #include <QImage>

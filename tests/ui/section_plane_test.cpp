@@ -1,13 +1,13 @@
-// The section plane through the octree (window issue, item 4): cells beyond it hidden, cut cells drawn cut,
+// The section plane through the octree: cells beyond it hidden, cut cells drawn cut,
 // the surface clipped with them, inside cells shaded by level, the same section in the criteria window.
 #include "ui_test_support.h"
 
-#include "ui/criteria_view.h"
-#include "ui/export_controller.h"
-#include "ui/main_window.h"
-#include "ui/octree_panel.h"
-#include "ui/palette.h"
-#include "ui/section_plane.h"
+#include "ui/panels/criteria_view.h"
+#include "ui/panels/octree_panel.h"
+#include "ui/view/palette.h"
+#include "ui/view/section_plane.h"
+#include "ui/window/export_controller.h"
+#include "ui/window/main_window.h"
 
 #include <QAction>
 #include <QApplication>
@@ -96,8 +96,7 @@ TEST(SectionPlane, ShowsTheInsideCellsTheShellHid)
     panel->findChild<QComboBox*>("sectionAxis")->setCurrentText("none");
     QApplication::processEvents();
     ASSERT_TRUE(window.exports().viewScreenshotTo(out + "surface-none.png"));
-    if (layerAvailable(Layer::Surface))
-        EXPECT_GT(test::differingFraction(QImage(out + "surface-z.png"), QImage(out + "surface-none.png"), 24), 0.02);
+    EXPECT_GT(test::differingFraction(QImage(out + "surface-z.png"), QImage(out + "surface-none.png"), 24), 0.02);
 }
 
 // Criteria side by side: the main view's section in all three, and the counts per level beside each.

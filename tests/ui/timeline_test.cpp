@@ -1,9 +1,9 @@
-// The timeline under the 3D view (window issue, item 2): previous, play and pause, next, the frame number,
+// The timeline under the 3D view: previous, play and pause, next, the frame number,
 // a slider and the speed, visible in every mode of the window.
 #include "ui_test_support.h"
 
-#include "ui/main_window.h"
-#include "ui/timeline.h"
+#include "ui/panels/timeline.h"
+#include "ui/window/main_window.h"
 
 #include <QAction>
 #include <QApplication>
@@ -104,7 +104,7 @@ TEST(WindowShortcuts, SaveAsCloseAndFullScreenAreThereOnce)
     EXPECT_EQ(window.findChild<QAction*>("saveAs")->shortcut(), QKeySequence("Ctrl+Shift+S"));
     EXPECT_EQ(window.findChild<QAction*>("close")->shortcut(), QKeySequence("Ctrl+W"));
     EXPECT_EQ(window.findChild<QAction*>("fullScreen")->shortcut(), QKeySequence("F11"));
-    // No other action takes the same keys (the wireframe toggle had Ctrl+W).
+    // No other action takes the same keys: Qt fires neither of two actions that share a shortcut.
     for (const char* keys : {"Ctrl+Shift+S", "Ctrl+W", "F11", "Space"}) {
         int holders = 0;
         for (QAction* a : window.findChildren<QAction*>())

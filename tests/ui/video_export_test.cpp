@@ -1,14 +1,14 @@
-// Export > Video and `metavol render --video` (window issue, item 8): an Ogg Theora file with one picture per
+// Export > Video and `metavol render --video`: an Ogg Theora file with one picture per
 // frame, written atomically; Cancel leaves the old file. The frames are counted in the Ogg pages here, and by
 // ffprobe (a reader MetaVol did not write) when it is installed.
 #include "ui_test_support.h"
 
 #include "io/atomic_file.h"
 #include "scene/scene_io.h"
-#include "ui/export_controller.h"
-#include "ui/main_window.h"
-#include "ui/series_worker.h"
-#include "ui/video_export.h"
+#include "ui/frame/series_worker.h"
+#include "ui/view/video_export.h"
+#include "ui/window/export_controller.h"
+#include "ui/window/main_window.h"
 
 #include <QDir>
 #include <QProcess>

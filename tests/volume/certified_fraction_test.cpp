@@ -43,7 +43,7 @@ TEST_P(CertifiedCells, RandomCellsNeverLeaveTheirInterval)
         for (int i = 0; i < 6; ++i)
             balls.push_back({Vec3(u(rng), u(rng), u(rng)), r(rng), q(rng)});
         const Field field(balls, kernel, t0(rng));
-        const RoundingBound rounding = roundingBound(balls, balls, LatticeFrame{}, field.threshold());
+        const RoundingBound rounding = roundingBound(balls, balls, LatticeBasis{}, field.threshold());
         std::vector<uint32_t> ids(balls.size());
         for (uint32_t i = 0; i < ids.size(); ++i)
             ids[i] = i;
@@ -91,7 +91,7 @@ TEST_P(CertifiedCells, PlaneModelsHoldPointwise)
     const std::vector<Ball> balls = {
         {Vec3(0, 0, 0), 1.0, 1.0}, {Vec3(0.9, 0.3, 0), 0.8, 1.2}, {Vec3(0.2, 0.9, 0.4), 1.1, 0.9}};
     const Field field(balls, kernel, 0.35);
-    const RoundingBound rounding = roundingBound(balls, balls, LatticeFrame{}, field.threshold());
+    const RoundingBound rounding = roundingBound(balls, balls, LatticeBasis{}, field.threshold());
     const std::vector<uint32_t> ids = {0, 1, 2};
     int checked = 0;
     for (int trial = 0; trial < 3000; ++trial) {
@@ -164,7 +164,7 @@ TEST(CertifiedBoundsSect3, HoldTheOracleAtEveryDepthAndNarrowAtOrderTwo)
 }
 
 // The goal for the bounds --certified computes: at the default depth, with wide cells split, they
-// are over fifty times narrower than the paper's enclosure on sheet-38 (145x measured).
+// are over fifty times narrower than the paper's enclosure on sheet-38, a floor well below what they reach.
 TEST(CertifiedBoundsSect3, SplitCellsFiftyTimesNarrowerThanThePapersOnTheSheet)
 {
     const Field field = test::fieldOf(test::loadData("sheet-38.json"));
@@ -173,7 +173,7 @@ TEST(CertifiedBoundsSect3, SplitCellsFiftyTimesNarrowerThanThePapersOnTheSheet)
 }
 
 // At the default depth the certified bounds on sheet-38 are over ten times narrower than the paper's
-// enclosure (inside cells against inside plus undetermined cells; 14x measured), and the factor doubles
+// enclosure (inside cells against inside plus undetermined cells), and the factor doubles
 // with every level, since one narrows at order 2 and the other at order 1.
 TEST(CertifiedBoundsSect3, TenTimesNarrowerThanThePapersOnTheSheetAndGaining)
 {

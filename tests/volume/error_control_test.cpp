@@ -2,8 +2,8 @@
 // within the target, the estimate covers it, and the failures of the single-lattice control are gone.
 #include "test_support.h"
 
-#include "bench/scene_family.h"
 #include "field/kernel.h"
+#include "fixtures/scene_family.h"
 #include "oracle/reference_cache.h"
 #include "oracle/scene_oracle.h"
 #include "volume/error_control.h"
@@ -41,8 +41,8 @@ void expectHonest(const Field& field, double truth, double target, const std::st
     EXPECT_GE(v.estimate.upper, truth) << what;
 }
 
-// The first failure: the hexagonal sheet whose centres lie on z = 0. The single axis-aligned lattice
-// put z = 0 on a cell face at every depth and stopped at depth 7 off by 1.16e-4 while claiming 2.4e-6.
+// The hexagonal sheet whose centres lie on z = 0. A single axis-aligned lattice would put z = 0 on a cell face
+// at every depth, where the change between depths hides the error; the error estimate must still be honest.
 TEST(ErrorControlSect3, TheAlignedHexagonalSheetIsWithinTheTarget)
 {
     const std::vector<Ball> sheet = test::hexagonalSheet();
@@ -78,8 +78,8 @@ TEST(ErrorControlSect3, TrueErrorWithinTheTargetOnSmallScenes)
     }
 }
 
-// The fourth failure: zero, converged and wrong. Two unit balls 1000 apart were smaller than one
-// cell at depth 7; the first depth now resolves every ball.
+// Never zero, converged and wrong: two unit balls 1000 apart are smaller than one cell at depth 7, so the
+// first depth is the one that resolves every ball.
 TEST(ErrorControlSect3, BallsFarApartAreResolved)
 {
     const Kernel& k = kernelByName("murakami");

@@ -18,7 +18,7 @@ std::vector<uint32_t> meeting(const Field& field, const Box& box)
 }
 
 // Random boxes over random scenes: dense samples inside each never leave [lb, ub].
-TEST(InclusionSect32, DenseSamplesNeverLeaveTheEnclosure)
+TEST(InclusionSect3_2, DenseSamplesNeverLeaveTheEnclosure)
 {
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> pos(-2, 2), rad(0.4, 1.5), den(0.2, 2), size(0.01, 1.5);
@@ -58,7 +58,7 @@ TEST(InclusionSect32, DenseSamplesNeverLeaveTheEnclosure)
 }
 
 // Sect. 3.2: for one ball the enclosure is the exact range, attained at the nearest and farthest points.
-TEST(InclusionSect32, OneBallRangeIsExact)
+TEST(InclusionSect3_2, OneBallRangeIsExact)
 {
     const Field field({Ball{Vec3(0.2, 0.1, -0.3), 1.0, 1.0}}, kernelByName("murakami"), 0.25);
     const Box box{Vec3(0.3, -0.2, -0.5), Vec3(0.8, 0.4, 0.1)};
@@ -70,7 +70,7 @@ TEST(InclusionSect32, OneBallRangeIsExact)
 }
 
 // Sect. 3.1's x(10 - x) example is the reason: natural interval arithmetic loosens a product.
-TEST(InclusionSect31, NaturalExtensionIsLooserThanTight)
+TEST(InclusionSect3_1, NaturalExtensionIsLooserThanTight)
 {
     const Field field({Ball{Vec3(0, 0, 0), 1.0, 1.0}}, kernelByName("murakami"), 0.25);
     const Box box{Vec3(0.2, 0.2, 0.2), Vec3(0.5, 0.5, 0.5)};

@@ -71,7 +71,7 @@ TEST(LatticePlacement, FrameMapsThereAndBack)
 {
     const std::vector<Ball> balls = test::loadData("fig3-five-balls.json").balls;
     int depth = 6;
-    const LatticeFrame frame = latticeFrame(balls, generalPlacement(1), 0, depth, kMaxDepth);
+    const LatticeBasis frame = latticeFrame(balls, generalPlacement(1), 0, depth, kMaxDepth);
     for (const Ball& b : balls) {
         const Vec3 local = frame.toLocal(b.center);
         EXPECT_NEAR((frame.toScene(local) - b.center).norm(), 0, 1e-12);
@@ -81,7 +81,7 @@ TEST(LatticePlacement, FrameMapsThereAndBack)
 }
 
 // Lattice coordinates are relative to a ball of the scene: a scene a long way from the origin loses nothing
-// (a unit ball at x = 1e16 used to get the bounds [0, 0]).
+// (absolute coordinates would round a unit ball at x = 1e16 to the bounds [0, 0]).
 TEST(LatticePlacement, AFarAwaySceneHasItsVolume)
 {
     const Kernel& k = kernelByName("murakami");

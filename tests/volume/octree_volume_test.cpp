@@ -88,8 +88,8 @@ TEST(LeafRuleSect3, EachRuleBeatsTheSimplerOneOnTheSheet)
                 edges.push_back(r.leafEdge);
         }
     }
-    // At every depth each rule is at least five times closer than the simpler one (measured: 5.7 to 11 for
-    // linear against half, 5.1 to 29 for quadratic against linear).
+    // At every depth each rule is at least five times closer than the simpler one: each leaf rule is one
+    // order faster to converge (checked below), so the factor grows with depth.
     for (int d = 0; d < 3; ++d) {
         EXPECT_LT(errors[1][d] * 5, errors[0][d]) << "depth " << 5 + d;
         EXPECT_LT(errors[2][d] * 5, errors[1][d]) << "depth " << 5 + d;
@@ -114,7 +114,7 @@ TEST(TwoBallsSect3, FarApartGiveTheSum)
 }
 
 // Sect. 3.2 versus Fig. 2 and Sect. 3.1: same estimate at one depth, and tight visits the fewest cells.
-TEST(CriteriaSect32, SameEstimateTightVisitsFewest)
+TEST(CriteriaSect3_2, SameEstimateTightVisitsFewest)
 {
     const Field field = test::fieldOf(test::loadData("sheet-38.json"));
     SubdivisionOptions o;
@@ -154,14 +154,14 @@ TEST(ParallelSect3, ThreadCountDoesNotChangeABit)
     EXPECT_EQ(one.evaluations, two.evaluations);
 }
 
-// A job past its budget is refused with a message, never silently cut.
+// A job that passes its cell budget while running stops with a message, never silently cut.
 TEST(BudgetSect3, PassingTheCellBudgetThrows)
 {
     const Field field = test::fieldOf(test::loadData("sheet-38.json"));
     SubdivisionOptions o;
     o.depth = 9;
     o.cellBudget = 5000;
-    EXPECT_THROW(subdivisionVolume(field, o), BudgetError);
+    EXPECT_THROW(subdivisionVolume(field, o), BudgetExhausted);
     o.depth = 30;
     o.cellBudget = kDefaultCellBudget;
     EXPECT_GT(predictVisitedCells(field, o), double(kDefaultCellBudget));

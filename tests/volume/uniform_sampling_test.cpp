@@ -62,7 +62,7 @@ TEST(UniformSampling, RefusesAGridPastTheBudgetUpFront)
     UniformSamplingOptions o;
     o.resolution = 1000;
     o.sampleBudget = 1'000'000;
-    EXPECT_THROW(uniformSamplingVolume(field, o), BudgetError);
+    EXPECT_THROW(uniformSamplingVolume(field, o), BudgetRefused);
     o.resolution = 0;
     EXPECT_THROW(uniformSamplingVolume(field, o), InputError);
 }

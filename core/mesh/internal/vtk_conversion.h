@@ -1,5 +1,6 @@
 #pragma once
-// Internal to the mesh module (it includes VTK): included by core/mesh/*.cpp only, never by a public header.
+// For the code that already speaks VTK: core/mesh/*.cpp and the window's 3D view (ui/view/). Never included by
+// a public header of the mesh module, whose users see TriangleMesh only.
 #include "mesh/triangle_mesh.h"
 
 #include <vtkSmartPointer.h>

@@ -1,6 +1,7 @@
 #include "bench/baselines/uniform_sampling.h"
 
 #include "error.h"
+#include "wall_clock.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -13,7 +14,7 @@ namespace mv {
 
 UniformSamplingResult uniformSamplingVolume(const Field& field, const UniformSamplingOptions& options)
 {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     UniformSamplingResult r;
     const Box bounds = field.bounds();
     if (bounds.empty())
@@ -31,9 +32,9 @@ UniformSamplingResult uniformSamplingVolume(const Field& field, const UniformSam
         const double n = std::max(1.0, std::ceil(extent[a] / r.cellEdge));
         count *= n;
         if (n > 2e9 || count > double(options.sampleBudget))
-            throw BudgetError("uniform sampling: a cell edge of " + std::to_string(r.cellEdge) + " needs " +
-                              std::to_string(count) + " or more evaluations, past the budget of " +
-                              std::to_string(options.sampleBudget));
+            throw BudgetRefused("uniform sampling: a cell edge of " + std::to_string(r.cellEdge) + " needs " +
+                                std::to_string(count) + " or more evaluations, past the budget of " +
+                                std::to_string(options.sampleBudget));
         r.cells[a] = int(n);
     }
     // The grid is centred on the bounds, so the cells that stick out do so evenly on both sides.
@@ -59,7 +60,7 @@ UniformSamplingResult uniformSamplingVolume(const Field& field, const UniformSam
         [](uint64_t a, uint64_t b) { return a + b; });
     r.evaluations = uint64_t(nx) * uint64_t(ny) * uint64_t(r.cells[2]);
     r.volume = double(r.inside) * h * h * h;
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.seconds = secondsSince(start);
     return r;
 }
 

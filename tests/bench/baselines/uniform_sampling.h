@@ -27,7 +27,7 @@ struct UniformSamplingResult {
 // The baseline the subdivision is measured against: the volume of {F > 0} as the number of cell centres
 // with F > 0 times the cell volume, on a grid of cubic cells over the influence bounds. Its error is of the
 // order of surface area * cellEdge, with no bound on either side. Parallel over z slabs with TBB; the counts
-// are integers, so the result does not depend on the thread count. Throws BudgetError up front when the
+// are integers, so the result does not depend on the thread count. Throws BudgetRefused up front when the
 // grid would pass options.sampleBudget.
 UniformSamplingResult uniformSamplingVolume(const Field& field, const UniformSamplingOptions& options);
 

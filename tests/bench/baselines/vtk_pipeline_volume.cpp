@@ -2,6 +2,7 @@
 
 #include "mesh/internal/field_implicit_function.h"
 #include "mesh/sample_grid.h"
+#include "wall_clock.h"
 
 #include <vtkFlyingEdges3D.h>
 #include <vtkMassProperties.h>
@@ -15,7 +16,7 @@ namespace mv {
 
 VtkPipelineVolume vtkPipelineVolume(const Field& field, int resolution)
 {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     SampleGridOptions options;
     options.resolution = resolution;
     const SampleGrid grid = sampleGrid(field.bounds(), options);
@@ -48,7 +49,7 @@ VtkPipelineVolume vtkPipelineVolume(const Field& field, int resolution)
     }
     r.evaluations = grid.samples();
     r.cellEdge = grid.cellEdge;
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.seconds = secondsSince(start);
     return r;
 }
 

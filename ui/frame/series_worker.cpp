@@ -1,0 +1,96 @@
+#include "ui/frame/series_worker.h"
+
+#include "error.h"
+
+#include <QMetaObject>
+#include <QPointer>
+#include <QThread>
+
+namespace mv::ui {
+
+SeriesWorker::SeriesWorker(QObject* parent) : QObject(parent)
+{
+}
+
+SeriesWorker::~SeriesWorker()
+{
+    cancel();
+    wait();
+}
+
+void SeriesWorker::start(const Scene& scene, const PreserveOptions& options, uint64_t termBudget)
+{
+    cancel();
+    wait();
+    // The run's work budget, as the command line's (--term-budget): a scene too costly to animate, such as
+    // thousands of coincident balls, fails with the budget's message instead of running for hours. Cancelling
+    // asks the meter to stop, which ends the frame in progress too.
+    auto meter = std::make_shared<WorkMeter>(termBudget, "metavol animate --term-budget");
+    meter_ = meter;
+    const int generation = ++generation_;
+    QPointer<SeriesWorker> self(this);
+    thread_ = QThread::create([scene, options, meter, generation, self] {
+        // Results go back through the owner's event loop; a stale run's are dropped there.
+        auto post = [&](auto fn) {
+            if (self)
+                QMetaObject::invokeMethod(
+                    self.data(),
+                    [self, generation, fn] {
+                        if (self && self->generation_ == generation)
+                            fn(self.data());
+                    },
+                    Qt::QueuedConnection);
+        };
+        try {
+            auto series = std::make_shared<FrameSeries>();
+            series->options = options;
+            series->options.meter = meter.get();
+            PreserveOptions none = series->options;
+            none.mode = PreserveMode::None;
+            PreservingAnimation preserved(scene, series->options);
+            PreservingAnimation unpreserved(scene, none);
+            const int total = preserved.frames();
+            for (int f = 0; f < total; ++f) {
+                if (meter->stopRequested()) {
+                    post([](SeriesWorker* w) { emit w->cancelled(); });
+                    return;
+                }
+                series->preserved.push_back(preserved.next());
+                series->unpreserved.push_back(unpreserved.next());
+                if (f == 0)
+                    series->leafEdge = preserved.leafEdge();
+                post([f, total](SeriesWorker* w) { emit w->progress(f + 1, total); });
+            }
+            std::shared_ptr<const FrameSeries> done = series;
+            post([done](SeriesWorker* w) { emit w->finished(done); });
+        } catch (const Interrupted&) {
+            post([](SeriesWorker* w) { emit w->cancelled(); });
+        } catch (const std::exception& e) {
+            const QString message = QString::fromStdString(e.what());
+            post([message](SeriesWorker* w) { emit w->failed(message); });
+        }
+    });
+    thread_->start();
+}
+
+void SeriesWorker::cancel()
+{
+    if (meter_)
+        meter_->requestStop();
+}
+
+bool SeriesWorker::running() const
+{
+    return thread_ && thread_->isRunning();
+}
+
+void SeriesWorker::wait()
+{
+    if (thread_) {
+        thread_->wait();
+        delete thread_;
+        thread_ = nullptr;
+    }
+}
+
+} // namespace mv::ui

@@ -1,0 +1,40 @@
+#pragma once
+#include "ui/frame/frame_snapshot.h"
+
+#include <QWidget>
+
+#include <array>
+#include <vector>
+
+class QTableWidget;
+
+namespace mv::ui {
+
+// The balls of the current frame: centre, R and q are editable; weight, set and a capsule's half-axis (in
+// frames with capsules) are shown.
+class BallsPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit BallsPanel(QWidget* parent = nullptr);
+
+    // weights: one per ball, or empty when the frame has none (no preservation computed).
+    void setSnapshot(const FrameSnapshot& snapshot, const std::vector<double>& weights = {});
+    void selectBall(int ball);
+    QTableWidget* table() const { return table_; }
+
+    enum Column { Index, X, Y, Z, Radius, Density, Weight, Set, Axis, ColumnCount };
+
+signals:
+    // A cell of an editable column was changed by the user to value.
+    void ballEdited(int ball, int column, double value);
+    void ballSelected(int ball);
+
+private:
+    void showAxis(int row, const Ball& ball);
+
+    QTableWidget* table_;
+    bool filling_ = false;
+    std::vector<std::array<double, ColumnCount>> shown_; // each cell's value as its text shows it; NaN: none yet
+};
+
+} // namespace mv::ui

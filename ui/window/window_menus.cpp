@@ -1,0 +1,123 @@
+#include "ui/window/window_menus.h"
+
+#include "ui/frame/frame_snapshot.h"
+#include "ui/view/layer.h"
+#include "ui/window/export_controller.h"
+#include "ui/window/lecture_mode.h"
+#include "ui/window/main_window.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QToolBar>
+#include <QUndoStack>
+
+namespace mv::ui {
+
+WindowMenus::WindowMenus(MainWindow& window, LectureMode& lecture, ExportController& exports)
+    : QObject(&window), window_(window)
+{
+    createFileMenu();
+    createEditMenu();
+    createViewMenu();
+    lecture.addActions(window_.menuBar()->addMenu("&Lecture"));
+    exports.addActions(window_.menuBar()->addMenu("E&xport"));
+    createHelpMenu();
+}
+
+void WindowMenus::createFileMenu()
+{
+    QMenu* file = window_.menuBar()->addMenu("&File");
+    file->addAction("&Open...", &window_, &MainWindow::open)->setShortcut(QKeySequence::Open);
+    recent_ = file->addMenu("Open &Recent");
+    file->addAction("&Save", &window_, &MainWindow::save)->setShortcut(QKeySequence::Save);
+    // Spelled out: the platform's SaveAs sequence is empty under some desktops (and under Xvfb).
+    QAction* saveAs = file->addAction("Save &As...", &window_, &MainWindow::saveAs);
+    saveAs->setObjectName("saveAs");
+    saveAs->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+    file->addSeparator();
+    QAction* close = file->addAction("&Close", &window_, &QWidget::close);
+    close->setObjectName("close");
+    close->setShortcut(QKeySequence(int(Qt::CTRL) | Qt::Key_W));
+    file->addAction("&Quit", &window_, &QWidget::close)->setShortcut(QKeySequence::Quit);
+}
+
+void WindowMenus::createEditMenu()
+{
+    QMenu* edit = window_.menuBar()->addMenu("&Edit");
+    QAction* undo = window_.undoStack()->createUndoAction(this, "&Undo");
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = window_.undoStack()->createRedoAction(this, "&Redo");
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+}
+
+void WindowMenus::createViewMenu()
+{
+    view_ = window_.menuBar()->addMenu("&View");
+    QToolBar* bar = window_.addToolBar("Layers");
+    bar->setObjectName("layers");
+    for (size_t i = 0; i < kLayerCount; ++i) {
+        const Layer layer = Layer(i);
+        auto* a = new QAction(layerTitle(layer), this);
+        a->setObjectName(QString("layer_") + layerName(layer));
+        a->setCheckable(true);
+        a->setChecked(window_.view().layers()[layer]);
+        a->setShortcut(QKeySequence(int(Qt::CTRL) | (Qt::Key_1 + int(i))));
+        a->setToolTip(QString("%1 (%2)").arg(layerTitle(layer), a->shortcut().toString()));
+        connect(a, &QAction::toggled, &window_, [this, layer](bool on) { window_.setLayer(layer, on); });
+        layers_[i] = a;
+        view_->addAction(a);
+        bar->addAction(a);
+    }
+    view_->addSeparator();
+    QAction* wireframe = view_->addAction("Influence spheres as &wireframe");
+    wireframe->setCheckable(true);
+    wireframe->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_W)); // Ctrl+W closes, as everywhere
+    connect(wireframe, &QAction::toggled, &window_, [this](bool on) {
+        window_.view().setInfluenceWireframe(on);
+        window_.redraw();
+    });
+    view_
+        ->addAction("&Reset camera", &window_,
+                    [this] {
+                        window_.view().resetCamera();
+                        window_.redraw();
+                    })
+        ->setShortcut(QKeySequence(int(Qt::CTRL) | Qt::Key_R));
+    QAction* fullScreen = view_->addAction("&Full screen", &window_, &MainWindow::toggleFullScreen);
+    fullScreen->setObjectName("fullScreen");
+    fullScreen->setShortcut(QKeySequence(Qt::Key_F11));
+    view_->addAction("&Criteria side by side (Fig. 2 vs Sect. 3.2)", &window_, [this] { window_.showCriteria(); })
+        ->setShortcut(QKeySequence(int(Qt::CTRL) | Qt::Key_K));
+    view_->addSeparator();
+    preserve_ = view_->addAction("&Preserve volume (animation and drags)");
+    preserve_->setObjectName("preserve");
+    preserve_->setCheckable(true);
+    preserve_->setChecked(true);
+    preserve_->setShortcut(QKeySequence(int(Qt::CTRL) | Qt::Key_E));
+    connect(preserve_, &QAction::toggled, &window_, &MainWindow::setPreserve);
+    bar->addSeparator();
+    bar->addAction(preserve_);
+    view_->addSeparator();
+}
+
+void WindowMenus::addPanelToggles(const std::vector<QDockWidget*>& docks)
+{
+    for (QDockWidget* d : docks)
+        view_->addAction(d->toggleViewAction());
+}
+
+void WindowMenus::createHelpMenu()
+{
+    window_.menuBar()->addMenu("&Help")->addAction("&About MetaVol", &window_, [this] {
+        QMessageBox::about(&window_, "About MetaVol",
+                           "<b>MetaVol</b><br>Volume-preserving metaball liquids after Tong, Kaneda and Yamashita, "
+                           "<i>The Visual Computer</i> 2002.<br><br>Click a ball to select it and drag its yellow "
+                           "handle; Ctrl+click an octree cell to inspect it; Ctrl+1..8 toggle the layers.");
+    });
+}
+
+} // namespace mv::ui
