@@ -16,7 +16,7 @@ struct BallArrays {
     // Filled only when some ball is a capsule (capsules true): half-axes and 1 / |a|^2 (0 for a point ball).
     std::vector<double> ax, ay, az, invAxisSq;
     // The culling sphere about each centre, squared: (R + |a|)^2, which holds the capsule's region; R^2 for a
-    // point ball, so point scenes cull exactly as before capsules.
+    // point ball, whose culling is then its own influence sphere.
     std::vector<double> reachSq;
     bool capsules = false;
 

@@ -1,6 +1,7 @@
 #pragma once
 #include "field/capsule_sums.h"
 #include "field/kernel.h"
+#include "field/point_terms.h"
 
 #include <algorithm>
 #include <cmath>
@@ -60,10 +61,8 @@ public:
     void termSums(const double p[3], const double lo[3], const double hi[3], const BallView& b, const uint32_t* ids,
                   size_t n, TermSums& out) const final
     {
-        // The Hessian of q f(|d| / R) is q / R^2 (g I + 2 / R^2 dg d d^T), d = p - c (kernel.h). The loop is
-        // written out: the same arithmetic through a helper (CapsuleSums::addTerm, which a field with capsules
-        // runs) compiles to more instructions in this, the hottest loop. capsule_sums_test checks that the two
-        // agree to the bit on point balls.
+        // Each ball's term through PointTerms::addTerm, which the capsule loops share (capsule_sums_test
+        // checks that the two agree to the bit on point balls).
         TermSums s;
         double eLo[6] = {}, eHi[6] = {};
         for (size_t k = 0; k < n; ++k) {
@@ -89,43 +88,7 @@ public:
             const double q = b.density[i];
             const double d[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
             const double u = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * inv;
-            s.value += q * Derived::f(u);
-            const double w = q * Derived::g(u) * inv, v = 2 * q * slope(u) * inv * inv;
-            for (int a = 0; a < 3; ++a) {
-                s.gradient[a] += w * d[a];
-                s.hessian[a] += w + v * d[a] * d[a];
-            }
-            s.hessian[3] += v * d[0] * d[1];
-            s.hessian[4] += v * d[0] * d[2];
-            s.hessian[5] += v * d[1] * d[2];
-            Range g, dg;
-            factorRanges(uLo, uHi, g, dg);
-            const double wr = q * inv, vr = 2 * q * inv * inv;
-            const auto add = [&](int e, double termLo, double termHi) {
-                eLo[e] += termLo;
-                eHi[e] += termHi;
-                s.magnitude[e] += std::max(std::fabs(termLo), std::fabs(termHi));
-            };
-            // vr dg times [p_lo, p_hi]: the hull of the four products.
-            const auto scaled = [&](double pLo, double pHi, double& rLo, double& rHi) {
-                const double p1 = dg.lo * pLo, p2 = dg.lo * pHi, p3 = dg.hi * pLo, p4 = dg.hi * pHi;
-                rLo = vr * std::min(std::min(p1, p2), std::min(p3, p4));
-                rHi = vr * std::max(std::max(p1, p2), std::max(p3, p4));
-            };
-            for (int a = 0; a < 3; ++a) {
-                double sLo, sHi;
-                scaled(near2[a], far2[a], sLo, sHi);
-                add(a, wr * g.lo + sLo, wr * g.hi + sHi);
-            }
-            const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
-            for (int e = 0; e < 3; ++e) {
-                const int a = pairs[e][0], bb = pairs[e][1];
-                const double q1 = dl[a] * dl[bb], q2 = dl[a] * dh[bb], q3 = dh[a] * dl[bb], q4 = dh[a] * dh[bb];
-                double sLo, sHi;
-                scaled(std::min(std::min(q1, q2), std::min(q3, q4)), std::max(std::max(q1, q2), std::max(q3, q4)), sLo,
-                       sHi);
-                add(3 + e, sLo, sHi);
-            }
+            PointTerms<Derived>::addTerm(s, eLo, eHi, q, inv, d, u, uLo, uHi, dl, dh, near2, far2);
         }
         for (int e = 0; e < 6; ++e)
             s.hessianRange[e] = {eLo[e], eHi[e]};
@@ -182,34 +145,10 @@ public:
     {
         double lb[8] = {}, ub[8] = {};
         uint32_t m[8] = {};
-        // Written out, as termSums is; CapsuleSums::addPointOctants holds the same arithmetic for point balls
-        // in a field with capsules (capsule_sums_test checks they agree to the bit).
         for (size_t k = 0; k < n; ++k) {
             const uint32_t i = ids[k];
             const double c[3] = {b.x[i], b.y[i], b.z[i]};
-            double near[3][2], far[3][2];
-            for (int a = 0; a < 3; ++a) {
-                // The same arithmetic as tightSum on each half, so the sums agree to the bit.
-                const double bounds[3] = {lo[a], mid[a], hi[a]};
-                for (int h = 0; h < 2; ++h) {
-                    const double toLo = c[a] - bounds[h], toHi = bounds[h + 1] - c[a];
-                    const double f = toLo > toHi ? toLo : toHi;
-                    const double d = toLo < 0 ? -toLo : (toHi < 0 ? -toHi : 0.0);
-                    far[a][h] = f * f;
-                    near[a][h] = d * d;
-                }
-            }
-            const double q = b.density[i], inv = b.invRadiusSq[i], r2 = b.radiusSq[i];
-            for (int o = 0; o < 8; ++o) {
-                const int hx = o & 1, hy = (o >> 1) & 1, hz = o >> 2;
-                const double nearSq = near[0][hx] + near[1][hy] + near[2][hz];
-                if (!(nearSq < r2))
-                    continue;
-                const double farSq = far[0][hx] + far[1][hy] + far[2][hz];
-                lb[o] += q * Derived::f(farSq * inv);
-                ub[o] += q * Derived::f(nearSq * inv);
-                ++m[o];
-            }
+            PointTerms<Derived>::addOctants(lo, mid, hi, c, b.density[i], b.invRadiusSq[i], b.radiusSq[i], lb, ub, m);
         }
         for (int o = 0; o < 8; ++o) {
             out[o] = {lb[o], ub[o]};

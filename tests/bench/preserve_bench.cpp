@@ -237,9 +237,10 @@ int main(int argc, char** argv)
         std::fflush(stdout);
     }
 
-    std::printf("\ndrift from frame 0 to the last frame: in the lattice's measure and the true one, against the ray "
-                "oracle (tolerance 1e-4, Illinois; lattice rel. error: frame 0's estimate the lattice is chosen at, "
-                "by default a sixth of the tolerance; 2e-3 was the old default)\n");
+    std::printf(
+        "\ndrift from frame 0 to the last frame: in the lattice's measure and the true one, against the ray "
+        "oracle (tolerance 1e-4, Illinois; lattice rel. error: frame 0's estimate the lattice is chosen at, "
+        "by default a sixth of the tolerance; the 2e-3 rows show a lattice twenty times coarser than the tolerance)\n");
     std::printf("| animation | mode | lattice rel. error | leaf edge | ms/frame | drift (lattice) | drift (true) |\n");
     std::printf("|---|---|---|---|---|---|---|\n");
     Scene pinch = test::fallingSheet(10, 4, test::sheetColumn(4, 0, 3));

@@ -210,7 +210,7 @@ TEST_P(CapsuleField, PointBallsKeepTheirBitsBesideCapsules)
             EXPECT_EQ(oa[o].hi, ob[o].hi);
             EXPECT_EQ(ma[o], mb[o]);
         }
-        // ProfileKernel::termSums writes out the loop CapsuleSums::addTerm holds: the two must agree to the bit.
+        // ProfileKernel::termSums and the capsule loops share PointTerms::addTerm: the two must agree to the bit.
         const Vec3 c = box.center();
         const double p[3] = {c.x(), c.y(), c.z()};
         TermSums ta, tb;

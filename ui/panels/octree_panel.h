@@ -29,7 +29,6 @@ public:
     // The section plane chosen: an axis (or none) and a position slider.
     void setSection(const SectionPlane& section);
     SectionPlane section() const;
-    QTableWidget* table() const { return table_; }
     // The picked cell's description as shown (rich text).
     QString cellText() const;
 

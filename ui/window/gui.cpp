@@ -113,8 +113,8 @@ int runBatch(MainWindow& window, const GuiOptions& options, QDockWidget* shown)
     return code;
 }
 
-} // namespace
-
+// Preservation, layers, frame, lecture step and raised panel as the options say, for a person's window and
+// a batch run alike. Returns the raised panel's dock, or null.
 QDockWidget* applyGuiOptions(MainWindow& window, const GuiOptions& options)
 {
     window.setPreserve(options.preserve);
@@ -128,6 +128,8 @@ QDockWidget* applyGuiOptions(MainWindow& window, const GuiOptions& options)
         window.setLectureStep(options.lectureStep);
     return options.raiseDock.empty() ? nullptr : raisePanel(window, options.raiseDock);
 }
+
+} // namespace
 
 int runWindow(const GuiOptions& options)
 {

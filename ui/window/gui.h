@@ -1,10 +1,7 @@
 #pragma once
 #include <string>
 
-class QDockWidget;
-
-// The window's entry points: runGui for app/, runWindow for the UI tests. No Qt header is included: Qt
-// appears only as the forward-declared QDockWidget that applyGuiOptions returns.
+// The window's entry points: runGui for app/, runWindow for the UI tests. No Qt in this header.
 namespace mv::ui {
 
 struct GuiOptions {
@@ -24,10 +21,5 @@ int runGui(int argc, char** argv, const GuiOptions& options);
 // The same in the QApplication that exists (tests): opens the scene, shapes the window by the options and runs
 // it until it is closed; a batch run screenshots, and closes the window itself.
 int runWindow(const GuiOptions& options);
-
-class MainWindow;
-// Preservation, layers, frame, lecture step and raised panel as the options say, for a person's window and
-// a batch run alike. Returns the raised panel's dock, or null.
-QDockWidget* applyGuiOptions(MainWindow& window, const GuiOptions& options);
 
 } // namespace mv::ui
