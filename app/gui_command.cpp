@@ -29,7 +29,7 @@ Action addGuiCommand(CLI::App& app)
     cmd->add_option("--screenshot", o->screenshot,
                     "save a PNG of the whole window once the preserved frames are computed, and quit");
     cmd->add_option("--raise", o->raiseDock,
-                    "panel brought to the front: balls, components, matrices, parameters, "
+                    "panel brought to the front: balls, sets (or components), matrices, parameters, "
                     "octree, volume_plot");
     cmd->add_option("--lecture", o->lecture, "open in lecture mode at step N (1..6; F6 steps on, Esc leaves)")
         ->check(CLI::Range(1, 6));

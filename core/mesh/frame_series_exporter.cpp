@@ -69,7 +69,7 @@ std::string volumesCsvRow(int frame, size_t balls, const FrameCrossCheck& c)
 }
 
 FrameSeriesExporter::FrameSeriesExporter(std::string directory, Scene scene, FrameExportOptions options)
-    : directory_(std::move(directory)), scene_(std::move(scene)), options_(std::move(options))
+    : directory_(std::move(directory)), scene_(std::move(scene)), options_(options)
 {
     std::error_code ec;
     std::filesystem::create_directories(directory_, ec);

@@ -59,10 +59,10 @@ vtkSmartPointer<vtkPolyData> toPolyData(const TriangleMesh& mesh)
 
     vtkNew<vtkIdTypeArray> offsets;
     vtkNew<vtkIdTypeArray> connectivity;
-    offsets->SetNumberOfValues(vtkIdType(mesh.triangleCount() + 1));
+    offsets->SetNumberOfValues(vtkIdType(mesh.triangleCount()) + 1);
     connectivity->SetNumberOfValues(vtkIdType(mesh.triangles.size()));
     for (size_t t = 0; t <= mesh.triangleCount(); ++t)
-        offsets->SetValue(vtkIdType(t), vtkIdType(3 * t));
+        offsets->SetValue(vtkIdType(t), 3 * vtkIdType(t));
     for (size_t k = 0; k < mesh.triangles.size(); ++k)
         connectivity->SetValue(vtkIdType(k), vtkIdType(mesh.triangles[k]));
     vtkNew<vtkCellArray> polys;

@@ -65,7 +65,7 @@ double SetSolver::chooseLattice(const std::vector<Ball>& frame0)
     if (options_.eps > 0) {
         volume_.eps = options_.eps;
         // Refused before any work, like metavol volume --eps: frame 0 measured whole on this lattice must fit
-        // the budget (a set's measurement is a part of it). A too-small eps throws from latticeFrame.
+        // the budget (a set's measurement is a part of it). A too-small eps throws from latticeBasis.
         SubdivisionOptions s;
         s.eps = options_.eps;
         s.cellBudget = options_.cellBudget;

@@ -141,9 +141,9 @@ int resolutionDepth(const Field& field, const LatticePlacement& placement)
     for (const Ball& b : field.balls())
         smallest = std::min(smallest, b.radius);
     int depth = 0;
-    const LatticeBasis frame = latticeFrame(field.balls(), placement, 0, depth, kMaxDepth);
+    const LatticeBasis basis = latticeBasis(field.balls(), placement, 0, depth, kMaxDepth);
     int d = 0;
-    while (d < kMaxDepth && std::ldexp(frame.rootEdge, -d) > kResolvingEdgePerRadius * smallest)
+    while (d < kMaxDepth && std::ldexp(basis.rootEdge, -d) > kResolvingEdgePerRadius * smallest)
         ++d;
     return d;
 }

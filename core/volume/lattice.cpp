@@ -51,21 +51,21 @@ LatticePlacement generalPlacement(int k)
     return p;
 }
 
-LatticeBasis latticeFrame(const std::vector<Ball>& balls, const LatticePlacement& placement, double eps, int& depth,
+LatticeBasis latticeBasis(const std::vector<Ball>& balls, const LatticePlacement& placement, double eps, int& depth,
                           int maxDepth)
 {
     // depth is the request on entry for a depth run, the levels the eps lattice needs on return.
-    LatticeBasis frame;
-    frame.axes = placement.axes;
+    LatticeBasis basis;
+    basis.axes = placement.axes;
     if (balls.empty()) {
         depth = 0;
-        return frame;
+        return basis;
     }
     // Bounds of the influence spheres along the lattice's axes, relative to the anchor.
-    frame.anchor = eps > 0 ? Vec3::Zero() : balls.front().center;
+    basis.anchor = eps > 0 ? Vec3::Zero() : balls.front().center;
     Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
     for (const Ball& b : balls) {
-        const Vec3 c = placement.axes.transpose() * (b.center - frame.anchor);
+        const Vec3 c = placement.axes.transpose() * (b.center - basis.anchor);
         // A capsule's segment box, turned: |a| along every lattice axis would do, the turned a is tighter.
         const Vec3 reach = (placement.axes.transpose() * b.axis).cwiseAbs() + Vec3::Constant(b.radius);
         lo = lo.cwiseMin(c - reach);
@@ -82,35 +82,35 @@ LatticeBasis latticeFrame(const std::vector<Ball>& balls, const LatticePlacement
         // Corners at (i + shift) eps: one grid of space for every set and frame, so an unchanged set keeps its
         // cells and the measure moves continuously with the balls.
         const Vec3 index = (lo / eps - placement.shift).array().floor().matrix();
-        frame.rootLo = (index + placement.shift) * eps;
-        const double need = (hi - frame.rootLo).maxCoeff();
-        for (int d = 0; d <= maxDepth && frame.rootLo.allFinite() && std::isfinite(need); ++d) {
+        basis.rootLo = (index + placement.shift) * eps;
+        const double need = (hi - basis.rootLo).maxCoeff();
+        for (int d = 0; d <= maxDepth && basis.rootLo.allFinite() && std::isfinite(need); ++d) {
             const double edge = std::ldexp(eps, d);
             if (edge >= need) {
                 depth = d;
-                frame.rootEdge = edge;
-                return frame;
+                basis.rootEdge = edge;
+                return basis;
             }
         }
         throw InputError("eps " + human(asked) + " is too small for the scene: it would need more than " +
                          std::to_string(maxDepth) + " levels");
     }
     if (placement.centred) {
-        frame.rootEdge = exactLatticeEdge(extent);
-        frame.rootLo = 0.5 * (lo + hi) - Vec3::Constant(0.5 * frame.rootEdge);
+        basis.rootEdge = exactLatticeEdge(extent);
+        basis.rootLo = 0.5 * (lo + hi) - Vec3::Constant(0.5 * basis.rootEdge);
     } else {
-        frame.rootEdge = exactLatticeEdge(extent * (1 + kLatticeMargin));
-        frame.rootLo = lo - placement.shift * (frame.rootEdge - extent);
+        basis.rootEdge = exactLatticeEdge(extent * (1 + kLatticeMargin));
+        basis.rootLo = lo - placement.shift * (basis.rootEdge - extent);
     }
-    return frame;
+    return basis;
 }
 
-std::vector<Ball> ballsInLattice(const std::vector<Ball>& balls, const LatticeBasis& frame)
+std::vector<Ball> ballsInLattice(const std::vector<Ball>& balls, const LatticeBasis& basis)
 {
     std::vector<Ball> out = balls;
     for (Ball& b : out) {
-        b.center = frame.toLocal(b.center);
-        b.axis = frame.axes.transpose() * b.axis;
+        b.center = basis.toLocal(b.center);
+        b.axis = basis.axes.transpose() * b.axis;
     }
     return out;
 }

@@ -49,12 +49,12 @@ double exactLatticeEdge(double edge);
 // the shift, so that every level's cells sit at an unrelated offset.
 constexpr double kLatticeMargin = 1.0 / 16.0;
 
-// The frame for a subdivision to the given depth (eps <= 0) or on the eps lattice (eps > 0, depth chosen
+// The basis for a subdivision to the given depth (eps <= 0) or on the eps lattice (eps > 0, depth chosen
 // so that the root holds the balls). Throws BudgetRefused when eps would need more than maxDepth levels.
-LatticeBasis latticeFrame(const std::vector<Ball>& balls, const LatticePlacement& placement, double eps, int& depth,
+LatticeBasis latticeBasis(const std::vector<Ball>& balls, const LatticePlacement& placement, double eps, int& depth,
                           int maxDepth);
 
 // The balls in lattice coordinates (centres moved, capsules' axes turned; radius and density as they are).
-std::vector<Ball> ballsInLattice(const std::vector<Ball>& balls, const LatticeBasis& frame);
+std::vector<Ball> ballsInLattice(const std::vector<Ball>& balls, const LatticeBasis& basis);
 
 } // namespace mv

@@ -18,7 +18,7 @@ VolumeResult subdivisionVolume(const Field& field, const SubdivisionOptions& opt
 PredictedWork predictWork(const Field& field, const SubdivisionOptions& options)
 {
     int depth = options.depth;
-    latticeFrame(field.balls(), options.placement, options.eps, depth, kMaxDepth);
+    latticeBasis(field.balls(), options.placement, options.eps, depth, kMaxDepth);
     constexpr int kProbe = 7;
     if (depth <= kProbe + 1)
         return {}; // small enough to run; the runtime budgets still apply
@@ -78,16 +78,16 @@ OctreeRecord recordOctree(const Field& field, const SubdivisionOptions& options,
 
 void moveToScene(OctreeRecord& record)
 {
-    const LatticeBasis& frame = record.result.lattice;
-    if (!frame.axes.isIdentity(0))
+    const LatticeBasis& basis = record.result.lattice;
+    if (!basis.axes.isIdentity(0))
         throw std::invalid_argument("only an axis-aligned lattice maps its cells to boxes of the scene");
     for (OctreeCell& c : record.cells)
-        c.box = Box{frame.toScene(c.box.lo), frame.toScene(c.box.hi)};
+        c.box = Box{basis.toScene(c.box.lo), basis.toScene(c.box.hi)};
 }
 
-Box sceneRoot(const LatticeBasis& frame)
+Box sceneRoot(const LatticeBasis& basis)
 {
-    return Box{frame.toScene(Vec3::Zero()), frame.toScene(Vec3::Constant(frame.rootEdge))};
+    return Box{basis.toScene(Vec3::Zero()), basis.toScene(Vec3::Constant(basis.rootEdge))};
 }
 
 } // namespace mv

@@ -108,6 +108,6 @@ OctreeRecord recordOctree(const Field& field, const SubdivisionOptions& options,
 // The record's boxes moved from lattice to scene coordinates, and the root cube there. Only an axis-aligned
 // placement (paperPlacement) maps boxes to boxes; other placements throw std::invalid_argument.
 void moveToScene(OctreeRecord& record);
-Box sceneRoot(const LatticeBasis& frame);
+Box sceneRoot(const LatticeBasis& basis);
 
 } // namespace mv

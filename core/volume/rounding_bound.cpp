@@ -28,19 +28,19 @@ double RoundingBound::gradient(size_t n) const
     return balls * maxDensity / minRadius * (balls + 40) * 8 * kEps;
 }
 
-RoundingBound roundingBound(const std::vector<Ball>& scene, const std::vector<Ball>& local, const LatticeBasis& frame,
+RoundingBound roundingBound(const std::vector<Ball>& scene, const std::vector<Ball>& local, const LatticeBasis& basis,
                             double threshold)
 {
     RoundingBound r;
     r.threshold = threshold;
     r.minRadius = std::numeric_limits<double>::infinity();
-    double reach = frame.rootLo.cwiseAbs().maxCoeff() + frame.rootEdge;
+    double reach = basis.rootLo.cwiseAbs().maxCoeff() + basis.rootEdge;
     for (size_t i = 0; i < scene.size(); ++i) {
         r.maxDensity = std::max(r.maxDensity, scene[i].density);
         r.minRadius = std::min(r.minRadius, scene[i].radius);
         // A capsule's segment ends are as far out as its centre plus its half-axis (0 for a point ball).
         const double axis = scene[i].axis.cwiseAbs().maxCoeff();
-        reach = std::max(reach, (scene[i].center - frame.anchor).cwiseAbs().maxCoeff() + axis);
+        reach = std::max(reach, (scene[i].center - basis.anchor).cwiseAbs().maxCoeff() + axis);
         reach = std::max(reach, local[i].center.cwiseAbs().maxCoeff() + axis);
     }
     // p - anchor, the rotation (three products and two sums per coordinate) and - rootLo: under 8 roundings

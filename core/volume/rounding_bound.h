@@ -25,7 +25,7 @@ struct RoundingBound {
     double gradient(size_t n) const;
 };
 
-RoundingBound roundingBound(const std::vector<Ball>& scene, const std::vector<Ball>& local, const LatticeBasis& frame,
+RoundingBound roundingBound(const std::vector<Ball>& scene, const std::vector<Ball>& local, const LatticeBasis& basis,
                             double threshold);
 
 } // namespace mv

@@ -62,13 +62,13 @@ struct CellKey {
     int level = 0;
 };
 
-LatticeBasis frameFor(const Field& field, const SubdivisionOptions& options, int& depth)
+LatticeBasis basisFor(const Field& field, const SubdivisionOptions& options, int& depth)
 {
     if (options.eps <= 0 && (options.depth < 0 || options.depth > kMaxDepth))
         throw InputError("depth " + std::to_string(options.depth) + " is out of range (0 to " +
                          std::to_string(kMaxDepth) + ")");
     depth = options.depth;
-    return latticeFrame(field.balls(), options.placement, options.eps, depth, kMaxDepth);
+    return latticeBasis(field.balls(), options.placement, options.eps, depth, kMaxDepth);
 }
 
 class Subdivision {
@@ -87,14 +87,14 @@ class Subdivision {
 
 public:
     Subdivision(const Field& field, const SubdivisionOptions& options, OctreeRecord* record, size_t maxCells)
-        : options_(options), record_(record), maxCells_(maxCells), frame_(frameFor(field, options, depth_)),
-          local_(ballsInLattice(field.balls(), frame_), field.kernel(), field.threshold()),
-          rounding_(roundingBound(field.balls(), local_.balls(), frame_, field.threshold()))
+        : options_(options), record_(record), maxCells_(maxCells), basis_(basisFor(field, options, depth_)),
+          local_(ballsInLattice(field.balls(), basis_), field.kernel(), field.threshold()),
+          rounding_(roundingBound(field.balls(), local_.balls(), basis_, field.threshold()))
     {
         if (record_)
-            record_->result.lattice = frame_; // a truncated record still places its cells
+            record_->result.lattice = basis_; // a truncated record still places its cells
         for (int level = 0; level <= kMaxDepth + 1; ++level) {
-            edges_[level] = std::ldexp(frame_.rootEdge, -level);
+            edges_[level] = std::ldexp(basis_.rootEdge, -level);
             span_[level] = level <= depth_ ? int64_t(1) << (depth_ - level) : 0;
         }
     }
@@ -170,7 +170,7 @@ private:
         r.ballTerms = sums.ballTerms;
         r.depth = depth_;
         r.leafEdge = edges_[depth_];
-        r.lattice = frame_;
+        r.lattice = basis_;
         return r;
     }
 
@@ -461,7 +461,7 @@ private:
     OctreeRecord* record_;
     size_t maxCells_;
     int depth_ = 0;
-    LatticeBasis frame_;
+    LatticeBasis basis_;
     Field local_; // the balls in lattice coordinates
     RoundingBound rounding_;
     double edges_[kMaxDepth + 2] = {}; // cell edge per level

@@ -105,6 +105,21 @@ TEST(GuiOptions, RaiseBringsThatPanelAndTabToTheFront)
     });
 }
 
+// The sets panel answers to its own word and to the dock name saved window layouts use.
+TEST(GuiOptions, RaiseNamesTheSetsPanelEitherWay)
+{
+    for (const char* name : {"sets", "components"}) {
+        GuiOptions o;
+        o.raiseDock = name;
+        runAsUser(o, [name](MainWindow& w) {
+            auto* dock = w.findChild<QDockWidget*>("components");
+            ASSERT_NE(dock, nullptr);
+            EXPECT_FALSE(dock->visibleRegion().isEmpty()) << name;
+            EXPECT_TRUE(w.findChild<QDockWidget*>("matrices")->visibleRegion().isEmpty()) << name;
+        });
+    }
+}
+
 TEST(GuiOptions, NoPreserveOpensWithPreservationOff)
 {
     GuiOptions o;

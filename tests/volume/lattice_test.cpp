@@ -71,12 +71,12 @@ TEST(LatticePlacement, FrameMapsThereAndBack)
 {
     const std::vector<Ball> balls = test::loadData("fig3-five-balls.json").balls;
     int depth = 6;
-    const LatticeBasis frame = latticeFrame(balls, generalPlacement(1), 0, depth, kMaxDepth);
+    const LatticeBasis basis = latticeBasis(balls, generalPlacement(1), 0, depth, kMaxDepth);
     for (const Ball& b : balls) {
-        const Vec3 local = frame.toLocal(b.center);
-        EXPECT_NEAR((frame.toScene(local) - b.center).norm(), 0, 1e-12);
+        const Vec3 local = basis.toLocal(b.center);
+        EXPECT_NEAR((basis.toScene(local) - b.center).norm(), 0, 1e-12);
         // Every influence sphere lies inside the root [0, edge]^3.
-        EXPECT_TRUE((local.array() - b.radius >= 0).all() && (local.array() + b.radius <= frame.rootEdge).all());
+        EXPECT_TRUE((local.array() - b.radius >= 0).all() && (local.array() + b.radius <= basis.rootEdge).all());
     }
 }
 

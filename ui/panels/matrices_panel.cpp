@@ -227,6 +227,7 @@ double bigLog(const BigInt& v)
 std::vector<QString> labels(const std::vector<uint32_t>& order)
 {
     std::vector<QString> l;
+    l.reserve(order.size());
     for (uint32_t i : order)
         l.push_back(QString::number(i));
     return l;

@@ -139,7 +139,7 @@ void fillTable(vtkTable* table, const std::vector<Spec>& specs, size_t frames)
     for (size_t f = 0; f < frames; ++f) {
         table->SetValue(vtkIdType(f), 0, double(f));
         for (size_t i = 0; i < specs.size(); ++i)
-            table->SetValue(vtkIdType(f), vtkIdType(i + 1), specs[i].line.y[f]);
+            table->SetValue(vtkIdType(f), vtkIdType(i) + 1, specs[i].line.y[f]);
     }
 }
 
@@ -204,7 +204,7 @@ void VolumePlot::rebuild()
     const int kind = n >= 2 ? vtkChart::LINE : vtkChart::POINTS;
     for (size_t i = 0; i < specs.size(); ++i) {
         vtkPlot* line = d_->chart->AddPlot(kind);
-        line->SetInputData(table, 0, vtkIdType(i + 1));
+        line->SetInputData(table, 0, vtkIdType(i) + 1);
         const Rgb& c = specs[i].colour;
         line->SetColor(c[0], c[1], c[2]);
         line->SetWidth(specs[i].width);

@@ -454,7 +454,7 @@ void MainWindow::updateCriteria()
 
 QString MainWindow::setLectureStep(int step)
 {
-    const QString caption = lecture_->setStep(step);
+    QString caption = lecture_->setStep(step);
     refresh();
     return caption;
 }
