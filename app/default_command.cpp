@@ -16,6 +16,7 @@ int runDefault(int argc, char** argv)
 #ifdef METAVOL_WITH_GUI
     ui::GuiOptions options;
     options.scenePath = scene;
+    options.bundledFolder = dataDirectory();
     try {
         return ui::runGui(argc, argv, options);
     } catch (const std::exception& e) {

@@ -39,6 +39,7 @@ Action addGuiCommand(CLI::App& app)
     return [o] {
         ui::GuiOptions g;
         g.scenePath = o->scenePath.empty() ? defaultScenePath() : o->scenePath;
+        g.bundledFolder = dataDirectory();
         g.screenshotPath = o->screenshot;
         g.frame = o->frame;
         g.preserve = !o->noPreserve;

@@ -22,6 +22,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QDir>
 #include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
@@ -439,6 +440,23 @@ TEST_F(MainWindowTest, LectureModeWalksTheSixStepsAndLeavesTheViewAsItWas)
 namespace mv::ui {
 namespace {
 
+// File > Close (Ctrl+W) closes the scene, not the application; File > New gives the same untitled scene.
+TEST_F(MainWindowTest, CloseLeavesTheWindowWithAnUntitledScene)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("fig3-animation.json")));
+    ASSERT_GT(window->scene().balls.size(), 0u);
+    window->findChild<QAction*>("close")->trigger();
+    QApplication::processEvents();
+    EXPECT_TRUE(window->isVisible());
+    EXPECT_TRUE(window->scene().balls.empty());
+    EXPECT_TRUE(window->windowTitle().startsWith("untitled")) << window->windowTitle().toStdString();
+    ASSERT_TRUE(window->openScene(test::dataFile("fig3-five-balls.json")));
+    window->findChild<QAction*>("new")->trigger();
+    QApplication::processEvents();
+    EXPECT_TRUE(window->scene().balls.empty());
+    EXPECT_EQ(window->findChild<QAction*>("new")->shortcut(), QKeySequence(QKeySequence::New));
+}
+
 // The Export menu: the frame's mesh, the ParaView time series and the animate tables, from the window's series.
 TEST_F(MainWindowTest, ExportsTheMeshTheTimeSeriesAndTheTables)
 {
@@ -455,6 +473,14 @@ TEST_F(MainWindowTest, ExportsTheMeshTheTimeSeriesAndTheTables)
     const std::string balls = fileText(dir.filePath("balls.csv"));
     EXPECT_EQ(std::count(balls.begin(), balls.end(), '\n'),
               1 + long(window->scene().animation.frames) * long(window->scene().balls.size()));
+    // Each table alone: the file named and no other.
+    ASSERT_TRUE(window->exports().csvTo(dir.filePath("only-sets.csv"), QString()));
+    EXPECT_EQ(fileText(dir.filePath("only-sets.csv")), sets);
+    EXPECT_FALSE(QFileInfo::exists(dir.filePath("only-sets-balls.csv")));
+    const QStringList before = QDir(dir.path()).entryList(QDir::Files);
+    ASSERT_TRUE(window->exports().csvTo(QString(), dir.filePath("only-balls.csv")));
+    EXPECT_EQ(fileText(dir.filePath("only-balls.csv")), balls);
+    EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files).size(), before.size() + 1);
 
     const QString series = dir.filePath("series");
     ASSERT_TRUE(window->exports().seriesTo(series)) << window->lastError().toStdString();

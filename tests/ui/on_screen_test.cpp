@@ -4,15 +4,18 @@
 // window (tests/ui/on_screen.sh sets METAVOL_TEST_WM), and once more on the screen the other UI tests use.
 #include "ui_test_support.h"
 
+#include "ui/panels/criteria_view.h"
 #include "ui/panels/timeline.h"
 #include "ui/window/main_window.h"
 #include "ui/window/screen_fit.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QDockWidget>
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
+#include <QToolBar>
 
 #include <QVTKOpenGLNativeWidget.h>
 
@@ -90,6 +93,43 @@ TEST_F(OnScreen, NormalModeFitsAndUsesTheScreen)
     EXPECT_GT(window->frameGeometry().width(), 0.9 * screen.width()); // a first start fills the screen
     EXPECT_GT(window->frameGeometry().height(), 0.9 * screen.height());
     EXPECT_GE(shownDocks().size(), 5u);
+}
+
+// Leaving the lecture gives back the font and the toolbar as they were: no toolbar button is left behind the
+// overflow arrow, the Preserve toggle least of all.
+TEST_F(OnScreen, LeavingTheLectureRestoresTheFontAndTheToolbar)
+{
+    const QFont before = QApplication::font();
+    QAction* preserve = window->findChild<QAction*>("preserve");
+    ASSERT_NE(preserve, nullptr);
+    const auto buttonShown = [&] {
+        for (QToolBar* bar : window->findChildren<QToolBar*>())
+            if (QWidget* button = bar->widgetForAction(preserve))
+                return button->isVisible();
+        return false;
+    };
+    ASSERT_TRUE(buttonShown());
+    for (int step = 1; step <= 6; ++step)
+        window->setLectureStep(step);
+    window->setLectureStep(0);
+    QApplication::processEvents();
+    EXPECT_EQ(QApplication::font(), before);
+    EXPECT_TRUE(buttonShown());
+    onScreen("after the lecture");
+}
+
+// The criteria side by side (Ctrl+K) are three views wide: on a laptop's screen they are shrunk to fit.
+TEST_F(OnScreen, TheCriteriaWindowFitsTheScreen)
+{
+    QWidget* criteria = window->showCriteria();
+    ASSERT_NE(criteria, nullptr);
+    if (qEnvironmentVariableIsSet("METAVOL_TEST_WM"))
+        test::waitUntil([&] { return criteria->frameGeometry() != criteria->geometry(); }, 10000);
+    QApplication::processEvents();
+    const QRect screen = criteria->screen()->availableGeometry();
+    EXPECT_TRUE(screen.contains(criteria->frameGeometry()))
+        << "screen " << text(screen) << ", criteria window " << text(criteria->frameGeometry());
+    criteria->close();
 }
 
 TEST_F(OnScreen, LectureModeGivesTheViewMostOfTheWindowWithTheStepsPanelBesideIt)

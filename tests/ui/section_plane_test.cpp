@@ -100,6 +100,25 @@ TEST(SectionPlane, ShowsTheInsideCellsTheShellHid)
 }
 
 // Criteria side by side: the main view's section in all three, and the counts per level beside each.
+// A section belongs to the scene it was set on: the next scene opens whole, in the view and in the panel.
+TEST(SectionPlane, OpeningAnotherSceneRemovesIt)
+{
+    test::ensureApplication();
+    MainWindow window;
+    window.setQuietErrors(true);
+    ASSERT_TRUE(window.openScene(test::dataFile("fig3-five-balls.json")));
+    auto* panel = window.findChild<OctreePanel*>();
+    ASSERT_NE(panel, nullptr);
+    SectionPlane z;
+    z.axis = 2;
+    panel->setSection(z);
+    QApplication::processEvents();
+    ASSERT_TRUE(window.view().section().enabled()); // the test can fail: the panel's section reached the view
+    ASSERT_TRUE(window.openScene(test::dataFile("sheet-38.json")));
+    EXPECT_FALSE(window.view().section().enabled());
+    EXPECT_FALSE(panel->section().enabled());
+}
+
 TEST(SectionPlane, CriteriaSideBySideUseTheSameSectionAndListTheLevels)
 {
     test::ensureApplication();

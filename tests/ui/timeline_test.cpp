@@ -37,6 +37,24 @@ TEST(Timeline, PlayingStepsThroughTheFramesAndWrapsAround)
     EXPECT_EQ(timeline.findChild<QAction*>("timelinePlay")->text(), "Play");
 }
 
+TEST(Timeline, FirstAndLastGoToTheEndsAndHomeAndEndPressThem)
+{
+    test::ensureApplication();
+    Timeline timeline;
+    timeline.setFrameCount(9);
+    QObject::connect(&timeline, &Timeline::frameRequested, &timeline, &Timeline::showFrame);
+    timeline.showFrame(4);
+    auto* first = timeline.findChild<QAction*>("timelineFirst");
+    auto* last = timeline.findChild<QAction*>("timelineLast");
+    ASSERT_TRUE(first && last);
+    last->trigger();
+    EXPECT_EQ(timeline.findChild<QSpinBox*>("timelineFrame")->value(), 8);
+    first->trigger();
+    EXPECT_EQ(timeline.findChild<QSlider*>("timelineSlider")->value(), 0);
+    EXPECT_EQ(first->shortcut(), QKeySequence(Qt::Key_Home));
+    EXPECT_EQ(last->shortcut(), QKeySequence(Qt::Key_End));
+}
+
 TEST(Timeline, StepsStopAtTheEndsAndTheSpeedSetsTheRate)
 {
     test::ensureApplication();
@@ -97,7 +115,7 @@ TEST(Timeline, IsPartOfTheWindowInEveryMode)
 }
 
 // The standard shortcuts: Save As, Close, Full Screen.
-TEST(WindowShortcuts, SaveAsCloseAndFullScreenAreThereOnce)
+TEST(WindowShortcuts, SaveAsCloseNewAndFullScreenAreThereOnce)
 {
     test::ensureApplication();
     MainWindow window;
@@ -105,7 +123,7 @@ TEST(WindowShortcuts, SaveAsCloseAndFullScreenAreThereOnce)
     EXPECT_EQ(window.findChild<QAction*>("close")->shortcut(), QKeySequence("Ctrl+W"));
     EXPECT_EQ(window.findChild<QAction*>("fullScreen")->shortcut(), QKeySequence("F11"));
     // No other action takes the same keys: Qt fires neither of two actions that share a shortcut.
-    for (const char* keys : {"Ctrl+Shift+S", "Ctrl+W", "F11", "Space"}) {
+    for (const char* keys : {"Ctrl+Shift+S", "Ctrl+W", "Ctrl+N", "F11", "Space", "Home", "End"}) {
         int holders = 0;
         for (QAction* a : window.findChildren<QAction*>())
             holders += a->shortcuts().contains(QKeySequence(keys));

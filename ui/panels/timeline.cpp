@@ -39,9 +39,20 @@ Timeline::Timeline(QWidget* parent)
       slider_(new QSlider(Qt::Horizontal, this)), speed_(new QComboBox(this)), clock_(new QTimer(this))
 {
     setObjectName("timeline");
+    auto* first = new QAction(style()->standardIcon(QStyle::SP_MediaSkipBackward), "First frame", this);
+    first->setObjectName("timelineFirst");
+    first->setShortcut(QKeySequence(Qt::Key_Home));
+    first->setToolTip("First frame (Home)");
+    connect(first, &QAction::triggered, this, [this] { emit frameRequested(0); });
+    auto* last = new QAction(style()->standardIcon(QStyle::SP_MediaSkipForward), "Last frame", this);
+    last->setObjectName("timelineLast");
+    last->setShortcut(QKeySequence(Qt::Key_End));
+    last->setToolTip("Last frame (End)");
+    connect(last, &QAction::triggered, this, [this] { emit frameRequested(frames_ - 1); });
     auto* previous = new QAction(style()->standardIcon(QStyle::SP_MediaSeekBackward), "Previous frame", this);
     previous->setObjectName("timelinePrevious");
     previous->setShortcut(QKeySequence(Qt::Key_Comma));
+    previous->setToolTip("Previous frame (,)");
     connect(previous, &QAction::triggered, this, [this] { step(-1); });
     play_->setObjectName("timelinePlay");
     play_->setCheckable(true);
@@ -55,6 +66,7 @@ Timeline::Timeline(QWidget* parent)
     auto* next = new QAction(style()->standardIcon(QStyle::SP_MediaSeekForward), "Next frame", this);
     next->setObjectName("timelineNext");
     next->setShortcut(QKeySequence(Qt::Key_Period));
+    next->setToolTip("Next frame (.)");
     connect(next, &QAction::triggered, this, [this] { step(1); });
 
     number_->setObjectName("timelineFrame");
@@ -76,9 +88,11 @@ Timeline::Timeline(QWidget* parent)
 
     auto* row = new QHBoxLayout(this);
     row->setContentsMargins(4, 2, 4, 2);
+    row->addWidget(buttonFor(first, this));
     row->addWidget(buttonFor(previous, this));
     row->addWidget(buttonFor(play_, this));
     row->addWidget(buttonFor(next, this));
+    row->addWidget(buttonFor(last, this));
     row->addWidget(new QLabel("frame", this));
     row->addWidget(number_);
     row->addWidget(count_);

@@ -10,8 +10,9 @@ class QTimer;
 
 namespace mv::ui {
 
-// The animation's timeline under the 3D view: previous frame, play and pause, next frame, the frame number,
-// a slider and the playback speed. It keeps the playback clock; the window owns the frame shown.
+// The animation's timeline under the 3D view: first frame (Home), previous frame, play and pause, next frame,
+// last frame (End), the frame number, a slider and the playback speed. It keeps the playback clock; the window owns the
+// frame shown.
 class Timeline : public QWidget {
     Q_OBJECT
 public:

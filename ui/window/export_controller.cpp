@@ -3,6 +3,7 @@
 #include "field/field.h"
 #include "field/kernel.h"
 #include "io/atomic_file.h"
+#include "io/file_set.h"
 #include "mesh/frame_series_exporter.h"
 #include "mesh/isosurface.h"
 #include "mesh/mesh_io.h"
@@ -18,6 +19,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QBuffer>
+#include <QDir>
 #include <QFileDialog>
 #include <QMenu>
 #include <QProgressDialog>
@@ -43,50 +45,56 @@ void ExportController::addActions(QMenu* menu)
 {
     QWidget* parent = &window_;
     QAction* shot = menu->addAction("&Screenshot of the view (PNG)...", this, [this, parent] {
-        const QString path =
-            QFileDialog::getSaveFileName(parent, "View screenshot", "metavol-view.png", "PNG images (*.png)");
+        const QString path = QFileDialog::getSaveFileName(parent, "View screenshot", suggested("metavol-view.png"),
+                                                          "PNG images (*.png)");
         if (!path.isEmpty())
             viewScreenshotTo(path);
     });
     shot->setShortcut(QKeySequence(int(Qt::CTRL) | Qt::Key_P));
     menu->addAction("Screenshot of the &window (PNG)...", this, [this, parent] {
-        const QString path =
-            QFileDialog::getSaveFileName(parent, "Window screenshot", "metavol-window.png", "PNG images (*.png)");
+        const QString path = QFileDialog::getSaveFileName(parent, "Window screenshot", suggested("metavol-window.png"),
+                                                          "PNG images (*.png)");
         if (!path.isEmpty())
             widgetScreenshotTo(parent, path);
     });
     menu->addSeparator();
     QAction* mesh = menu->addAction("&Mesh of this frame (.vtp, .ply, .obj, .stl)...", this, [this, parent] {
-        const QString path = QFileDialog::getSaveFileName(parent, "Export the frame's mesh", "metavol-frame.vtp",
-                                                          "Meshes (*.vtp *.ply *.obj *.stl)");
+        const QString path = QFileDialog::getSaveFileName(
+            parent, "Export the frame's mesh", suggested("metavol-frame.vtp"), "Meshes (*.vtp *.ply *.obj *.stl)");
         if (!path.isEmpty())
             meshTo(path);
     });
     mesh->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M));
     menu->addAction("&Time series for ParaView (a folder)...", this, [this, parent] {
-        const QString dir = QFileDialog::getExistingDirectory(parent, "Export the time series into a folder");
+        const QString dir =
+            QFileDialog::getExistingDirectory(parent, "Export the time series into a folder", window_.workFolder());
         if (!dir.isEmpty())
             seriesTo(dir);
     });
-    menu->addAction("&Volumes and parameters (CSV)...", this, &ExportController::exportCsv);
+    menu->addAction("&Volumes per frame and set (CSV)...", this, [this, parent] {
+        const QString path = QFileDialog::getSaveFileName(parent, "Export the volumes per frame and set",
+                                                          suggested("metavol-sets.csv"), "CSV (*.csv)");
+        if (!path.isEmpty())
+            csvTo(path, QString());
+    });
+    menu->addAction("&Ball parameters per frame (CSV)...", this, [this, parent] {
+        const QString path = QFileDialog::getSaveFileName(parent, "Export each ball's R, q and weight per frame",
+                                                          suggested("metavol-balls.csv"), "CSV (*.csv)");
+        if (!path.isEmpty())
+            csvTo(QString(), path);
+    });
     QAction* video = menu->addAction("&Video of the animation (.ogv)...", this, [this, parent] {
-        const QString path = QFileDialog::getSaveFileName(parent, "Export the animation as a video", "metavol.ogv",
-                                                          "Ogg Theora video (*.ogv)");
+        const QString path = QFileDialog::getSaveFileName(parent, "Export the animation as a video",
+                                                          suggested("metavol.ogv"), "Ogg Theora video (*.ogv)");
         if (!path.isEmpty())
             videoTo(path);
     });
     video->setObjectName("exportVideo");
 }
 
-void ExportController::exportCsv()
+QString ExportController::suggested(const QString& name) const
 {
-    const QString path = QFileDialog::getSaveFileName(&window_, "Export the volumes per frame and set",
-                                                      "metavol-sets.csv", "CSV (*.csv)");
-    if (path.isEmpty())
-        return;
-    QString balls = path;
-    balls.replace(QRegularExpression("\\.csv$"), "");
-    csvTo(path, balls + "-balls.csv");
+    return QDir(window_.workFolder()).filePath(name);
 }
 
 bool ExportController::viewScreenshotTo(const QString& path)
@@ -229,10 +237,15 @@ bool ExportController::csvTo(const QString& setsPath, const QString& ballsPath)
         appendSetRows(sets, f);
         appendBallRows(balls, f, axes);
     }
+    std::vector<std::pair<std::string, std::string>> files;
+    if (!setsPath.isEmpty())
+        files.emplace_back(setsPath.toStdString(), std::move(sets));
+    if (!ballsPath.isEmpty())
+        files.emplace_back(ballsPath.toStdString(), std::move(balls));
     try {
-        writeFileAtomically(setsPath.toStdString(), sets);
-        writeFileAtomically(ballsPath.toStdString(), balls);
-        window_.statusBar()->showMessage("volumes written to " + setsPath + ", parameters to " + ballsPath, 8000);
+        writeFilesTogether(files);
+        const QStringList written = QStringList{setsPath, ballsPath}.filter(QRegularExpression(".+"));
+        window_.statusBar()->showMessage("written: " + written.join(", "), 8000);
         return true;
     } catch (const std::exception& e) {
         errors_.report("Cannot export the CSV", QString::fromStdString(e.what()));

@@ -25,13 +25,15 @@ public:
     bool widgetScreenshotTo(QWidget* widget, const QString& path); // a panel or the whole window
     bool meshTo(const QString& path);                              // the shown frame's isosurface (.vtp .ply .obj .stl)
     bool seriesTo(const QString& directory);                       // every preserved frame, metavol.pvd, volumes.csv
-    bool csvTo(const QString& setsPath, const QString& ballsPath); // animate's --csv and --params tables
+    // animate's --csv and --params tables, written together; an empty path leaves its table out.
+    bool csvTo(const QString& setsPath, const QString& ballsPath);
     // The preserved animation as an Ogg Theora video (.ogv), with the view's layers and camera, 720 pixels
     // high at the view's aspect; with progress and Cancel (false when cancelled or failed).
     bool videoTo(const QString& path);
 
 private:
-    void exportCsv();
+    // name in the window's work folder: the dialogs' suggestion.
+    QString suggested(const QString& name) const;
 
     MainWindow& window_;
     ViewWidget& view_;

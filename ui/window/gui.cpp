@@ -136,6 +136,7 @@ int runWindow(const GuiOptions& options)
     const bool batch = isBatch(options);
     MainWindow window;
     window.setBatch(batch);
+    window.setBundledFolder(QString::fromStdString(options.bundledFolder));
     if (!options.scenePath.empty()) {
         // A batch run must never wait on a message box (here or when a frame fails later): errors go to
         // stderr instead.

@@ -7,6 +7,7 @@ namespace mv::ui {
 struct GuiOptions {
     std::string scenePath;      // opened at start; empty: an empty scene
     std::string screenshotPath; // non-empty: save a screenshot of the whole window, and quit
+    std::string bundledFolder;  // the bundled scenes' folder, where the window suggests writing nothing
     int frame = 0;              // shown first
     std::string layers;         // non-empty: the layers shown, as for metavol render --layers
     std::string raiseDock;      // non-empty: bring this panel to the front (balls, components, matrices, ...)

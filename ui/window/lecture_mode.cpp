@@ -93,7 +93,7 @@ QString LectureMode::setStep(int step)
         view.setFontScale(1.0);
         for (size_t i = 0; i < kLayerCount; ++i)
             window_.setLayer(Layer(i), layersBefore_.on[i]);
-        QApplication::setFont(QFont());
+        QApplication::setFont(fontBefore_);
         leaveLayout();
         return {};
     }
@@ -117,6 +117,7 @@ QString LectureMode::setStep(int step)
 
 void LectureMode::enterLayout()
 {
+    fontBefore_ = QApplication::font();
     layoutBefore_ = window_.saveState();
     for (QToolBar* bar : window_.findChildren<QToolBar*>())
         bar->hide();             // the step sets the layers

@@ -6,6 +6,7 @@
 #include "ui/view/layer.h"
 
 #include <QByteArray>
+#include <QFont>
 #include <QObject>
 #include <QString>
 
@@ -47,6 +48,7 @@ private:
     int step_ = 0;
     LayerSet layersBefore_;
     QByteArray layoutBefore_; // the docks and toolbars as they stood, restored on leaving
+    QFont fontBefore_;        // the application's font as it stood: QFont() is not the platform's font
 };
 
 } // namespace mv::ui

@@ -23,6 +23,7 @@
 #include "ui/window/recent_files.h"
 #include "ui/window/scene_edit_command.h"
 #include "ui/window/scene_file_dialogs.h"
+#include "ui/window/screen_fit.h"
 #include "ui/window/series_progress.h"
 #include "ui/window/window_menus.h"
 #include "ui/window/window_state.h"
@@ -170,54 +171,6 @@ void MainWindow::setBatch(bool batch)
 {
     batch_ = batch;
     recent_->setReadOnly(batch);
-}
-
-bool MainWindow::openScene(const QString& path)
-{
-    Scene loaded;
-    try {
-        loaded = readScene(path.toStdString());
-        kernelByName(loaded.kernel);
-    } catch (const std::exception& e) {
-        errors_.report("Cannot open scene", QString::fromStdString(e.what()));
-        return false;
-    }
-    scene_ = std::move(loaded);
-    path_ = path;
-    frame_ = 0;
-    selectBall(-1);
-    selectCell(-1);
-    undo_->clear();
-    series_.reset();
-    drag_.forget();
-    panels_.plot->clear();
-    startSeries();
-    panels_.parameters->setScene(scene_);
-    timeline_->setFrameCount(scene_.animation.frames);
-    timeline_->showFrame(0);
-    refresh();
-    view_.resetCamera();
-    redraw();
-    recent_->add(path);
-    updateTitle();
-    statusBar()->showMessage("Opened " + path, 4000);
-    return true;
-}
-
-bool MainWindow::saveSceneAs(const QString& path)
-{
-    try {
-        writeScene(scene_, path.toStdString());
-    } catch (const std::exception& e) {
-        errors_.report("Cannot save scene", QString::fromStdString(e.what()));
-        return false;
-    }
-    path_ = path;
-    undo_->setClean();
-    recent_->add(path);
-    updateTitle();
-    statusBar()->showMessage("Saved " + path, 4000);
-    return true;
 }
 
 void MainWindow::editScene(const Scene& after, const QString& text, int mergeKey)
@@ -371,37 +324,6 @@ void MainWindow::showFrame()
     redraw();
 }
 
-void MainWindow::updateTitle()
-{
-    setWindowTitle(windowTitleFor(path_));
-    setWindowModified(!undo_->isClean());
-}
-
-bool MainWindow::maybeSave()
-{
-    if (undo_->isClean() || errors_.quiet())
-        return true;
-    const UnsavedAnswer answer = askAboutUnsavedChanges(this);
-    if (answer == UnsavedAnswer::Save)
-        return save();
-    return answer == UnsavedAnswer::Discard;
-}
-
-void MainWindow::open()
-{
-    if (!maybeSave())
-        return;
-    const QString path = askOpenPath(this, path_);
-    if (!path.isEmpty())
-        openScene(path);
-}
-
-bool MainWindow::saveAs()
-{
-    const QString path = askSavePath(this, path_);
-    return !path.isEmpty() && saveSceneAs(path);
-}
-
 void MainWindow::redraw()
 {
     viewWidget_->redraw();
@@ -436,6 +358,7 @@ void MainWindow::setPreserve(bool on)
 CriteriaView* MainWindow::showCriteria()
 {
     raiseCriteriaWindow(this, criteria_);
+    fitToScreen(*criteria_, true); // its width of three views is shrunk to a laptop's screen
     updateCriteria();
     return criteria_;
 }

@@ -43,6 +43,8 @@ public:
 
     // Opens a scene file; a bad file is reported and leaves the current scene untouched (returns false).
     bool openScene(const QString& path);
+    // File > New and File > Close: an untitled scene without balls, after asking to save the changes.
+    void newScene();
     // Saves atomically; false (and reported) when it cannot.
     bool saveSceneAs(const QString& path);
     // Replaces the scene as an undoable edit; mergeKey >= 0 merges consecutive edits with that key.
@@ -68,6 +70,10 @@ public:
 
     // Errors go to a message box unless quiet (tests, batch runs); the last one is kept either way.
     void setQuietErrors(bool quiet) { errors_.setQuiet(quiet); }
+    // The folder of the bundled scenes: Save As and the exports never suggest writing there.
+    void setBundledFolder(const QString& folder) { bundledFolder_ = folder; }
+    // Where Save As and the exports suggest their files (scene_file_dialogs.h's workFolder).
+    QString workFolder() const;
     const QString& lastError() const { return errors_.last(); }
     // A batch run (a screenshot, a drag measurement) reads the user's settings but never writes them: no
     // window state, no recent files.
@@ -100,6 +106,8 @@ protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
+    // Makes scene the window's, from path (empty: untitled): frame 0, no selection, history or section.
+    void adoptScene(Scene scene, const QString& path);
     void connectView();
     void connectPanels();
     void connectSeries();
@@ -117,6 +125,7 @@ private:
 
     Scene scene_;
     QString path_;
+    QString bundledFolder_;
     int frame_ = 0;
     ViewParameters parameters_;
     FrameSnapshot snapshot_;

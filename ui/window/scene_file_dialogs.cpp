@@ -1,8 +1,10 @@
 #include "ui/window/scene_file_dialogs.h"
 
+#include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
+#include <QStandardPaths>
 
 namespace mv::ui {
 
@@ -22,10 +24,23 @@ QString askOpenPath(QWidget* parent, const QString& current)
     return QFileDialog::getOpenFileName(parent, "Open scene", dir, "MetaVol scenes (*.json);;All files (*)");
 }
 
-QString askSavePath(QWidget* parent, const QString& current)
+QString askSavePath(QWidget* parent, const QString& current, const QString& folder)
 {
-    return QFileDialog::getSaveFileName(parent, "Save scene", current.isEmpty() ? "scene.json" : current,
-                                        "MetaVol scenes (*.json)");
+    const QString name = current.isEmpty() ? QString("scene.json") : QFileInfo(current).fileName();
+    return QFileDialog::getSaveFileName(parent, "Save scene", QDir(folder).filePath(name), "MetaVol scenes (*.json)");
+}
+
+QString workFolder(const QString& scenePath, const QString& bundledFolder)
+{
+    if (!scenePath.isEmpty()) {
+        const QFileInfo folder(QFileInfo(scenePath).absolutePath());
+        const bool bundled =
+            !bundledFolder.isEmpty() && folder.canonicalFilePath() == QFileInfo(bundledFolder).canonicalFilePath();
+        if (!bundled && folder.isDir() && folder.isWritable())
+            return folder.absoluteFilePath();
+    }
+    const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    return !documents.isEmpty() && QFileInfo(documents).isDir() ? documents : QDir::homePath();
 }
 
 QString windowTitleFor(const QString& path)

@@ -29,6 +29,9 @@ WindowMenus::WindowMenus(MainWindow& window, LectureMode& lecture, ExportControl
 void WindowMenus::createFileMenu()
 {
     QMenu* file = window_.menuBar()->addMenu("&File");
+    QAction* newScene = file->addAction("&New", &window_, &MainWindow::newScene);
+    newScene->setObjectName("new");
+    newScene->setShortcut(QKeySequence::New);
     file->addAction("&Open...", &window_, &MainWindow::open)->setShortcut(QKeySequence::Open);
     recent_ = file->addMenu("Open &Recent");
     file->addAction("&Save", &window_, &MainWindow::save)->setShortcut(QKeySequence::Save);
@@ -37,7 +40,8 @@ void WindowMenus::createFileMenu()
     saveAs->setObjectName("saveAs");
     saveAs->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
     file->addSeparator();
-    QAction* close = file->addAction("&Close", &window_, &QWidget::close);
+    // Close closes the scene, as in an editor; the window stays, and Quit leaves.
+    QAction* close = file->addAction("&Close", &window_, &MainWindow::newScene);
     close->setObjectName("close");
     close->setShortcut(QKeySequence(int(Qt::CTRL) | Qt::Key_W));
     file->addAction("&Quit", &window_, &QWidget::close)->setShortcut(QKeySequence::Quit);

@@ -1,0 +1,120 @@
+// MainWindow's scene files: open, new and close, save, and where files are suggested.
+#include "ui/window/main_window.h"
+
+#include "field/kernel.h"
+#include "scene/scene_io.h"
+#include "ui/panels/octree_panel.h"
+#include "ui/panels/parameters_panel.h"
+#include "ui/panels/timeline.h"
+#include "ui/panels/volume_plot.h"
+#include "ui/window/recent_files.h"
+#include "ui/window/scene_file_dialogs.h"
+
+#include <QStatusBar>
+#include <QUndoStack>
+
+#include <utility>
+
+namespace mv::ui {
+
+bool MainWindow::openScene(const QString& path)
+{
+    Scene loaded;
+    try {
+        loaded = readScene(path.toStdString());
+        kernelByName(loaded.kernel);
+    } catch (const std::exception& e) {
+        errors_.report("Cannot open scene", QString::fromStdString(e.what()));
+        return false;
+    }
+    adoptScene(std::move(loaded), path);
+    recent_->add(path);
+    statusBar()->showMessage("Opened " + path, 4000);
+    return true;
+}
+
+void MainWindow::newScene()
+{
+    if (!maybeSave())
+        return;
+    adoptScene(Scene{}, QString());
+    statusBar()->showMessage("Untitled scene without balls: open a scene file (Ctrl+O) to work on one", 6000);
+}
+
+void MainWindow::adoptScene(Scene scene, const QString& path)
+{
+    scene_ = std::move(scene);
+    path_ = path;
+    frame_ = 0;
+    selectBall(-1);
+    selectCell(-1);
+    undo_->clear();
+    series_.reset();
+    drag_.forget();
+    panels_.plot->clear();
+    // A section chosen for the last scene would cut this one where nobody asked: each scene opens whole.
+    panels_.octree->setSection(SectionPlane{});
+    view_.setSection(SectionPlane{});
+    startSeries();
+    panels_.parameters->setScene(scene_);
+    timeline_->setFrameCount(scene_.animation.frames);
+    timeline_->showFrame(0);
+    refresh();
+    view_.resetCamera();
+    redraw();
+    updateTitle();
+}
+
+bool MainWindow::saveSceneAs(const QString& path)
+{
+    try {
+        writeScene(scene_, path.toStdString());
+    } catch (const std::exception& e) {
+        errors_.report("Cannot save scene", QString::fromStdString(e.what()));
+        return false;
+    }
+    path_ = path;
+    undo_->setClean();
+    recent_->add(path);
+    updateTitle();
+    statusBar()->showMessage("Saved " + path, 4000);
+    return true;
+}
+
+void MainWindow::updateTitle()
+{
+    setWindowTitle(windowTitleFor(path_));
+    setWindowModified(!undo_->isClean());
+}
+
+bool MainWindow::maybeSave()
+{
+    if (undo_->isClean() || errors_.quiet())
+        return true;
+    const UnsavedAnswer answer = askAboutUnsavedChanges(this);
+    if (answer == UnsavedAnswer::Save)
+        return save();
+    return answer == UnsavedAnswer::Discard;
+}
+
+void MainWindow::open()
+{
+    if (!maybeSave())
+        return;
+    const QString path = askOpenPath(this, path_);
+    if (!path.isEmpty())
+        openScene(path);
+}
+
+bool MainWindow::saveAs()
+{
+    const QString path = askSavePath(this, path_, workFolder());
+    return !path.isEmpty() && saveSceneAs(path);
+}
+
+QString MainWindow::workFolder() const
+{
+    return mv::ui::workFolder(path_, bundledFolder_);
+}
+
+} // namespace mv::ui
