@@ -13,7 +13,9 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <array>
 #include <cmath>
+#include <utility>
 
 namespace mv::ui {
 
@@ -91,7 +93,17 @@ OctreePanel::OctreePanel(QWidget* parent)
     layout->addWidget(cellScroll, 1);
 
     table_->setColumnCount(5);
-    table_->setHorizontalHeaderLabels({"level", "inside", "undetermined", "split", "outside"});
+    // Short headers that a narrow dock never cuts; each says its whole name on hover.
+    const std::array<std::pair<const char*, const char*>, 5> columns{{{"level", "the octree level (0: the root cube)"},
+                                                                      {"in", "cells proven inside the liquid"},
+                                                                      {"undet.", "undetermined cells"},
+                                                                      {"split", "cells split into eight"},
+                                                                      {"out", "cells proven outside"}}};
+    for (int c = 0; c < int(columns.size()); ++c) {
+        auto* header = new QTableWidgetItem(columns[size_t(c)].first);
+        header->setToolTip(columns[size_t(c)].second);
+        table_->setHorizontalHeaderItem(c, header);
+    }
     table_->verticalHeader()->hide();
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     slider_->setRange(0, 0);

@@ -15,6 +15,7 @@
 #include <QStringList>
 
 #include <cmath>
+#include <initializer_list>
 
 namespace mv::ui {
 
@@ -42,6 +43,9 @@ ParametersPanel::ParametersPanel(QWidget* parent)
     criterion_->addItem("tight (Sect. 3.2)", int(Criterion::Tight));
     criterion_->addItem("range (Fig. 2)", int(Criterion::Range));
     criterion_->addItem("interval (Sect. 3.1)", int(Criterion::Interval));
+    criterion_->setToolTip("how a cell is decided inside, outside or undetermined: tight bounds each ball's term over "
+                           "the cell (the paper's), range only asks whether an influence sphere meets it, interval "
+                           "evaluates F's formula in interval arithmetic");
     leaf_->addItem("quadratic", int(LeafRule::Quadratic));
     leaf_->addItem("linear", int(LeafRule::Linear));
     leaf_->addItem("half (the paper's)", int(LeafRule::Half));
@@ -84,6 +88,12 @@ ParametersPanel::ParametersPanel(QWidget* parent)
     form->addRow("Control", control_);
     form->addRow(new QLabel("<b>Surface</b>", this));
     form->addRow("Mesh resolution", meshResolution_);
+    // A row's name explains itself too: hovering the word says what hovering the field says.
+    for (QWidget* field :
+         std::initializer_list<QWidget*>{kernel_, threshold_, depth_, relError_, criterion_, leaf_, mode_,
+                                         coefficients_, tolerance_, weights_, control_, meshResolution_})
+        if (QWidget* label = form->labelForField(field))
+            label->setToolTip(field->toolTip());
 
     connect(kernel_, &QComboBox::currentTextChanged, this, [this](const QString& k) {
         if (!filling_)
