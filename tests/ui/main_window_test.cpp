@@ -23,14 +23,18 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMimeData>
 #include <QMouseEvent>
 #include <QScreen>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QUndoStack>
+#include <QUrl>
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <gtest/gtest.h>
@@ -439,6 +443,31 @@ TEST_F(MainWindowTest, LectureModeWalksTheSixStepsAndLeavesTheViewAsItWas)
 
 namespace mv::ui {
 namespace {
+
+// A scene file dropped on the window opens; a drop of two files, or of something else, opens nothing.
+TEST_F(MainWindowTest, ASceneFileDroppedOnTheWindowOpens)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("sheet-38.json")));
+    const auto drop = [&](const QList<QUrl>& urls) {
+        QMimeData data;
+        data.setUrls(urls);
+        QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        enter.ignore();
+        QApplication::sendEvent(window.get(), &enter);
+        if (enter.isAccepted()) {
+            QDropEvent event(QPointF(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(window.get(), &event);
+        }
+        return enter.isAccepted();
+    };
+    const QUrl five = QUrl::fromLocalFile(test::dataFile("fig3-five-balls.json"));
+    EXPECT_FALSE(drop({five, QUrl::fromLocalFile(test::dataFile("drops-38.json"))}));
+    EXPECT_FALSE(drop({QUrl("https://example.org/scene.json")}));
+    EXPECT_TRUE(window->windowTitle().startsWith("sheet-38.json")) << window->windowTitle().toStdString();
+    EXPECT_TRUE(drop({five}));
+    EXPECT_EQ(window->scene().balls.size(), 5u);
+    EXPECT_TRUE(window->windowTitle().startsWith("fig3-five-balls.json")) << window->windowTitle().toStdString();
+}
 
 // File > Close (Ctrl+W) closes the scene, not the application; File > New gives the same untitled scene.
 TEST_F(MainWindowTest, CloseLeavesTheWindowWithAnUntitledScene)

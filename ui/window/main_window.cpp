@@ -53,6 +53,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     viewWidget_ = new ViewWidget(view_, this);
     timeline_ = viewWidget_->timeline();
     setCentralWidget(viewWidget_);
+    setAcceptDrops(true);
     connectView();
 
     worker_ = new SeriesWorker(this);

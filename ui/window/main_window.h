@@ -104,6 +104,9 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    // A scene file dropped on the window opens, after asking to save the changes.
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
 private:
     // Makes scene the window's, from path (empty: untitled): frame 0, no selection, history or section.

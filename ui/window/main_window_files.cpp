@@ -1,4 +1,5 @@
-// MainWindow's scene files: open, new and close, save, and where files are suggested.
+// MainWindow's scene files: open (from the menu or dropped on the window), new and close, save, and where
+// files are suggested.
 #include "ui/window/main_window.h"
 
 #include "field/kernel.h"
@@ -10,12 +11,44 @@
 #include "ui/window/recent_files.h"
 #include "ui/window/scene_file_dialogs.h"
 
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QMimeData>
 #include <QStatusBar>
 #include <QUndoStack>
+#include <QUrl>
 
 #include <utility>
 
 namespace mv::ui {
+
+namespace {
+
+// The one local file a drop carries, or empty: a drop of several files or of a web address opens nothing.
+QString droppedFile(const QMimeData* data)
+{
+    if (!data || !data->hasUrls() || data->urls().size() != 1 || !data->urls().front().isLocalFile())
+        return {};
+    return data->urls().front().toLocalFile();
+}
+
+} // namespace
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    if (!droppedFile(event->mimeData()).isEmpty())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    const QString path = droppedFile(event->mimeData());
+    if (path.isEmpty())
+        return;
+    event->acceptProposedAction();
+    if (maybeSave())
+        openScene(path); // a file that is not a scene gets openScene's message, naming it and the reason
+}
 
 bool MainWindow::openScene(const QString& path)
 {
