@@ -4,6 +4,7 @@
 
 #include "ui/panels/timeline.h"
 #include "ui/window/main_window.h"
+#include "ui/window/window_menus.h"
 
 #include <QAction>
 #include <QApplication>
@@ -129,6 +130,24 @@ TEST(WindowShortcuts, SaveAsCloseNewAndFullScreenAreThereOnce)
             holders += a->shortcuts().contains(QKeySequence(keys));
         EXPECT_EQ(holders, 1) << keys;
     }
+}
+
+// Help > Mouse and keys lists every shortcut the window has (the layers' Ctrl+1..8 as one line).
+TEST(WindowShortcuts, MouseAndKeysListsEveryShortcut)
+{
+    test::ensureApplication();
+    MainWindow window;
+    const QString help = mouseAndKeysText();
+    int listed = 0;
+    for (QAction* a : window.findChildren<QAction*>()) {
+        if (a->shortcut().isEmpty() || a->objectName().startsWith("layer_"))
+            continue;
+        const QString keys = a->shortcut().toString(QKeySequence::PortableText);
+        EXPECT_TRUE(help.contains(keys)) << keys.toStdString() << " (" << a->text().toStdString() << ")";
+        ++listed;
+    }
+    EXPECT_GE(listed, 15);
+    EXPECT_EQ(window.findChild<QAction*>("mouseAndKeys")->shortcut(), QKeySequence(Qt::Key_F1));
 }
 
 } // namespace

@@ -15,6 +15,37 @@
 
 namespace mv::ui {
 
+namespace {
+
+// Help > Mouse and keys: what a first-time user must be told, in the order they will need it. Keys are
+// written as Qt spells them, so that a test can find every shortcut of the window here.
+constexpr const char* kMouseAndKeys =
+    "<b>In the 3D view</b><table>"
+    "<tr><td>drag</td><td>turn the camera; right drag or wheel: zoom; middle drag: pan</td></tr>"
+    "<tr><td>click a ball's centre</td><td>select it (also a row of the balls or sets panel)</td></tr>"
+    "<tr><td>drag the yellow handle</td><td>move the selected ball; with Preserve volume on, its set is "
+    "re-solved as it moves</td></tr>"
+    "<tr><td>Ctrl+click a cell</td><td>inspect an octree cell (the octree layer on): its box, [lb, ub], "
+    "its balls</td></tr></table>"
+    "<br><b>Keys</b><table>"
+    "<tr><td>Ctrl+1 .. Ctrl+8</td><td>the layers</td></tr>"
+    "<tr><td>Space</td><td>play or pause</td></tr>"
+    "<tr><td>, and .</td><td>previous and next frame</td></tr>"
+    "<tr><td>Home, End</td><td>first and last frame</td></tr>"
+    "<tr><td>Ctrl+E</td><td>preserve volume on or off</td></tr>"
+    "<tr><td>Ctrl+K</td><td>the criteria side by side</td></tr>"
+    "<tr><td>F6, Shift+F6, Esc</td><td>lecture mode: next step, step back, leave</td></tr>"
+    "<tr><td>Ctrl+R, F11</td><td>reset the camera, full screen</td></tr>"
+    "<tr><td>Ctrl+Shift+W</td><td>influence spheres as wireframe</td></tr>"
+    "<tr><td>Ctrl+Z, Ctrl+Shift+Z</td><td>undo and redo an edit</td></tr>"
+    "<tr><td>Ctrl+N, Ctrl+O, Ctrl+S, Ctrl+Shift+S</td><td>new, open, save, save as</td></tr>"
+    "<tr><td>Ctrl+W, Ctrl+Q</td><td>close the scene, quit</td></tr>"
+    "<tr><td>Ctrl+P, Ctrl+Shift+M</td><td>screenshot of the view, mesh of the frame</td></tr>"
+    "<tr><td>F1</td><td>this list</td></tr>"
+    "</table>";
+
+} // namespace
+
 WindowMenus::WindowMenus(MainWindow& window, LectureMode& lecture, ExportController& exports)
     : QObject(&window), window_(window)
 {
@@ -114,13 +145,27 @@ void WindowMenus::addPanelToggles(const std::vector<QDockWidget*>& docks)
         view_->addAction(d->toggleViewAction());
 }
 
+QString mouseAndKeysText()
+{
+    return QString::fromUtf8(kMouseAndKeys);
+}
+
 void WindowMenus::createHelpMenu()
 {
-    window_.menuBar()->addMenu("&Help")->addAction("&About MetaVol", &window_, [this] {
+    QMenu* help = window_.menuBar()->addMenu("&Help");
+    QAction* keys = help->addAction("&Mouse and keys", &window_, [this] {
+        QMessageBox box(QMessageBox::NoIcon, "Mouse and keys - MetaVol", mouseAndKeysText(), QMessageBox::Close,
+                        &window_);
+        box.setTextFormat(Qt::RichText);
+        box.exec();
+    });
+    keys->setObjectName("mouseAndKeys");
+    keys->setShortcut(QKeySequence(Qt::Key_F1));
+    help->addAction("&About MetaVol", &window_, [this] {
         QMessageBox::about(&window_, "About MetaVol",
                            "<b>MetaVol</b><br>Volume-preserving metaball liquids after Tong, Kaneda and Yamashita, "
-                           "<i>The Visual Computer</i> 2002.<br><br>Click a ball to select it and drag its yellow "
-                           "handle; Ctrl+click an octree cell to inspect it; Ctrl+1..8 toggle the layers.");
+                           "<i>The Visual Computer</i> 2002.<br><br>Help > Mouse and keys (F1) lists what the "
+                           "mouse and the keys do.");
     });
 }
 

@@ -3,6 +3,7 @@
 #include "ui/view/layer.h"
 
 #include <QObject>
+#include <QString>
 
 #include <array>
 #include <vector>
@@ -12,6 +13,9 @@ class QDockWidget;
 class QMenu;
 
 namespace mv::ui {
+
+// Help > Mouse and keys: the mouse's gestures and every shortcut of the window, as rich text.
+QString mouseAndKeysText();
 
 class ExportController;
 class LectureMode;
