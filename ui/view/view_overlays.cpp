@@ -4,6 +4,7 @@
 #include "ui/view/palette.h"
 
 #include <vtkActor2D.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkLegendBoxActor.h>
 #include <vtkNew.h>
@@ -90,6 +91,9 @@ struct ViewOverlays::Internals {
     vtkNew<vtkTextActor> caption;
     vtkNew<vtkTextActor> side;
     vtkSmartPointer<vtkPolyData> symbol = swatch();
+    vtkNew<vtkCallbackCommand> onRender;
+    unsigned long observer = 0;
+    int placedWidth = -1, placedHeight = -1;
 };
 
 ViewOverlays::ViewOverlays(vtkRenderer* renderer) : d_(std::make_unique<Internals>())
@@ -122,9 +126,20 @@ ViewOverlays::ViewOverlays(vtkRenderer* renderer) : d_(std::make_unique<Internal
     d_->caption->GetTextProperty()->SetColor(0.1, 0.1, 0.15);
     d_->caption->GetTextProperty()->SetBold(true);
     d_->caption->PickableOff();
+    d_->onRender->SetClientData(this);
+    d_->onRender->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+        auto* overlays = static_cast<ViewOverlays*>(self);
+        const int* size = overlays->d_->renderer->GetSize();
+        if (size[0] != overlays->d_->placedWidth || size[1] != overlays->d_->placedHeight)
+            overlays->place();
+    });
+    d_->observer = renderer->AddObserver(vtkCommand::StartEvent, d_->onRender);
 }
 
-ViewOverlays::~ViewOverlays() = default;
+ViewOverlays::~ViewOverlays()
+{
+    d_->renderer->RemoveObserver(d_->observer);
+}
 
 void ViewOverlays::buildLegend(const FrameSnapshot& snapshot, const LayerSet& layers, std::pair<int, int> insideLevels)
 {
@@ -155,6 +170,10 @@ void ViewOverlays::place()
     const int* size = renderer->GetRenderWindow() ? renderer->GetSize() : nullptr;
     const int height = size && size[1] > 0 ? size[1] : 800;
     const int width = size && size[0] > 0 ? size[0] : 1000;
+    if (size) {
+        d_->placedWidth = size[0];
+        d_->placedHeight = size[1];
+    }
     const double fit = std::clamp(std::min(height / 800.0, width / 1100.0), 0.45, 1.5);
     const double scale = fontScale_ * fit;
     // The legend grows by half as much as the caption: on a projector it must stay readable, not take the view.

@@ -28,7 +28,8 @@ public:
     void setCaption(const std::string& text);
     // Type larger than the view's size alone asks for (lecture mode, a third of a window).
     void setFontScale(double scale) { fontScale_ = scale; }
-    // Sizes and places both for the renderer's size; called before each render.
+    // Sizes and places both for the renderer's size; called before each render, and by the renderer itself when
+    // a render finds its size changed (a resized window re-renders without asking the view).
     void place();
 
 private:
