@@ -113,6 +113,22 @@ bool writeToMemory(vtkPolyData* poly, MeshFormat format, std::string& bytes)
     return ok;
 }
 
+// The mesh as polydata, refused with IoError naming target when its sizes or indices are out of range.
+vtkSmartPointer<vtkPolyData> validPolyData(const TriangleMesh& mesh, const std::string& target)
+{
+    if (!mesh.isValid())
+        throw IoError("cannot write " + target + ": the mesh is malformed (sizes or indices out of range)");
+    return toPolyData(mesh);
+}
+
+// VTK's writer for the format into file, a regular file standing in for target, which the error names.
+void writeInto(vtkPolyData* poly, const std::string& file, MeshFormat format, const std::string& target)
+{
+    if (!writeFormat(poly, file, format))
+        throw IoError("cannot write " + target + ": VTK's " + std::string(extensionOf(format)) +
+                      " writer failed (the disk may be full or the folder not writable)");
+}
+
 } // namespace
 
 MeshFormat meshFormatOf(const std::string& path)
@@ -142,9 +158,7 @@ const char* extensionOf(MeshFormat format)
 
 void writeMesh(const TriangleMesh& mesh, const std::string& path, MeshFormat format)
 {
-    if (!mesh.isValid())
-        throw IoError("cannot write " + path + ": the mesh is malformed (sizes or indices out of range)");
-    const vtkSmartPointer<vtkPolyData> poly = toPolyData(mesh);
+    const vtkSmartPointer<vtkPolyData> poly = validPolyData(mesh, path);
     struct stat st {};
     if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
         // A device or a pipe (/dev/stdout, /dev/full) cannot be renamed over: VTK writes into an anonymous file
@@ -160,9 +174,7 @@ void writeMesh(const TriangleMesh& mesh, const std::string& path, MeshFormat for
     // VTK writes straight into a temporary beside the target, which is then renamed: the bytes are written
     // once, and neither $TMPDIR nor memory holds a second copy.
     TempFile tmp(path);
-    if (!writeFormat(poly, tmp.path(), format))
-        throw IoError("cannot write " + path + ": VTK's " + std::string(extensionOf(format)) +
-                      " writer failed (the disk may be full or the folder not writable)");
+    writeInto(poly, tmp.path(), format, path);
     tmp.commit();
 }
 
@@ -176,15 +188,10 @@ FileToWrite meshFile(const TriangleMesh& mesh, const std::string& target, MeshFo
     FileToWrite f;
     f.target = target;
     f.write = [&mesh, target, format](const std::string& file) {
-        if (file == target) {
-            writeMesh(mesh, target, format);
-            return;
-        }
-        if (!mesh.isValid())
-            throw IoError("cannot write " + target + ": the mesh is malformed (sizes or indices out of range)");
-        if (!writeFormat(toPolyData(mesh), file, format))
-            throw IoError("cannot write " + target + ": VTK's " + std::string(extensionOf(format)) +
-                          " writer failed (the disk may be full or the folder not writable)");
+        if (file == target)
+            writeMesh(mesh, target, format); // a device, written in place
+        else
+            writeInto(validPolyData(mesh, target), file, format, target);
     };
     return f;
 }

@@ -234,8 +234,10 @@ bool ExportController::csvTo(const QString& setsPath, const QString& ballsPath)
     const bool axes = window_.scene().hasCapsules(); // as metavol animate --params: axis columns for capsules
     std::string sets = setsCsvHeader(), balls = ballsCsvHeader(axes);
     for (const FrameResult& f : series->preserved) {
-        appendSetRows(sets, f);
-        appendBallRows(balls, f, axes);
+        if (!setsPath.isEmpty())
+            appendSetRows(sets, f);
+        if (!ballsPath.isEmpty())
+            appendBallRows(balls, f, axes);
     }
     std::vector<std::pair<std::string, std::string>> files;
     if (!setsPath.isEmpty())
