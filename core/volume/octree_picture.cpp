@@ -4,12 +4,12 @@
 
 namespace mv {
 
-SubdivisionOptions pictureOptions(SubdivisionOptions options, bool cellsWanted, bool errorControlled, int maxDepth)
+SubdivisionOptions pictureOptions(SubdivisionOptions options, bool cellsWanted, int maxDepth)
 {
     if (!cellsWanted)
         options.depth = 0;
     else
-        options.depth = std::min(errorControlled ? kPictureDepth : options.depth, maxDepth);
+        options.depth = std::min(options.depth, maxDepth);
     options.eps = 0;
     options.placement = paperPlacement();
     return options;

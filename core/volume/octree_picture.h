@@ -7,10 +7,6 @@
 
 namespace mv {
 
-// Depth of the octree a picture records when error control picks the depth (it is known only after the
-// run, and deeper pictures are too many cells to draw).
-constexpr int kPictureDepth = 6;
-
 // Cells recorded at one octree level, by the state the subdivision gave them there.
 struct RecordedLevel {
     uint64_t inside = 0;
@@ -27,10 +23,10 @@ struct OctreePicture {
     std::vector<RecordedLevel> levels; // index = level
 };
 
-// Which subdivision a picture records: the options' own depth for a fixed pass, kPictureDepth under error
-// control (errorControlled), either capped at maxDepth; depth 0 (the root cube alone, which the cube
-// outline and the camera still need) when cells are not wanted.
-SubdivisionOptions pictureOptions(SubdivisionOptions options, bool cellsWanted, bool errorControlled, int maxDepth);
+// Which subdivision a picture records: the options' own depth, capped at maxDepth (deeper pictures are too
+// many cells to draw); depth 0 (the root cube alone, which the cube outline and the camera still need) when
+// cells are not wanted. A picture's depth is a teaching setting: no reported volume comes from it.
+SubdivisionOptions pictureOptions(SubdivisionOptions options, bool cellsWanted, int maxDepth);
 
 // Records the picture of options' subdivision, up to maxCells cells (the record says when it stopped).
 // A field without balls gives an empty picture.

@@ -9,6 +9,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QLabel>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QUndoStack>
 
@@ -16,7 +17,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
+#include <vector>
 
 namespace mv::ui {
 namespace {
@@ -41,7 +44,7 @@ TEST(BigScenes, AClickOnABallsCentrePicksThatBall)
     EXPECT_EQ(window.view().pickBall(2, 2), -1); // the corner: nothing there
 }
 
-// fig3-animation open, its preserved series computed, and the status bar's preview label found.
+// fig3-animation open, its preserved series and its certified volume computed, and the status bar's fields found.
 class PreviewTest : public ::testing::Test {
 protected:
     void SetUp() override
@@ -51,11 +54,11 @@ protected:
         window->setQuietErrors(true);
         window->show();
         ASSERT_TRUE(window->openScene(test::dataFile("fig3-animation.json")));
-        ASSERT_TRUE(test::waitUntil([&] { return window->series() != nullptr; }));
-        preview = window->findChild<QLabel*>("statusPreview");
-        ASSERT_NE(preview, nullptr);
+        ASSERT_TRUE(test::waitUntil([&] { return window->series() != nullptr && !window->backgroundWorkRunning(); }));
         volume = window->findChild<QLabel*>("statusVolume");
         ASSERT_NE(volume, nullptr);
+        preserve = window->findChild<QLabel*>("statusPreserve");
+        ASSERT_NE(preserve, nullptr);
     }
     void TearDown() override
     {
@@ -64,37 +67,61 @@ protected:
     }
 
     std::unique_ptr<MainWindow> window;
-    QLabel* preview = nullptr;
     QLabel* volume = nullptr;
+    QLabel* preserve = nullptr;
 };
+
+// The numbers of a status field, in the order written ("target 7.5, drift -1e-05": 7.5, -1e-05).
+std::vector<double> numbersIn(const QString& text)
+{
+    std::vector<double> out;
+    const QRegularExpression number(R"([-+]?\d+(\.\d+)?([eE][-+]?\d+)?)");
+    for (auto it = number.globalMatch(text); it.hasNext();)
+        out.push_back(it.next().captured(0).toDouble());
+    return out;
+}
 
 TEST_F(PreviewTest, ADragShowsACheaperPictureAndSaysSoThenTheFullFrame)
 {
-    EXPECT_FALSE(preview->isVisible());
-    EXPECT_TRUE(window->snapshot().volume.certified);
+    ASSERT_TRUE(window->certifiedVolume().done);
+    EXPECT_TRUE(volume->text().contains("(certified)")) << volume->text().toStdString();
+    ASSERT_NE(window->shownResult(), nullptr);
+    const double targetBefore = window->shownResult()->totalTarget;
+    const double tau = window->scene().preserve.tolerance;
     const size_t cells = window->snapshot().octree.cells.size();
     const Vec3 start = window->snapshot().balls[0].center;
     window->beginDrag();
     window->moveBall(0, start + Vec3(0.1, 0, 0.05));
-    EXPECT_TRUE(preview->isVisible());
-    EXPECT_FALSE(window->snapshot().volume.certified);
-    // The re-solve has just measured the frame's sets: their total is the frame's volume until the release.
+    // The re-solve has just measured the frame's sets: their total is the preview's volume, marked as one,
+    // and the drift is against the target measured on the same (preview) lattice.
     EXPECT_FALSE(window->snapshot().volumeKnown);
     ASSERT_NE(window->shownResult(), nullptr);
     const QString shown = volume->text();
-    EXPECT_TRUE(shown.startsWith("V = " + QString::fromStdString(human(window->shownResult()->totalVolume))))
+    EXPECT_TRUE(shown.startsWith(QString::fromUtf8("V \u2248 ") +
+                                 QString::fromStdString(human(window->shownResult()->totalVolume))))
         << shown.toStdString();
-    EXPECT_TRUE(shown.contains("solver")) << shown.toStdString();
+    EXPECT_TRUE(shown.contains("preview")) << shown.toStdString();
+    EXPECT_TRUE(preserve->text().contains("preview lattice")) << preserve->text().toStdString();
+    EXPECT_FALSE(preserve->text().contains("target")) << preserve->text().toStdString();
     EXPECT_EQ(window->snapshot().octree.cells.size(), 1u); // no octree layer shown: its cells wait for the release
     EXPECT_FALSE(window->snapshot().cgalVolume.has_value());
     window->endDrag();
-    EXPECT_FALSE(preview->isVisible());
-    EXPECT_TRUE(window->snapshot().volume.certified);
-    EXPECT_TRUE(window->snapshot().volumeKnown);
-    EXPECT_FALSE(volume->text().contains("solver")) << volume->text().toStdString();
+    EXPECT_FALSE(volume->text().contains("preview")) << volume->text().toStdString();
     EXPECT_GT(window->snapshot().octree.cells.size(), cells / 2);
     if (window->findChild<QAction*>("layer_surface")->isChecked())
         EXPECT_TRUE(window->snapshot().cgalVolume.has_value());
+    // After the release the target is the series' again, the drift from it is within the tolerance, and the
+    // certified interval of V holds the target to within that tolerance.
+    const std::vector<double> kept = numbersIn(preserve->text());
+    ASSERT_EQ(kept.size(), 2u) << preserve->text().toStdString();
+    EXPECT_NEAR(kept[0], targetBefore, tau * targetBefore) << preserve->text().toStdString();
+    EXPECT_LE(std::abs(kept[1]), tau) << preserve->text().toStdString();
+    ASSERT_TRUE(test::waitUntil([&] { return window->certifiedVolume().done; }));
+    const CertifiedVolume& v = window->certifiedVolume();
+    EXPECT_TRUE(v.certified);
+    EXPECT_TRUE(volume->text().contains("(certified)")) << volume->text().toStdString();
+    EXPECT_GE(kept[0] * (1 + tau), v.lower);
+    EXPECT_LE(kept[0] * (1 - tau), v.upper);
 }
 
 // Playback takes the same cheaper picture while it runs, and the full frame when it stops.
@@ -104,11 +131,11 @@ TEST_F(PreviewTest, PlaybackPreviewsWhileItRunsAndShowsTheFullFrameWhenItStops)
     QSignalSpy frames(timeline, &Timeline::frameRequested);
     timeline->setPlaying(true);
     ASSERT_TRUE(frames.wait(3000));
-    EXPECT_TRUE(preview->isVisible());
-    EXPECT_FALSE(window->snapshot().volume.certified);
+    EXPECT_TRUE(volume->text().contains("preview")) << volume->text().toStdString();
     timeline->setPlaying(false);
-    EXPECT_FALSE(preview->isVisible());
-    EXPECT_TRUE(window->snapshot().volume.certified);
+    EXPECT_FALSE(volume->text().contains("preview")) << volume->text().toStdString();
+    ASSERT_TRUE(test::waitUntil([&] { return window->certifiedVolume().done; }));
+    EXPECT_TRUE(volume->text().contains("(certified)")) << volume->text().toStdString();
     EXPECT_GT(window->frame(), 0);
 }
 

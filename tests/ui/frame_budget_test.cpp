@@ -32,6 +32,7 @@ ViewParameters everything()
     ViewParameters p;
     p.recordOctree = true;
     p.surface = true;
+    p.relError = 0; // one pass, as a preview measures
     return p;
 }
 

@@ -101,8 +101,12 @@ TEST_F(MainWindowTest, OpensOnTheDefaultScene)
     ASSERT_TRUE(window->openScene(test::dataFile("default.json"))) << window->lastError().toStdString();
     EXPECT_EQ(window->snapshot().balls.size(), 38u);
     EXPECT_EQ(window->snapshot().sets.size(), 1u);
-    EXPECT_GT(window->snapshot().volume.volume, 0.0);
-    EXPECT_LE(window->snapshot().volume.lower, window->snapshot().volume.volume);
+    ASSERT_TRUE(test::waitUntil([&] { return window->certifiedVolume().done; }));
+    const CertifiedVolume& v = window->certifiedVolume();
+    EXPECT_TRUE(v.certified) << v.stopReason;
+    EXPECT_LE(v.lower, v.volume);
+    EXPECT_LE(v.volume, v.upper);
+    EXPECT_LE(v.halfWidth(), window->viewParameters().relError);
     EXPECT_EQ(ballsPanel()->table()->rowCount(), 38);
     EXPECT_TRUE(window->windowTitle().contains("default.json"));
     // Something is drawn: the picture is not one flat colour.
@@ -246,11 +250,11 @@ TEST_F(MainWindowTest, AGraphPastTheEdgeBudgetLeavesOutTheEdgesAndSaysSo)
     EXPECT_FALSE(notice->isHidden());
     EXPECT_TRUE(notice->text().contains("graph edges not drawn")) << notice->text().toStdString();
     EXPECT_TRUE(notice->toolTip().contains("--edge-budget")) << notice->toolTip().toStdString();
-    // Its volume is measured within the frame's budget, or named as left out.
-    if (window->snapshot().volumeKnown)
-        EXPECT_GT(window->snapshot().volume.volume, 0);
-    else
-        EXPECT_TRUE(notice->text().contains("volume not computed")) << notice->text().toStdString();
+    // Its volume is certified in the background, within the command line's budget, and the field says how far
+    // that has come while the window stays live.
+    const QString volume = find<QLabel>("statusVolume")->text();
+    EXPECT_TRUE(volume.contains("certif") || volume.contains("refining") || volume.contains("not computed"))
+        << volume.toStdString();
 }
 
 // Work budgets: the window's preservation runs on a work budget like the command line's. Past it the worker

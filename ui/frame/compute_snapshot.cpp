@@ -9,6 +9,7 @@
 
 #include "mesh/cgal_mesh_check.h"
 #include "mesh/extraction_cost.h"
+#include "mesh/extraction_error.h"
 #include "mesh/isosurface.h"
 #include "ui/frame/frame_budget.h"
 #include "ui/frame/view_parameters.h"
@@ -54,15 +55,14 @@ void computeGraph(FrameSnapshot& s)
 
 void computePicture(FrameSnapshot& s, const Field& field, const ViewParameters& parameters, WorkMeter* meter)
 {
-    SubdivisionOptions recorded = pictureOptions(parameters.subdivision, parameters.recordOctree,
-                                                 parameters.relError > 0, parameters.maxRecordedDepth);
+    SubdivisionOptions recorded =
+        pictureOptions(parameters.subdivision, parameters.recordOctree, parameters.maxRecordedDepth);
     s.leaf = recorded.leaf;
     recorded.meter = meter;
     OctreePicture picture;
     // Past the budget or on Cancel: the root cube alone, which the outline and the camera need.
     const auto rootOnly = [&](const Error& e) {
-        picture =
-            recordPicture(field, pictureOptions(parameters.subdivision, false, false, 0), parameters.maxRecordedCells);
+        picture = recordPicture(field, pictureOptions(parameters.subdivision, false, 0), parameters.maxRecordedCells);
         addNotice(s, "octree cells not drawn: " + stopText(e, *meter, "a smaller octree depth limit"));
     };
     try {
@@ -121,8 +121,11 @@ void computeSurface(FrameSnapshot& s, const Field& field, const ViewParameters& 
         }
     }
     Isosurface iso = extractIsosurface(field, options);
-    if (parameters.checkMesh)
+    if (parameters.checkMesh) {
         s.cgalVolume = cgalMeshCheck(iso.mesh).volume;
+        if (s.cgalVolume)
+            s.meshError = extractionError(field, iso, *s.cgalVolume).expected;
+    }
     s.surface = std::move(iso.mesh);
     s.hasSurface = true;
     s.surfaceSeconds = secondsSince(start);

@@ -20,8 +20,7 @@ struct FrameSnapshot {
     MetaballGraph graph;
     Partition sets;                      // connected components (Sect. 4.1)
     std::vector<uint32_t> setOf;         // ball -> index in sets
-    VolumeResult volume;                 // at the parameters' depth or relative error (volume, lower and upper: the
-                                         // error control's estimate and certified bounds)
+    VolumeResult volume;                 // measured when the parameters ask (a preview's, at the picture's depth)
     double estimatedError = -1;          // with a relative error target; -1 otherwise
     OctreeRecord octree;                 // as pictureOptions records it, with the cells' boxes in scene coordinates
     Box octreeRoot;                      // the recorded octree's root cube, in scene coordinates
@@ -37,6 +36,7 @@ struct FrameSnapshot {
     bool hasSurface = false;
     TriangleMesh surface;
     std::optional<double> cgalVolume; // CGAL's volume of the mesh, when it is closed
+    double meshError = -1;            // how far that may be from the liquid's (ExtractionError::expected); -1 unknown
     double surfaceSeconds = 0;
 };
 

@@ -14,6 +14,13 @@ ViewParameters previewParameters(ViewParameters p, bool octreeShown, bool solved
     p.checkMesh = false;
     p.recordOctree = octreeShown;
     p.measureVolume = !solved;
+    p.relError = 0;
+    return p;
+}
+
+ViewParameters fullFrameParameters(ViewParameters p)
+{
+    p.measureVolume = false;
     return p;
 }
 

@@ -34,12 +34,13 @@ ParametersPanel::ParametersPanel(QWidget* parent)
     threshold_->setSingleStep(0.01);
     threshold_->setToolTip("T0: the liquid is {F > 0}, F = sum q f(r / R) - T0");
     depth_->setRange(1, 10);
-    depth_->setToolTip("smallest cell = bounding cube / 2^depth (the octree layer records at most 7 levels)");
-    relError_->setRange(0, 0.1);
-    relError_->setDecimals(6);
+    depth_->setToolTip("the octree picture's depth: smallest cell = bounding cube / 2^depth (the octree layer records "
+                       "at most 7 levels); a teaching setting that never changes the volume");
+    relError_->setRange(1e-5, 1e-2);
+    relError_->setDecimals(5);
     relError_->setSingleStep(1e-4);
-    relError_->setSpecialValueText("off (use depth)");
-    relError_->setToolTip("> 0: refine the volume until this estimated relative error; the depth is then chosen");
+    relError_->setToolTip("the status bar's V is certified: its proven bounds are refined until their half width is "
+                          "at most this, relative (1e-3: V within 0.1 %)");
     criterion_->addItem("tight (Sect. 3.2)", int(Criterion::Tight));
     criterion_->addItem("range (Fig. 2)", int(Criterion::Range));
     criterion_->addItem("interval (Sect. 3.1)", int(Criterion::Interval));
@@ -55,8 +56,8 @@ ParametersPanel::ParametersPanel(QWidget* parent)
     form->addRow("Kernel", kernel_);
     form->addRow("T0", threshold_);
     form->addRow(new QLabel("<b>Subdivision</b>", this));
-    form->addRow("Depth", depth_);
-    form->addRow("Rel. error", relError_);
+    form->addRow("Octree depth", depth_);
+    form->addRow("Volume \u00b1", relError_);
     form->addRow("Criterion", criterion_);
     form->addRow("Leaf rule", leaf_);
 

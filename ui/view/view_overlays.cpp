@@ -174,18 +174,20 @@ void ViewOverlays::place()
         d_->placedWidth = size[0];
         d_->placedHeight = size[1];
     }
-    const double fit = std::clamp(std::min(height / 800.0, width / 1100.0), 0.45, 1.5);
+    // Text shrinks with a small view, but never past what a laptop's user reads without leaning in (13 px).
+    const double fit = std::clamp(std::min(height / 800.0, width / 1100.0), 0.75, 1.5);
     const double scale = fontScale_ * fit;
-    // The legend grows by half as much as the caption: on a projector it must stay readable, not take the view.
-    const double legendScale = (1 + (fontScale_ - 1) / 2) * fit;
+    // The legend grows by half as much as the caption: on a projector it must stay readable, not take the view;
+    // and it never shrinks, since its box scales its text to fit.
+    const double legendScale = std::max(1.0, (1 + (fontScale_ - 1) / 2) * fit);
     vtkLegendBoxActor* legend = d_->legend;
     const int rows = std::max(1, legend->GetNumberOfEntries());
     // A fixed pixel height per entry keeps the legend's text the same size in every window.
-    const double entryPixels = 22.0 * legendScale;
+    const double entryPixels = 18.0 * legendScale;
     legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
     legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
     legend->SetPosition(0.01, 0.02);
-    legend->SetPosition2(std::min(0.5, 230.0 * legendScale / width), std::min(0.9, rows * entryPixels / height));
+    legend->SetPosition2(std::min(0.5, 190.0 * legendScale / width), std::min(0.9, rows * entryPixels / height));
     vtkTextActor* caption = d_->caption;
     caption->GetTextProperty()->SetFontSize(int(std::lround(18 * scale)));
     caption->GetPositionCoordinate()->SetCoordinateSystemToViewport();

@@ -32,17 +32,31 @@ void DragSession::resolve(const Scene& scene, int frame, PreserveOptions options
 {
     if (!active_ || before_.size() != scene.balls.size())
         return;
-    std::vector<Ball> after = before_;
-    const std::vector<Ball> keyed = scene.ballsAtFrame(frame);
-    for (size_t i = 0; i < after.size(); ++i)
-        after[i].center = keyed[i].center;
     const auto start = Clock::now();
     if (!step_)
         step_ =
             std::make_unique<EditStep>(scene, before_, previewOptions(std::move(options), leafEdge, scene, before_));
-    result_ = step_->to(after);
+    result_ = step_->to(draggedBalls(scene, frame));
     lastResolveSeconds_ = secondsSince(start);
     resultFrame_ = frame;
+}
+
+void DragSession::settle(const Scene& scene, int frame, PreserveOptions options, double leafEdge)
+{
+    if (!active_ || !step_ || before_.size() != scene.balls.size())
+        return;
+    options.eps = leafEdge;
+    result_ = preserveEdit(scene, before_, draggedBalls(scene, frame), std::move(options));
+    resultFrame_ = frame;
+}
+
+std::vector<Ball> DragSession::draggedBalls(const Scene& scene, int frame) const
+{
+    std::vector<Ball> after = before_;
+    const std::vector<Ball> keyed = scene.ballsAtFrame(frame);
+    for (size_t i = 0; i < after.size(); ++i)
+        after[i].center = keyed[i].center;
+    return after;
 }
 
 const FrameResult* DragSession::resultAt(int frame) const

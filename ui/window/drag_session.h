@@ -23,6 +23,10 @@ public:
     // keep the volume it had when the drag began, measured at the first move. The result is kept for that
     // frame.
     void resolve(const Scene& scene, int frame, PreserveOptions options, double leafEdge);
+    // On release, the last move solved again on the full lattice (leafEdge; 0: chosen from the tolerance),
+    // so the target and the volume shown after the drag are those of the series, not of the preview's
+    // coarser lattice. Nothing to do if no move was resolved.
+    void settle(const Scene& scene, int frame, PreserveOptions options, double leafEdge);
     // The last re-solved frame, if it is this one.
     const FrameResult* resultAt(int frame) const;
     // Drops the re-solved frame (the series for the edited scene replaces it).
@@ -31,6 +35,8 @@ public:
     double lastResolveSeconds() const { return lastResolveSeconds_; }
 
 private:
+    std::vector<Ball> draggedBalls(const Scene& scene, int frame) const;
+
     bool active_ = false;
     int serial_ = 0;
     std::vector<Ball> before_;

@@ -9,6 +9,7 @@
 
 #include <QApplication>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QEventLoop>
 #include <QSurfaceFormat>
 #include <QTabWidget>
@@ -49,18 +50,20 @@ void settle(int ms)
     loop.exec();
 }
 
-// The preserved frames, at most kSeriesWaitMs: a screenshot shows what a user sees once they are computed.
-void waitForSeries(MainWindow& window)
+// The preserved frames and the certified volume of the frame shown, at most kSeriesWaitMs: a screenshot shows
+// what a user sees once the window's background work is done.
+void waitForBackgroundWork(MainWindow& window)
 {
-    SeriesWorker* worker = window.seriesWorker();
-    QEventLoop loop;
-    QTimer::singleShot(kSeriesWaitMs, &loop, &QEventLoop::quit);
-    QObject::connect(worker, &SeriesWorker::finished, &loop, &QEventLoop::quit);
-    QObject::connect(worker, &SeriesWorker::failed, &loop, &QEventLoop::quit);
-    QObject::connect(worker, &SeriesWorker::cancelled, &loop, &QEventLoop::quit);
-    if (!window.series() && worker->running())
+    constexpr int kPollMs = 20;
+    QElapsedTimer clock;
+    clock.start();
+    QApplication::processEvents();
+    while (window.backgroundWorkRunning() && clock.elapsed() < kSeriesWaitMs) {
+        QEventLoop loop;
+        QTimer::singleShot(kPollMs, &loop, &QEventLoop::quit);
         loop.exec();
-    QApplication::processEvents(); // a result posted as the thread ended
+    }
+    QApplication::processEvents(); // a result posted as a thread ended
 }
 
 // NAME or NAME:TAB, the tab's index for a panel made of tabs (matrices:2 is C in block form): shown and raised.
@@ -153,7 +156,7 @@ int runWindow(const GuiOptions& options)
         return QApplication::exec();
     }
     if (options.waitForSeries)
-        waitForSeries(window);
+        waitForBackgroundWork(window);
     return runBatch(window, options, applyGuiOptions(window, options));
 }
 

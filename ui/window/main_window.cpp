@@ -57,6 +57,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connectView();
 
     worker_ = new SeriesWorker(this);
+    volumeWorker_ = new VolumeWorker(this);
     undo_ = new QUndoStack(this);
     connect(undo_, &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
     exports_ = new ExportController(*this, *viewWidget_, errors_);
@@ -87,6 +88,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 
 MainWindow::~MainWindow()
 {
+    volumeWorker_->cancel();
+    volumeWorker_->wait();
     worker_->cancel();
     worker_->wait();
 }
@@ -166,6 +169,53 @@ void MainWindow::connectSeries()
     });
     connect(worker_, &SeriesWorker::failed, this,
             [this](const QString& message) { statusBar()->showMessage("Preservation failed: " + message); });
+    connect(worker_, &SeriesWorker::progress, panels_.plot, &VolumePlot::computing);
+    connect(volumeWorker_, &VolumeWorker::refined, this, [this](const CertifiedVolume& v) {
+        volume_ = v;
+        status_->showVolume(v);
+        if (v.done && volumeInputs_) {
+            lastCertified_.emplace(*volumeInputs_, v);
+            volumeInputs_.reset();
+        }
+        if (v.done && std::exchange(seriesAfterVolume_, false))
+            startSeries();
+    });
+    connect(volumeWorker_, &VolumeWorker::failed, this, [this](const QString& message) {
+        status_->volumeFailed(message);
+        if (std::exchange(seriesAfterVolume_, false))
+            startSeries();
+    });
+}
+
+bool MainWindow::VolumeInputs::operator==(const VolumeInputs& o) const
+{
+    const auto sameBall = [](const Ball& a, const Ball& b) {
+        return a.center == b.center && a.radius == b.radius && a.density == b.density && a.axis == b.axis;
+    };
+    return kernel == o.kernel && threshold == o.threshold && criterion == o.criterion && relError == o.relError &&
+           std::equal(balls.begin(), balls.end(), o.balls.begin(), o.balls.end(), sameBall);
+}
+
+void MainWindow::certifyVolume()
+{
+    VolumeInputs inputs{snapshot_.balls, scene_.kernel, scene_.threshold, parameters_.subdivision.criterion,
+                        parameters_.relError};
+    if (lastCertified_ && lastCertified_->first == inputs) {
+        stopVolume();
+        volume_ = lastCertified_->second;
+        status_->showVolume(volume_);
+        return;
+    }
+    if (volumeInputs_ && *volumeInputs_ == inputs && volumeWorker_->running()) {
+        status_->showVolume(volume_);
+        return;
+    }
+    volume_ = CertifiedVolume{};
+    status_->volumeStarted(parameters_.relError);
+    SubdivisionOptions options;
+    options.criterion = inputs.criterion;
+    volumeWorker_->start(inputs.balls, inputs.kernel, inputs.threshold, options, inputs.relError);
+    volumeInputs_ = std::move(inputs);
 }
 
 void MainWindow::setBatch(bool batch)
@@ -194,6 +244,7 @@ void MainWindow::applyScene(const Scene& scene)
     scene_ = scene;
     series_.reset(); // computed for the scene before the edit
     worker_->cancel();
+    panels_.plot->computing(0, scene_.animation.frames);
     if (!drag_.active()) {
         drag_.forget();
         seriesTimer_->start();
@@ -283,6 +334,18 @@ void MainWindow::refresh()
     showFrame();
     lastFrameSeconds_ = secondsSince(start);
     status_->show(snapshot_, shownResult_, lastFrameSeconds_, previewing());
+    if (previewing())
+        stopVolume(); // the preview's figure stands until the drag or playback stops
+    else
+        certifyVolume();
+}
+
+void MainWindow::stopVolume()
+{
+    volumeWorker_->cancel();
+    volumeInputs_.reset();
+    if (std::exchange(seriesAfterVolume_, false))
+        startSeries();
 }
 
 void MainWindow::computeFrame()
@@ -296,9 +359,10 @@ void MainWindow::computeFrame()
         shownResult_ = &series_->preserved[size_t(frame_)];
     const std::vector<Ball> adjusted = shownResult_ ? adjustedBalls(*shownResult_) : std::vector<Ball>{};
     const bool preview = previewing();
-    snapshot_ = frameJob_.run(
-        scene_, frame_, preview ? previewParameters(parameters_, view_.layers().octree(), shownResult_) : parameters_,
-        shownResult_ ? &adjusted : nullptr, preview);
+    snapshot_ = frameJob_.run(scene_, frame_,
+                              preview ? previewParameters(parameters_, view_.layers().octree(), shownResult_)
+                                      : fullFrameParameters(parameters_),
+                              shownResult_ ? &adjusted : nullptr, preview);
 }
 
 void MainWindow::showFrame()
@@ -308,7 +372,7 @@ void MainWindow::showFrame()
     lecture_->decorate(view_, scene_, snapshot_, shownResult_);
     panels_.balls->setSnapshot(snapshot_, weights);
     panels_.sets->setSnapshot(snapshot_);
-    panels_.plot->setFrame(frame_);
+    panels_.plot->setFrame(frame_, snapshot_.setOf);
     if (!previewing()) { // a table per matrix: rebuilt when the drag or playback stops, not at every step
         panels_.matrices->setFrame(snapshot_, scene_.preserve.coefficients, shownResult_);
         updateCriteria();
@@ -392,8 +456,19 @@ void MainWindow::startSeries()
 {
     if (scene_.balls.empty())
         return;
+    if (volumeInputs_ && volumeWorker_->running()) {
+        seriesAfterVolume_ = true;
+        return;
+    }
     progress_->started(scene_.animation.frames);
+    panels_.plot->computing(0, scene_.animation.frames);
     worker_->start(scene_, preserveOptionsFor(scene_, parameters_));
+}
+
+bool MainWindow::backgroundWorkRunning() const
+{
+    return (volumeInputs_ && volumeWorker_->running()) || worker_->running() || seriesAfterVolume_ ||
+           seriesTimer_->isActive();
 }
 
 bool MainWindow::previewing() const
@@ -403,6 +478,8 @@ bool MainWindow::previewing() const
 
 void MainWindow::endDrag()
 {
+    if (preserve_)
+        drag_.settle(scene_, frame_, preserveOptionsFor(scene_, parameters_), leafEdge_);
     drag_.end();
     refresh(); // the full frame after the drag's preview
     seriesTimer_->start();

@@ -4,6 +4,7 @@
 #include "ui/frame/frame_job.h"
 #include "ui/frame/frame_snapshot.h"
 #include "ui/frame/view_parameters.h"
+#include "ui/frame/volume_worker.h"
 #include "ui/view/layer.h"
 #include "ui/view/scene_view.h"
 #include "ui/window/drag_session.h"
@@ -14,6 +15,7 @@
 #include <QPointer>
 
 #include <memory>
+#include <optional>
 
 class QTimer;
 class QUndoStack;
@@ -83,6 +85,11 @@ public:
     const QString& scenePath() const { return path_; }
     int frame() const { return frame_; }
     const FrameSnapshot& snapshot() const { return snapshot_; }
+    // The certified volume of the frame shown, as far as it has come (done once the last pass is in).
+    const CertifiedVolume& certifiedVolume() const { return volume_; }
+    VolumeWorker* volumeWorker() const { return volumeWorker_; }
+    // The series or the certified volume is being computed, or the series is due to start.
+    bool backgroundWorkRunning() const;
     // The preserved series of the current scene, or null while it is computed.
     const FrameSeries* series() const { return series_.get(); }
     SeriesWorker* seriesWorker() const { return worker_; }
@@ -123,6 +130,9 @@ private:
     bool maybeSave();
     void onBallEdited(int ball, int column, double value);
     void startSeries();
+    // The frame's V, certified off this thread; the same balls and settings as the last start keep its result.
+    void certifyVolume();
+    void stopVolume();       // no measurement wanted now; the series waiting for one starts
     bool previewing() const; // a drag or playback: the cheaper picture (previewParameters)
     void updateCriteria();   // the criteria window, while open, follows the frame and the section
 
@@ -154,6 +164,21 @@ private:
     ExportController* exports_ = nullptr;
     LectureMode* lecture_ = nullptr;
     QPointer<CriteriaView> criteria_; // a window of its own, while open
+
+    VolumeWorker* volumeWorker_ = nullptr;
+    CertifiedVolume volume_;
+    struct VolumeInputs {
+        std::vector<Ball> balls;
+        std::string kernel;
+        double threshold = 0;
+        Criterion criterion = Criterion::Tight;
+        double relError = 0;
+        bool operator==(const VolumeInputs&) const;
+    };
+    std::optional<VolumeInputs> volumeInputs_; // of the last start
+    // The last measurement that finished: a frame shown again (a step back and forth) is not measured again.
+    std::optional<std::pair<VolumeInputs, CertifiedVolume>> lastCertified_;
+    bool seriesAfterVolume_ = false; // the series waits for the certified volume: both use every core
 
     SeriesWorker* worker_ = nullptr;
     QTimer* seriesTimer_ = nullptr;

@@ -46,27 +46,29 @@ PanelDocks createPanelDocks(QMainWindow& window)
     QDockWidget* sets = dock(window, p.sets, "Sets (components)", "components", Qt::RightDockWidgetArea);
     QDockWidget* parameters = dock(window, p.parameters, "Parameters", "parameters", Qt::LeftDockWidgetArea);
     QDockWidget* octree = dock(window, p.octree, "Octree", "octree", Qt::LeftDockWidgetArea);
-    QDockWidget* plot = dock(window, p.plot, "Volume over time", "volume_plot", Qt::BottomDockWidgetArea);
+    QDockWidget* plot = dock(window, p.plot, "Volume over time", "volume_plot", Qt::RightDockWidgetArea);
     QDockWidget* matrices = dock(window, p.matrices, "Matrices", "matrices", Qt::RightDockWidgetArea);
     window.splitDockWidget(balls, sets, Qt::Vertical);
     window.splitDockWidget(parameters, octree, Qt::Vertical);
     // After the splits, which would take a tab out again: the sets and the matrices share one place.
     window.tabifyDockWidget(sets, matrices);
     sets->raise();
+    // The plot shares the balls' place, the tallest beside the view: a bottom strip left it 70 px on a laptop.
+    window.tabifyDockWidget(balls, plot);
+    plot->raise();
     p.docks = {balls, sets, matrices, parameters, octree, plot};
     return p;
 }
 
 void sizePanelDocks(QMainWindow& window)
 {
-    constexpr double kRightShare = 0.27, kLeftShare = 0.21, kPlotShare = 0.17;
+    constexpr double kRightShare = 0.29, kLeftShare = 0.21;
     const auto dock = [&](const char* name) { return window.findChild<QDockWidget*>(name); };
     const int w = window.width(), h = window.height();
     window.resizeDocks({dock("balls"), dock("parameters")}, {int(kRightShare * w), int(kLeftShare * w)},
                        Qt::Horizontal);
-    window.resizeDocks({dock("balls"), dock("components")}, {int(0.55 * h), int(0.25 * h)}, Qt::Vertical);
+    window.resizeDocks({dock("balls"), dock("components")}, {int(0.6 * h), int(0.22 * h)}, Qt::Vertical);
     window.resizeDocks({dock("parameters"), dock("octree")}, {int(0.35 * h), int(0.5 * h)}, Qt::Vertical);
-    window.resizeDocks({dock("volume_plot")}, {int(kPlotShare * h)}, Qt::Vertical);
 }
 
 } // namespace mv::ui

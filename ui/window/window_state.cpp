@@ -10,6 +10,9 @@ namespace mv::ui {
 namespace {
 constexpr const char* kGeometryKey = "window/geometry";
 constexpr const char* kStateKey = "window/state";
+// The docks' layout version: a layout saved by a window whose docks stood elsewhere (the volume plot in a strip
+// under the view) is not restored, so that a user gets the current layout once.
+constexpr int kLayoutVersion = 2;
 } // namespace
 
 bool restoreWindowState(QMainWindow& window)
@@ -20,14 +23,14 @@ bool restoreWindowState(QMainWindow& window)
         window.restoreGeometry(geometry);
     const QByteArray state = settings.value(kStateKey).toByteArray();
     fitToScreen(window, !geometry.isEmpty());
-    return !state.isEmpty() && window.restoreState(state);
+    return !state.isEmpty() && window.restoreState(state, kLayoutVersion);
 }
 
 void saveWindowState(const QMainWindow& window)
 {
     QSettings settings;
     settings.setValue(kGeometryKey, window.saveGeometry());
-    settings.setValue(kStateKey, window.saveState());
+    settings.setValue(kStateKey, window.saveState(kLayoutVersion));
 }
 
 } // namespace mv::ui
