@@ -118,7 +118,7 @@ if(TARGET metavol_ui)
   file(GLOB METAVOL_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
   add_executable(metavol_ui_tests ${METAVOL_UI_TESTS})
   target_include_directories(metavol_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/ui)
-  target_link_libraries(metavol_ui_tests PRIVATE metavol_ui Qt5::Widgets Qt5::Test VTK::GUISupportQt
+  target_link_libraries(metavol_ui_tests PRIVATE metavol_ui metavol_oracle Qt5::Widgets Qt5::Test VTK::GUISupportQt
     GTest::gtest GTest::gtest_main)
   target_compile_definitions(metavol_ui_tests PRIVATE METAVOL_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     METAVOL_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/ui/baselines")
@@ -133,7 +133,7 @@ if(TARGET metavol_ui)
   foreach(size 1280x720 1920x1080)
     add_test(NAME ui_on_screen_${size}
       COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/ui/on_screen.sh ${size} $<TARGET_FILE:metavol_ui_tests>
-              --gtest_filter=OnScreen.*:Timeline.IsPartOfTheWindowInEveryMode)
+              --gtest_filter=OnScreen.*:Timeline.IsPartOfTheWindowInEveryMode:BigScenes.*)
     set_tests_properties(ui_on_screen_${size} PROPERTIES LABELS ui TIMEOUT 120)
   endforeach()
 endif()

@@ -4,6 +4,8 @@
 
 #include "number_text.h"
 #include "ui/panels/timeline.h"
+#include "ui/panels/view_widget.h"
+#include "ui/view/layer.h"
 #include "ui/window/main_window.h"
 
 #include <QAction>
@@ -42,6 +44,43 @@ TEST(BigScenes, AClickOnABallsCentrePicksThatBall)
         EXPECT_EQ(window.view().pickBall(int(d[0]), int(d[1])), ball);
     }
     EXPECT_EQ(window.view().pickBall(2, 2), -1); // the corner: nothing there
+}
+
+// A centre is what a user aims at: a click a few pixels off it picks it, the centre nearest the eye wins
+// inside the surface and the influence spheres, and the handle on the picked ball is large enough to take.
+TEST(BigScenes, AClickNearACentreInsideTheLiquidPicksItAndItsHandleCanBeTaken)
+{
+    test::ensureApplication();
+    MainWindow window;
+    window.setQuietErrors(true);
+    window.resize(1280, 720);
+    window.show();
+    ASSERT_TRUE(window.openScene(test::dataFile("drops-38.json")));
+    window.setLayer(Layer::Surface, true);
+    window.setLayer(Layer::Influence, true);
+    window.view().render();
+    vtkRenderer* renderer = window.view().renderer();
+    for (int ball : {0, 7, 20, 37}) {
+        const Vec3 c = window.snapshot().balls[size_t(ball)].center;
+        renderer->SetWorldPoint(c.x(), c.y(), c.z(), 1.0);
+        renderer->WorldToDisplay();
+        const double* d = renderer->GetDisplayPoint();
+        const int picked = window.view().pickBall(int(d[0]) + 5, int(d[1]) - 3);
+        ASSERT_GE(picked, 0) << "ball " << ball;
+        // Another centre may lie as near on screen; the one picked is then no farther from the eye.
+        if (picked != ball) {
+            const Vec3 p = window.snapshot().balls[size_t(picked)].center;
+            renderer->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+            renderer->WorldToDisplay();
+            EXPECT_LE(renderer->GetDisplayPoint()[2], d[2]) << "ball " << ball << " picked " << picked;
+        }
+    }
+    window.selectBall(3);
+    auto* view = window.findChild<ViewWidget*>();
+    ASSERT_NE(view, nullptr);
+    const Vec3 c = window.snapshot().balls[3].center;
+    EXPECT_GE(2 * view->handleRadius() / window.view().worldPerPixel(c), 16.0);
+    window.undoStack()->setClean();
 }
 
 // fig3-animation open, its preserved series and its certified volume computed, and the status bar's fields found.

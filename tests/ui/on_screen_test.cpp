@@ -4,6 +4,10 @@
 // window (tests/ui/on_screen.sh sets METAVOL_TEST_WM), and once more on the screen the other UI tests use.
 #include "ui_test_support.h"
 
+#include "oracle/reference_cache.h"
+#include "oracle/scene_oracle.h"
+#include "ui/panels/volume_plot.h"
+
 #include "ui/panels/criteria_view.h"
 #include "ui/panels/timeline.h"
 #include "ui/window/main_window.h"
@@ -12,6 +16,8 @@
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
+#include <QLabel>
+#include <QRegularExpression>
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
@@ -21,8 +27,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <set>
+#include <vector>
 
 namespace mv::ui {
 namespace {
@@ -92,7 +100,7 @@ TEST_F(OnScreen, NormalModeFitsAndUsesTheScreen)
     const QRect screen = window->screen()->availableGeometry();
     EXPECT_GT(window->frameGeometry().width(), 0.9 * screen.width()); // a first start fills the screen
     EXPECT_GT(window->frameGeometry().height(), 0.9 * screen.height());
-    EXPECT_GE(shownDocks().size(), 5u);
+    EXPECT_GE(shownDocks().size(), 4u); // the balls share the plot's place, the matrices the sets'
 }
 
 // Leaving the lecture gives back the font and the toolbar as they were: no toolbar button is left behind the
@@ -149,6 +157,70 @@ TEST_F(OnScreen, LectureModeGivesTheViewMostOfTheWindowWithTheStepsPanelBesideIt
     EXPECT_TRUE(test::waitUntil([&] { return shownDocks() == before; }, 3000)) << "the panels did not come back";
     EXPECT_TRUE(window->statusBar()->isVisible());
     onScreen("after lecture");
+}
+
+// The numbers of a status field, in the order written.
+std::vector<double> numbersIn(const QString& text)
+{
+    std::vector<double> out;
+    const QRegularExpression number(R"([-+]?\d+(\.\d+)?([eE][-+]?\d+)?)");
+    for (auto it = number.globalMatch(text); it.hasNext();)
+        out.push_back(it.next().captured(0).toDouble());
+    return out;
+}
+
+// Every figure of the status bar can be read whole on this screen, and each says what is true: V lies in its
+// certified interval, which is at most the chosen width and holds the oracle's volume (a ray integration that
+// shares no code with the engine); the mesh's figure carries its error; the drift is within the tolerance.
+TEST_F(OnScreen, TheStatusBarsFiguresAreWholeAndTrue)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("drops-38.json")));
+    ASSERT_TRUE(test::waitUntil([&] { return window->series() && !window->backgroundWorkRunning(); }, 60000));
+    QApplication::processEvents();
+    const QRect screen = window->screen()->availableGeometry();
+    for (QLabel* label : window->statusBar()->findChildren<QLabel*>()) {
+        if (!label->isVisible() || label->text().isEmpty())
+            continue;
+        const QRect shown(label->mapToGlobal(QPoint(0, 0)), label->size());
+        EXPECT_GE(label->width(), label->minimumSizeHint().width()) << "cut: " << label->text().toStdString();
+        EXPECT_TRUE(screen.contains(shown)) << "off screen: " << label->text().toStdString() << " at " << text(shown);
+    }
+    const CertifiedVolume& v = window->certifiedVolume();
+    ASSERT_TRUE(v.certified) << v.stopReason;
+    const QString volume = window->findChild<QLabel*>("statusVolume")->text();
+    const std::vector<double> vlu = numbersIn(volume);
+    ASSERT_EQ(vlu.size(), 3u) << volume.toStdString();
+    EXPECT_NEAR(vlu[0], v.volume, 1e-5 * v.volume) << volume.toStdString();
+    EXPECT_LE(vlu[1], vlu[0]) << volume.toStdString();
+    EXPECT_LE(vlu[0], vlu[2]) << volume.toStdString();
+    EXPECT_LE(v.halfWidth(), window->viewParameters().relError);
+    const double truth = oracle::referenceVolume(oracle::oracleScene(window->scene(), 0), "drops-38");
+    EXPECT_LE(v.lower, truth);
+    EXPECT_GE(v.upper, truth);
+    const QString mesh = window->findChild<QLabel*>("statusMesh")->text();
+    if (!mesh.isEmpty()) {
+        const std::vector<double> m = numbersIn(mesh);
+        ASSERT_EQ(m.size(), 2u) << mesh.toStdString();
+        EXPECT_LE(std::abs(m[0] - truth), m[1] * 1.01) << mesh.toStdString(); // the expected error covers it
+    }
+    const QString preserve = window->findChild<QLabel*>("statusPreserve")->text();
+    const std::vector<double> td = numbersIn(preserve);
+    ASSERT_EQ(td.size(), 2u) << preserve.toStdString();
+    EXPECT_LE(std::abs(td[1]), window->scene().preserve.tolerance) << preserve.toStdString();
+}
+
+// The volume plot is tall enough to read on this screen, and its read-out gives the shown frame's figures.
+TEST_F(OnScreen, TheVolumePlotIsTallEnoughToRead)
+{
+    ASSERT_TRUE(test::waitUntil([&] { return window->series() != nullptr; }, 60000));
+    auto* plot = window->findChild<VolumePlot*>();
+    ASSERT_NE(plot, nullptr);
+    QApplication::processEvents();
+    EXPECT_TRUE(plot->isVisible());
+    EXPECT_GE(plot->height(), 200);
+    const QString readout = window->findChild<QLabel*>("plotReadout")->text();
+    EXPECT_TRUE(readout.contains("frame 0")) << readout.toStdString();
+    EXPECT_GE(numbersIn(readout).size(), 4u) << readout.toStdString();
 }
 
 } // namespace

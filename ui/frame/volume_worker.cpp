@@ -50,49 +50,49 @@ void VolumeWorker::start(std::vector<Ball> balls, const std::string& kernel, dou
     meter_ = meter;
     const int generation = ++generation_;
     QPointer<VolumeWorker> self(this);
-    thread_ = QThread::create([balls = std::move(balls), kernel, threshold, options, relError, meter, generation,
-                               self]() mutable {
-        const auto post = [&](auto fn) {
-            if (self)
-                QMetaObject::invokeMethod(
-                    self.data(),
-                    [self, generation, fn] {
-                        if (self && self->generation_ == generation)
-                            fn(self.data());
-                    },
-                    Qt::QueuedConnection);
-        };
-        const auto start = Clock::now();
-        try {
-            if (balls.empty()) {
-                CertifiedVolume empty;
-                empty.relError = relError;
-                empty.done = empty.certified = true;
-                post([empty](VolumeWorker* w) { emit w->refined(empty); });
-                return;
+    thread_ = QThread::create(
+        [balls = std::move(balls), kernel, threshold, options, relError, meter, generation, self]() mutable {
+            const auto post = [&](auto fn) {
+                if (self)
+                    QMetaObject::invokeMethod(
+                        self.data(),
+                        [self, generation, fn] {
+                            if (self && self->generation_ == generation)
+                                fn(self.data());
+                        },
+                        Qt::QueuedConnection);
+            };
+            const auto start = Clock::now();
+            try {
+                if (balls.empty()) {
+                    CertifiedVolume empty;
+                    empty.relError = relError;
+                    empty.done = empty.certified = true;
+                    post([empty](VolumeWorker* w) { emit w->refined(empty); });
+                    return;
+                }
+                const Field field(balls, kernelByName(kernel), threshold);
+                options.meter = meter.get();
+                ErrorControlOptions control;
+                control.relError = relError;
+                control.certified = true;
+                const ControlledVolume c =
+                    refineToRelativeError(field, options, control, [&](const VolumeResult& r, const DepthEstimate& e) {
+                        const CertifiedVolume pass = fromEstimate(e, r.depth, relError, secondsSince(start));
+                        post([pass](VolumeWorker* w) { emit w->refined(pass); });
+                    });
+                CertifiedVolume last = fromEstimate(c.estimate, c.result.depth, relError, secondsSince(start));
+                last.done = true;
+                last.certified = c.certified;
+                last.stopReason = c.stopReason;
+                post([last](VolumeWorker* w) { emit w->refined(last); });
+            } catch (const Interrupted&) {
+                // a newer start or the window closing: nobody waits for this one
+            } catch (const std::exception& e) {
+                const QString message = QString::fromStdString(e.what());
+                post([message](VolumeWorker* w) { emit w->failed(message); });
             }
-            const Field field(balls, kernelByName(kernel), threshold);
-            options.meter = meter.get();
-            ErrorControlOptions control;
-            control.relError = relError;
-            control.certified = true;
-            const ControlledVolume c =
-                refineToRelativeError(field, options, control, [&](const VolumeResult& r, const DepthEstimate& e) {
-                    const CertifiedVolume pass = fromEstimate(e, r.depth, relError, secondsSince(start));
-                    post([pass](VolumeWorker* w) { emit w->refined(pass); });
-                });
-            CertifiedVolume last = fromEstimate(c.estimate, c.result.depth, relError, secondsSince(start));
-            last.done = true;
-            last.certified = c.certified;
-            last.stopReason = c.stopReason;
-            post([last](VolumeWorker* w) { emit w->refined(last); });
-        } catch (const Interrupted&) {
-            // a newer start or the window closing: nobody waits for this one
-        } catch (const std::exception& e) {
-            const QString message = QString::fromStdString(e.what());
-            post([message](VolumeWorker* w) { emit w->failed(message); });
-        }
-    });
+        });
     thread_->start();
 }
 

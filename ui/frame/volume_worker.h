@@ -23,10 +23,10 @@ struct CertifiedVolume {
     double volume = 0; // the bounds' midpoint
     double lower = 0;
     double upper = 0;
-    double relError = 0; // the target: (upper - lower) / 2 <= relError * lower once certified
-    int depth = 0;       // the last pass's
-    double seconds = 0;  // since the work began
-    bool done = false;   // false: a pass on the way; true: the last one
+    double relError = 0;    // the target: (upper - lower) / 2 <= relError * lower once certified
+    int depth = 0;          // the last pass's
+    double seconds = 0;     // since the work began
+    bool done = false;      // false: a pass on the way; true: the last one
     bool certified = false; // done, and the bounds met the target
     std::string stopReason; // done but not certified: why (the budget, the deepest level)
 

@@ -88,6 +88,11 @@ void ViewWidget::detachHandle()
     dragger_->detach();
 }
 
+double ViewWidget::handleRadius() const
+{
+    return dragger_->radius();
+}
+
 void ViewWidget::placeHandle(const Vec3& centre)
 {
     dragger_->place(centre);

@@ -31,11 +31,14 @@ public:
     vtkGenericOpenGLRenderWindow* renderWindow() const { return renderWindow_; }
     Timeline* timeline() const { return timeline_; }
 
-    // The drag handle on the selected ball's centre; size is its radius in scene units.
+    // The drag handle on the selected ball's centre; size is its radius in scene units, made larger where it
+    // would be less than 18 px across on screen.
     void attachHandle(const Vec3& centre, double size);
     void detachHandle();
     // Follows an edit made elsewhere (the table, undo) without reporting a move.
     void placeHandle(const Vec3& centre);
+    // The handle's radius in scene units, as shown (tests).
+    double handleRadius() const;
 
 signals:
     // A click (not the end of a rotation) picked this ball or octree cell; -1 for empty space.

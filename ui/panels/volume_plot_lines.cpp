@@ -45,8 +45,8 @@ void addSets(const FrameSeries& s, size_t frame, const std::vector<uint32_t>& se
         return;
     for (size_t k = 0; k < shownSets.size() && k < kMostSets; ++k) {
         const uint32_t key = shownSets[k].balls.front();
-        PlotLine line{setName(shownSets[k], setOf, k), {}, setColour(panelSet(shownSets[k], setOf, k)), 1.5f,
-                      vtkPen::SOLID_LINE};
+        PlotLine line{
+            setName(shownSets[k], setOf, k), {}, setColour(panelSet(shownSets[k], setOf, k)), 1.5f, vtkPen::SOLID_LINE};
         for (const FrameResult& fr : s.preserved) {
             const bool there = key < fr.balls.size();
             line.y.push_back(there ? fr.sets[fr.balls[key].set].relativeError() * 100.0 : 0.0);
@@ -57,12 +57,11 @@ void addSets(const FrameSeries& s, size_t frame, const std::vector<uint32_t>& se
 
 } // namespace
 
-std::vector<PlotLine> plotLines(const FrameSeries& s, size_t frame, const std::vector<uint32_t>& setOf,
-                                PlotView view)
+std::vector<PlotLine> plotLines(const FrameSeries& s, size_t frame, const std::vector<uint32_t>& setOf, PlotView view)
 {
     const bool drift = view == PlotView::Drift;
-    PlotLine target{drift ? "target (0 %)" : "target (sum of sets)", {}, {0.1, 0.1, 0.1}, 2.0f, vtkPen::DASH_LINE,
-                    true};
+    PlotLine target{
+        drift ? "target (0 %)" : "target (sum of sets)", {}, {0.1, 0.1, 0.1}, 2.0f, vtkPen::DASH_LINE, true};
     PlotLine reached{std::string("reached, ") + toString(s.options.mode) + " preservation",
                      {},
                      {0.16, 0.42, 0.80},

@@ -1,5 +1,7 @@
 #include "ui/view/ball_dragger.h"
 
+#include "ui/view/vtk_building.h"
+
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkHandleWidget.h>
@@ -9,6 +11,8 @@
 #include <vtkRenderer.h>
 #include <vtkSphereHandleRepresentation.h>
 
+#include <algorithm>
+
 namespace mv::ui {
 
 struct BallDragger::Internals {
@@ -16,7 +20,23 @@ struct BallDragger::Internals {
     vtkNew<vtkSphereHandleRepresentation> handle;
     vtkNew<vtkCallbackCommand> moved;
     vtkNew<vtkCallbackCommand> ended;
+    vtkNew<vtkCallbackCommand> rendering;
+    vtkRenderer* renderer = nullptr;
+    double size = 0; // the radius asked for, in scene units
     bool placing = false;
+
+    // At least kHandlePixels across on screen however far the camera is, so that a mouse can take it.
+    void fitToScreen()
+    {
+        constexpr double kHandlePixels = 18.0;
+        if (!widget->GetEnabled())
+            return;
+        double p[3];
+        handle->GetWorldPosition(p);
+        const double r = std::max(size, 0.5 * kHandlePixels * worldPerPixel(renderer, Vec3(p[0], p[1], p[2])));
+        if (r != handle->GetSphereRadius())
+            handle->SetSphereRadius(r);
+    }
 };
 
 BallDragger::BallDragger(vtkRenderWindowInteractor* interactor, vtkRenderer* renderer)
@@ -44,6 +64,11 @@ BallDragger::BallDragger(vtkRenderWindowInteractor* interactor, vtkRenderer* ren
         if (me->onEnd)
             me->onEnd();
     });
+    d_->renderer = renderer;
+    d_->rendering->SetClientData(d_.get());
+    d_->rendering->SetCallback(
+        [](vtkObject*, unsigned long, void* d, void*) { static_cast<Internals*>(d)->fitToScreen(); });
+    renderer->AddObserver(vtkCommand::StartEvent, d_->rendering);
     d_->widget->AddObserver(vtkCommand::InteractionEvent, d_->moved);
     d_->widget->AddObserver(vtkCommand::EndInteractionEvent, d_->ended);
 }
@@ -52,14 +77,22 @@ BallDragger::~BallDragger()
 {
     d_->widget->EnabledOff();
     d_->widget->RemoveAllObservers();
+    d_->renderer->RemoveObserver(d_->rendering);
 }
 
 void BallDragger::attach(const Vec3& centre, double size)
 {
     d_->handle->SetHandleSize(8);
+    d_->size = size;
     d_->handle->SetSphereRadius(size);
     place(centre);
     d_->widget->EnabledOn();
+    d_->fitToScreen();
+}
+
+double BallDragger::radius() const
+{
+    return d_->handle->GetSphereRadius();
 }
 
 void BallDragger::detach()

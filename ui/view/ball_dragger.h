@@ -17,11 +17,13 @@ public:
     BallDragger(const BallDragger&) = delete;
     BallDragger& operator=(const BallDragger&) = delete;
 
-    // Shows the handle at the centre; size is the handle's radius in scene units.
+    // Shows the handle at the centre; size is the handle's radius in scene units, made larger where it would be
+    // less than 18 px across on screen (at every render: the camera may have moved).
     void attach(const Vec3& centre, double size);
     void detach();
     // Follows an edit made elsewhere (the table, undo) without reporting a move.
     void place(const Vec3& centre);
+    double radius() const;
 
     std::function<void(const Vec3&)> onMove; // during the drag, at each mouse move
     std::function<void()> onEnd;             // the drag finished (one undo step)

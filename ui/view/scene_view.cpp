@@ -366,9 +366,31 @@ void SceneView::render()
 
 int SceneView::pickBall(int x, int y) const
 {
-    // The balls are instanced glyphs, which a cell picker cannot see into: the mouse's ray against the
-    // spheres and capsules drawn, the nearest hit first.
+    // A click within kPickPixels of a drawn centre picks it, the centre nearest the eye among those, even
+    // inside the surface or an influence sphere: a centre is what a user aims at. Elsewhere the mouse's ray
+    // against the spheres and capsules drawn (instanced glyphs, which a cell picker cannot see into), the
+    // nearest hit first.
+    constexpr double kPickPixels = 8.0;
     vtkRenderer* r = d_->renderer;
+    const auto& balls = d_->snapshot.balls;
+    int best = -1;
+    if (d_->layers[Layer::Centres]) {
+        double nearestDepth = std::numeric_limits<double>::infinity();
+        for (size_t i = 0; i < balls.size(); ++i) {
+            const Vec3& c = balls[i].center;
+            r->SetWorldPoint(c.x(), c.y(), c.z(), 1.0);
+            r->WorldToDisplay();
+            const double* d = r->GetDisplayPoint();
+            if (std::hypot(d[0] - x, d[1] - y) <= kPickPixels && d[2] < nearestDepth) {
+                nearestDepth = d[2];
+                best = int(i);
+            }
+        }
+        if (best >= 0)
+            return best;
+    }
+    if (!d_->layers[Layer::Influence])
+        return -1;
     const auto world = [r](double x, double y, double depth) -> Vec3 {
         r->SetDisplayPoint(x, y, depth);
         r->DisplayToWorld();
@@ -377,21 +399,18 @@ int SceneView::pickBall(int x, int y) const
     };
     const Vec3 from = world(x, y, 0), to = world(x, y, 1);
     const Vec3 dir = (to - from).normalized();
-    const bool centres = d_->layers[Layer::Centres], influence = d_->layers[Layer::Influence];
-    int best = -1;
     double nearest = std::numeric_limits<double>::infinity();
-    const auto& balls = d_->snapshot.balls;
-    for (size_t i = 0; i < balls.size(); ++i) {
-        // A centre is small: it takes clicks a little around it.
-        const double t =
-            std::min(centres ? rayHit(from, dir, balls[i].center, 1.5 * d_->balls.centreRadius()) : nearest,
-                     influence ? rayHitRegion(from, dir, balls[i]) : nearest);
-        if (t < nearest) {
+    for (size_t i = 0; i < balls.size(); ++i)
+        if (const double t = rayHitRegion(from, dir, balls[i]); t < nearest) {
             nearest = t;
             best = int(i);
         }
-    }
     return best;
+}
+
+double SceneView::worldPerPixel(const Vec3& at) const
+{
+    return mv::ui::worldPerPixel(d_->renderer, at);
 }
 
 int SceneView::pickCell(int x, int y) const

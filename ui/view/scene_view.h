@@ -63,8 +63,11 @@ public:
     // Places the overlays for the window's size; a widget that renders on paint calls this first.
     void prepareRender();
 
-    // Index of the ball whose centre sphere or influence sphere is under the display position, or -1.
+    // Index of the ball whose drawn centre is within a few pixels of the display position (the nearest to the
+    // eye, even inside the surface), else whose drawn influence region the position's ray meets first, or -1.
     int pickBall(int x, int y) const;
+    // The world length one pixel of the view spans at a point (its depth), for sizes kept in pixels.
+    double worldPerPixel(const Vec3& at) const;
     // Index into the snapshot's octree cells of the visible cell under the display position, or -1.
     int pickCell(int x, int y) const;
 

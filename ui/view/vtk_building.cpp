@@ -1,5 +1,7 @@
 #include "ui/view/vtk_building.h"
 
+#include <vtkRenderer.h>
+
 #include <vtkActor.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -54,6 +56,19 @@ void pushColour(vtkUnsignedCharArray* a, const Rgb& c)
                                 static_cast<unsigned char>(std::lround(c[1] * 255)),
                                 static_cast<unsigned char>(std::lround(c[2] * 255))};
     a->InsertNextTypedTuple(v);
+}
+
+double worldPerPixel(vtkRenderer* renderer, const Vec3& at)
+{
+    renderer->SetWorldPoint(at.x(), at.y(), at.z(), 1.0);
+    renderer->WorldToDisplay();
+    const double* d = renderer->GetDisplayPoint();
+    const double dx = d[0], dy = d[1], dz = d[2];
+    renderer->SetDisplayPoint(dx + 1.0, dy, dz);
+    renderer->DisplayToWorld();
+    const double* p = renderer->GetWorldPoint();
+    const Vec3 next = Vec3(p[0], p[1], p[2]) / (p[3] != 0 ? p[3] : 1.0);
+    return (next - at).norm();
 }
 
 } // namespace mv::ui

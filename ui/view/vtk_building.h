@@ -1,10 +1,12 @@
 #pragma once
+#include "scene/scene.h"
 #include "ui/view/palette.h"
 
 #include <vtkSmartPointer.h>
 
 class vtkActor;
 class vtkPolyData;
+class vtkRenderer;
 class vtkUnsignedCharArray;
 
 // Small VTK building blocks the view's layers share.
@@ -20,5 +22,7 @@ void setPolyInputColoured(vtkActor* actor, vtkPolyData* data);
 // An RGB array of unsigned chars, filled by pushColour.
 vtkSmartPointer<vtkUnsignedCharArray> colourArray(const char* name);
 void pushColour(vtkUnsignedCharArray* array, const Rgb& colour);
+// The world length one pixel of the renderer spans at a point (its depth), for sizes kept in pixels.
+double worldPerPixel(vtkRenderer* renderer, const Vec3& at);
 
 } // namespace mv::ui

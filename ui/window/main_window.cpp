@@ -187,37 +187,6 @@ void MainWindow::connectSeries()
     });
 }
 
-bool MainWindow::VolumeInputs::operator==(const VolumeInputs& o) const
-{
-    const auto sameBall = [](const Ball& a, const Ball& b) {
-        return a.center == b.center && a.radius == b.radius && a.density == b.density && a.axis == b.axis;
-    };
-    return kernel == o.kernel && threshold == o.threshold && criterion == o.criterion && relError == o.relError &&
-           std::equal(balls.begin(), balls.end(), o.balls.begin(), o.balls.end(), sameBall);
-}
-
-void MainWindow::certifyVolume()
-{
-    VolumeInputs inputs{snapshot_.balls, scene_.kernel, scene_.threshold, parameters_.subdivision.criterion,
-                        parameters_.relError};
-    if (lastCertified_ && lastCertified_->first == inputs) {
-        stopVolume();
-        volume_ = lastCertified_->second;
-        status_->showVolume(volume_);
-        return;
-    }
-    if (volumeInputs_ && *volumeInputs_ == inputs && volumeWorker_->running()) {
-        status_->showVolume(volume_);
-        return;
-    }
-    volume_ = CertifiedVolume{};
-    status_->volumeStarted(parameters_.relError);
-    SubdivisionOptions options;
-    options.criterion = inputs.criterion;
-    volumeWorker_->start(inputs.balls, inputs.kernel, inputs.threshold, options, inputs.relError);
-    volumeInputs_ = std::move(inputs);
-}
-
 void MainWindow::setBatch(bool batch)
 {
     batch_ = batch;
@@ -340,14 +309,6 @@ void MainWindow::refresh()
         certifyVolume();
 }
 
-void MainWindow::stopVolume()
-{
-    volumeWorker_->cancel();
-    volumeInputs_.reset();
-    if (std::exchange(seriesAfterVolume_, false))
-        startSeries();
-}
-
 void MainWindow::computeFrame()
 {
     shownResult_ = nullptr;
@@ -463,12 +424,6 @@ void MainWindow::startSeries()
     progress_->started(scene_.animation.frames);
     panels_.plot->computing(0, scene_.animation.frames);
     worker_->start(scene_, preserveOptionsFor(scene_, parameters_));
-}
-
-bool MainWindow::backgroundWorkRunning() const
-{
-    return (volumeInputs_ && volumeWorker_->running()) || worker_->running() || seriesAfterVolume_ ||
-           seriesTimer_->isActive();
 }
 
 bool MainWindow::previewing() const

@@ -88,6 +88,13 @@ void MainWindow::adoptScene(Scene scene, const QString& path)
     // A section chosen for the last scene would cut this one where nobody asked: each scene opens whole.
     panels_.octree->setSection(SectionPlane{});
     view_.setSection(SectionPlane{});
+    // So are the subdivision's settings: the last scene's depth or criterion would change this one's picture
+    // unasked. What the window draws and the mesh resolution stay the user's.
+    ViewParameters fresh;
+    fresh.surface = parameters_.surface;
+    fresh.meshResolution = parameters_.meshResolution;
+    parameters_ = fresh;
+    panels_.parameters->setViewParameters(parameters_);
     startSeries();
     panels_.parameters->setScene(scene_);
     timeline_->setFrameCount(scene_.animation.frames);
