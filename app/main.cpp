@@ -1,9 +1,11 @@
 // metavol: the one executable. Subcommands as in docs/cli.md; with no arguments, the window.
 #include "commands.h"
 #include "error.h"
+#include "version.h"
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -99,6 +101,27 @@ int runParsed(const Commands& commands)
     return kExitFailure;
 }
 
+// `metavol FILE`, as `paraview FILE` and `blender FILE` do: a first argument that is no subcommand nor option
+// but names a file opens it (in the window; without one, its volume). The arguments with that subcommand put in.
+std::vector<std::string> withFileCommand(int argc, char** argv, const CLI::App& app)
+{
+    std::vector<std::string> args(argv, argv + argc);
+    if (argc < 2 || argv[1][0] == '-')
+        return args;
+    for (const CLI::App* sub : app.get_subcommands({}))
+        if (sub->get_name() == argv[1])
+            return args;
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(argv[1], ec)) {
+#ifdef METAVOL_WITH_GUI
+        args.insert(args.begin() + 1, "gui");
+#else
+        args.insert(args.begin() + 1, "volume");
+#endif
+    }
+    return args;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -108,13 +131,18 @@ int main(int argc, char** argv)
         return runDefault(argc, argv);
 
     CLI::App app{"MetaVol: volume-preserving metaball liquids (Tong, Kaneda and Yamashita 2002)", "metavol"};
-    app.require_subcommand(1);
+    app.require_subcommand(0, 1);
     app.set_help_all_flag("--help-all", "help for every subcommand");
+    bool version = false;
+    app.add_flag("--version", version, "print the version and exit");
+    app.footer("metavol SCENE.json, with no subcommand, opens the scene as metavol gui SCENE.json does.");
     const Commands commands = addCommands(app);
-    if (argv[1][0] != '-' && !knownSubcommand(app, argv[1]))
+    std::vector<std::string> args = withFileCommand(argc, argv, app);
+    if (args[1][0] != '-' && !knownSubcommand(app, args[1]))
         return kExitBadInput;
     try {
-        app.parse(argc, argv);
+        std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);
+        app.parse(reversed);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
@@ -125,5 +153,14 @@ int main(int argc, char** argv)
         return kExitBadInput;
     }
 
+    if (version) {
+        std::cout << "metavol " << mv::kVersion << "\n";
+        return 0;
+    }
+    if (app.get_subcommands().empty()) {
+        std::cerr << "metavol: a subcommand is required\n";
+        std::cerr << "Run 'metavol --help' for the subcommands, 'metavol SUBCOMMAND --help' for their options.\n";
+        return kExitBadInput;
+    }
     return runParsed(commands);
 }

@@ -13,6 +13,8 @@ target_link_libraries(metavol_core
   PUBLIC Eigen3::Eigen TBB::tbb Boost::headers
   PRIVATE nlohmann_json::nlohmann_json metavol_warnings)
 set_target_properties(metavol_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The one place the version is written: the project's, read by version.h.
+target_compile_definitions(metavol_core PUBLIC METAVOL_VERSION="${PROJECT_VERSION}")
 
 if(METAVOL_MESH)
   add_subdirectory(mesh)

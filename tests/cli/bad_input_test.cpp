@@ -551,3 +551,35 @@ TEST(BadInputLimits, TenMillionBallsAreRefusedByTheFileSize)
 
 } // namespace
 } // namespace mv::test
+
+namespace mv::test {
+namespace {
+
+// The conventions of desktop programs: --version, and a scene file as the only argument opens it.
+TEST(Conventions, VersionPrintsTheProjectsVersion)
+{
+    const RunResult r = runMetavol({"--version"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.out, std::string("metavol ") + METAVOL_VERSION + "\n");
+}
+
+TEST(Conventions, ASceneFileAloneOpensItAsGuiDoes)
+{
+    // Without a display the window cannot open: the same message as `metavol gui FILE`, which shows the file was
+    // taken as the scene to open, not refused as a subcommand.
+    const std::vector<std::string> noDisplay{"DISPLAY=", "WAYLAND_DISPLAY=", "QT_QPA_PLATFORM="};
+    const RunResult alone = runMetavol({data("drops-38.json")}, noDisplay);
+    if (!hasSubcommand("gui")) {
+        EXPECT_EQ(alone.exitCode, 0) << alone.err; // no window in this build: its volume
+        return;
+    }
+    const RunResult gui = runMetavol({"gui", data("drops-38.json")}, noDisplay);
+    EXPECT_EQ(alone.exitCode, gui.exitCode);
+    EXPECT_EQ(alone.err, gui.err);
+    EXPECT_NE(alone.err.find("no display"), std::string::npos) << alone.err;
+    // A name that is no file is still an unknown subcommand.
+    EXPECT_EQ(runMetavol({"no-such-scene.json"}).exitCode, 2);
+}
+
+} // namespace
+} // namespace mv::test

@@ -1,5 +1,7 @@
 #include "ui/window/window_menus.h"
 
+#include "version.h"
+
 #include "ui/frame/frame_snapshot.h"
 #include "ui/view/layer.h"
 #include "ui/window/export_controller.h"
@@ -163,7 +165,8 @@ void WindowMenus::createHelpMenu()
     keys->setShortcut(QKeySequence(Qt::Key_F1));
     help->addAction("&About MetaVol", &window_, [this] {
         QMessageBox::about(&window_, "About MetaVol",
-                           "<b>MetaVol</b><br>Volume-preserving metaball liquids after Tong, Kaneda and Yamashita, "
+                           QString("<b>MetaVol %1</b><br>").arg(kVersion) +
+                               "Volume-preserving metaball liquids after Tong, Kaneda and Yamashita, "
                            "<i>The Visual Computer</i> 2002.<br><br>Help > Mouse and keys (F1) lists what the "
                            "mouse and the keys do.");
     });
