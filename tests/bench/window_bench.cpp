@@ -2,7 +2,8 @@
 // copy of blob-1000 (every 100th ball moving, for playback: the bundled one has one frame) and cloud-10k.
 // Under xvfb-run, per scene and window size (a laptop's or projector's 1280 x 720, and 1500 x 950): the time
 // from opening the file to the first picture, the drag rate (a ball moved through the mouse's path: edit,
-// re-solve, preview snapshot, render) and the playback rate once the preserved series is computed (the Play
+// re-solve, preview snapshot, render), the time until the status bar's V is certified and its interval's
+// relative width, and the playback rate once the preserved series is computed (the Play
 // button at its fastest speed: each frame's preview and render). The machine's load average is printed
 // beside, since other work on a 2-core machine lowers every rate.
 //   xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/metavol_window_bench [--steps N] [--size WxH ...]
@@ -45,6 +46,8 @@ struct Row {
     QSize window;
     size_t balls = 0;
     double firstPicture = 0; // s
+    double certified = -1;   // s from opening to the status bar's certified interval; -1: not certified
+    double width = 0;        // that interval's relative width, (upper - lower) / lower
     double drag = 0;         // updates/s
     double playback = -1;    // frames/s; -1: the scene has one frame, nothing to play
 };
@@ -84,6 +87,18 @@ Row measure(const QString& path, int steps, QSize size)
     window.view().render();
     row.firstPicture = clock.nsecsElapsed() * 1e-9;
     row.balls = window.snapshot().balls.size();
+    {
+        QEventLoop poll;
+        while (!window.certifiedVolume().done && clock.elapsed() < kSeriesWaitMs) {
+            QTimer::singleShot(5, &poll, &QEventLoop::quit);
+            poll.exec();
+        }
+        const mv::ui::CertifiedVolume& v = window.certifiedVolume();
+        if (v.certified) {
+            row.certified = clock.nsecsElapsed() * 1e-9;
+            row.width = v.lower > 0 ? (v.upper - v.lower) / v.lower : 0;
+        }
+    }
     waitForSeries(window);
     row.drag = mv::ui::measureDragRate(window, 5, steps);
     waitForSeries(window); // the drag's edit starts the series again
@@ -149,8 +164,8 @@ int main(int argc, char** argv)
     }
     if (sizes.empty())
         sizes = {QSize(1280, 720), QSize(1500, 950)};
-    std::printf("%-17s %6s %10s %14s %18s %20s %6s\n", "scene", "balls", "window", "first picture", "drag (updates/s)",
-                "playback (frames/s)", "load");
+    std::printf("%-17s %6s %10s %14s %14s %10s %18s %20s %6s\n", "scene", "balls", "window", "first picture",
+                "certified V", "its width", "drag (updates/s)", "playback (frames/s)", "load");
     for (const QString& s : scenes)
         for (const QSize& size : sizes) {
             const QString before = loadAverage();
@@ -158,8 +173,9 @@ int main(int argc, char** argv)
             const std::string playback =
                 r.playback < 0 ? "(one frame)" : QString::number(r.playback, 'f', 1).toStdString();
             const std::string window = QString("%1x%2").arg(r.window.width()).arg(r.window.height()).toStdString();
-            std::printf("%-17s %6zu %10s %12.2f s %18.1f %20s %6s\n", r.scene.c_str(), r.balls, window.c_str(),
-                        r.firstPicture, r.drag, playback.c_str(), (before + "-" + loadAverage()).toStdString().c_str());
+            std::printf("%-17s %6zu %10s %12.2f s %12.2f s %10.1e %18.1f %20s %6s\n", r.scene.c_str(), r.balls,
+                        window.c_str(), r.firstPicture, r.certified, r.width, r.drag, playback.c_str(),
+                        (before + "-" + loadAverage()).toStdString().c_str());
             std::fflush(stdout);
         }
     return 0;

@@ -46,3 +46,31 @@ TEST(BallsPanel, ShowsACapsulesHalfAxisOnlyInFramesWithCapsules)
 
 } // namespace
 } // namespace mv::ui
+
+namespace mv::ui {
+namespace {
+
+// A large table (past the size that is fitted to every row) widens to the rows in view when a preserved frame
+// gives R and q more digits: a drag used to leave them cut to "1…".
+TEST(BallsPanel, ALargeTablesColumnsWidenToTheDigitsOfTheRowsInView)
+{
+    test::ensureApplication();
+    BallsPanel panel;
+    panel.resize(500, 400);
+    panel.show();
+    std::vector<Ball> balls(300, ballAt(Vec3::Zero()));
+    panel.setSnapshot(frameOf(balls));
+    for (Ball& b : balls) {
+        b.radius = 1.23456789;
+        b.density = 0.987654321;
+    }
+    panel.setSnapshot(frameOf(balls));
+    QTableWidget* table = panel.table();
+    const QFontMetrics metrics(table->font());
+    for (int column : {BallsPanel::Radius, BallsPanel::Density})
+        EXPECT_GE(table->columnWidth(column), metrics.horizontalAdvance(table->item(0, column)->text()))
+            << table->item(0, column)->text().toStdString();
+}
+
+} // namespace
+} // namespace mv::ui

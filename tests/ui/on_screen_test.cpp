@@ -186,8 +186,8 @@ TEST_F(OnScreen, TheStatusBarsFiguresAreWholeAndTrue)
         EXPECT_TRUE(screen.contains(shown)) << "off screen: " << label->text().toStdString() << " at " << text(shown);
     }
     const CertifiedVolume& v = window->certifiedVolume();
-    ASSERT_TRUE(v.certified) << v.stopReason;
     const QString volume = window->findChild<QLabel*>("statusVolume")->text();
+    ASSERT_TRUE(v.certified) << v.stopReason << volume.toStdString();
     const std::vector<double> vlu = numbersIn(volume);
     ASSERT_EQ(vlu.size(), 3u) << volume.toStdString();
     EXPECT_NEAR(vlu[0], v.volume, 1e-5 * v.volume) << volume.toStdString();

@@ -75,8 +75,12 @@ void SeriesWorker::start(const Scene& scene, const PreserveOptions& options, uin
 
 void SeriesWorker::cancel()
 {
-    if (meter_)
-        meter_->requestStop();
+    if (!meter_ || meter_->stopRequested())
+        return;
+    meter_->requestStop();
+    ++generation_; // what the stopped run posted before it saw the stop is dropped: it says so here instead
+    if (running())
+        emit cancelled();
 }
 
 bool SeriesWorker::running() const

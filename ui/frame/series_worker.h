@@ -32,6 +32,7 @@ public:
     // Runs the scene with these options, and with mode none for comparison, within termBudget kernel terms
     // for both (past it, failed() says so, naming the budget).
     void start(const Scene& scene, const PreserveOptions& options, uint64_t termBudget = kDefaultTermBudget);
+    // Stops the run in progress: nothing more of it arrives but cancelled(), at once.
     void cancel();
     bool running() const;
     // Blocks until the run in progress ends (tests, shutdown).

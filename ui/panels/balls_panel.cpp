@@ -2,6 +2,7 @@
 
 #include "ui/view/palette.h"
 
+#include <QFontMetrics>
 #include <QHeaderView>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -109,10 +110,31 @@ void BallsPanel::setSnapshot(const FrameSnapshot& snapshot, const std::vector<do
         if (capsules)
             showAxis(r, b);
     }
-    // Adjusted R and q have more digits than the file's; small tables follow them.
+    // Adjusted R and q have more digits than the file's; small tables follow them, large ones widen to the rows
+    // in view (a whole pass over thousands of rows at every drag step would cost more than the step).
     if (reshaped || rows <= 200)
         table_->resizeColumnsToContents();
+    else
+        widenToRowsInView();
     filling_ = false;
+}
+
+void BallsPanel::widenToRowsInView()
+{
+    const int first = std::max(0, table_->rowAt(0));
+    int last = table_->rowAt(table_->viewport()->height() - 1);
+    if (last < 0)
+        last = std::min(table_->rowCount() - 1, first + 50);
+    const QFontMetrics metrics(table_->font());
+    constexpr int kPadding = 14; // the cell's margins and grid line
+    for (int c = 0; c < table_->columnCount() - 1; ++c) {
+        int widest = 0;
+        for (int r = first; r <= last; ++r)
+            if (const QTableWidgetItem* item = table_->item(r, c))
+                widest = std::max(widest, metrics.horizontalAdvance(item->text()) + kPadding);
+        if (widest > table_->columnWidth(c))
+            table_->setColumnWidth(c, widest);
+    }
 }
 
 // The segment is centre +- axis; it moves with the centre and does not turn (not editable here).

@@ -31,6 +31,8 @@ signals:
 
 private:
     void showAxis(int row, const Ball& ball);
+    // Widens (never narrows) each column to the texts of the rows in view.
+    void widenToRowsInView();
 
     QTableWidget* table_;
     bool filling_ = false;

@@ -181,6 +181,7 @@ void MainWindow::connectSeries()
             startSeries();
     });
     connect(volumeWorker_, &VolumeWorker::failed, this, [this](const QString& message) {
+        volumeInputs_.reset();
         status_->volumeFailed(message);
         if (std::exchange(seriesAfterVolume_, false))
             startSeries();
@@ -417,7 +418,7 @@ void MainWindow::startSeries()
 {
     if (scene_.balls.empty())
         return;
-    if (volumeInputs_ && volumeWorker_->running()) {
+    if (volumeInputs_) {
         seriesAfterVolume_ = true;
         return;
     }

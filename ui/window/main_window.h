@@ -175,7 +175,7 @@ private:
         double relError = 0;
         bool operator==(const VolumeInputs&) const;
     };
-    std::optional<VolumeInputs> volumeInputs_; // of the last start
+    std::optional<VolumeInputs> volumeInputs_; // of the measurement wanted, until its last report or its stop
     // The last measurement that finished: a frame shown again (a step back and forth) is not measured again.
     std::optional<std::pair<VolumeInputs, CertifiedVolume>> lastCertified_;
     bool seriesAfterVolume_ = false; // the series waits for the certified volume: both use every core

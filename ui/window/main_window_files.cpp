@@ -83,6 +83,7 @@ void MainWindow::adoptScene(Scene scene, const QString& path)
     selectCell(-1);
     undo_->clear();
     series_.reset();
+    worker_->cancel(); // the last scene's frames: they would be taken for this one's
     drag_.forget();
     panels_.plot->clear();
     // A section chosen for the last scene would cut this one where nobody asked: each scene opens whole.
@@ -95,11 +96,11 @@ void MainWindow::adoptScene(Scene scene, const QString& path)
     fresh.meshResolution = parameters_.meshResolution;
     parameters_ = fresh;
     panels_.parameters->setViewParameters(parameters_);
-    startSeries();
     panels_.parameters->setScene(scene_);
     timeline_->setFrameCount(scene_.animation.frames);
     timeline_->showFrame(0);
     refresh();
+    startSeries(); // after the frame's certified volume has started, which it waits for
     view_.resetCamera();
     redraw();
     updateTitle();

@@ -29,7 +29,7 @@ void MainWindow::certifyVolume()
         status_->showVolume(volume_);
         return;
     }
-    if (volumeInputs_ && *volumeInputs_ == inputs && volumeWorker_->running()) {
+    if (volumeInputs_ && *volumeInputs_ == inputs) {
         status_->showVolume(volume_);
         return;
     }
@@ -51,8 +51,7 @@ void MainWindow::stopVolume()
 
 bool MainWindow::backgroundWorkRunning() const
 {
-    return (volumeInputs_ && volumeWorker_->running()) || worker_->running() || seriesAfterVolume_ ||
-           seriesTimer_->isActive();
+    return volumeInputs_.has_value() || worker_->running() || seriesAfterVolume_ || seriesTimer_->isActive();
 }
 
 } // namespace mv::ui

@@ -167,8 +167,8 @@ void WindowMenus::createHelpMenu()
         QMessageBox::about(&window_, "About MetaVol",
                            QString("<b>MetaVol %1</b><br>").arg(kVersion) +
                                "Volume-preserving metaball liquids after Tong, Kaneda and Yamashita, "
-                           "<i>The Visual Computer</i> 2002.<br><br>Help > Mouse and keys (F1) lists what the "
-                           "mouse and the keys do.");
+                               "<i>The Visual Computer</i> 2002.<br><br>Help > Mouse and keys (F1) lists what the "
+                               "mouse and the keys do.");
     });
 }
 
