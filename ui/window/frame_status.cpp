@@ -21,13 +21,24 @@ const QString kVolumeTip =
     "width is the parameters' Volume \u00b1 (as metavol volume --certified --rel-error). V is their midpoint. The "
     "octree depth only draws the picture.";
 
-// Bounds with the digits that tell them apart and no more: one past the first digit where they differ.
+// v rounded down (up) to `digits` significant digits, so that a shown interval still holds what the bounds hold.
+double roundedOutward(double v, int digits, bool up)
+{
+    if (v == 0 || !std::isfinite(v))
+        return v;
+    const double step = std::pow(10.0, std::floor(std::log10(std::abs(v))) - digits + 1);
+    return (up ? std::ceil(v / step) : std::floor(v / step)) * step;
+}
+
+// Bounds with the digits that tell them apart, two past the first digit where they differ, rounded outward.
 QString interval(double lower, double upper)
 {
     const double scale = std::max(std::abs(lower), std::abs(upper));
     const double width = scale > 0 ? (upper - lower) / scale : 1.0;
-    const int digits = width > 0 ? std::clamp(int(std::ceil(-std::log10(width))) + 1, 3, 6) : 6;
-    return QString("[%1, %2]").arg(humanText(lower, digits), humanText(upper, digits));
+    const int digits = width > 0 ? std::clamp(int(std::ceil(-std::log10(width))) + 2, 3, 8) : 8;
+    return QString("[%1, %2]")
+        .arg(humanText(roundedOutward(lower, digits, false), digits),
+             humanText(roundedOutward(upper, digits, true), digits));
 }
 
 QString signedText(double v)

@@ -104,7 +104,9 @@ int runBatch(MainWindow& window, const GuiOptions& options, QDockWidget* shown)
     settle(kSettleMs);
     window.setFrame(options.frame == 0 ? 1 : 0); // a frame change re-renders every view at its size
     window.setFrame(options.frame);
-    QApplication::processEvents();
+    if (options.waitForSeries)
+        waitForBackgroundWork(window); // the shown frame's certified volume
+    settle(kSettleMs);                 // the status bar's layout follows its last text
     window.setQuietErrors(true);
     const QString path = QString::fromStdString(options.screenshotPath);
     if (!window.exports().widgetScreenshotTo(shown ? static_cast<QWidget*>(shown) : &window, path)) {
