@@ -11,6 +11,7 @@
 #include "io/atomic_file.h"
 #include "preserve/animation.h"
 #include "preserve/frame_csv.h"
+#include "scene/npy_file.h"
 #ifdef METAVOL_WITH_MESH
 #include "mesh/frame_series_exporter.h"
 #endif
@@ -45,6 +46,7 @@ struct AnimateOptions {
     double latticeRelError = 0;
     std::string csvPath;
     std::string paramsPath;
+    std::string positionsPath;  // --positions: every ball's centre at every frame, from a .npy
     std::string exportDir;      // --export: one mesh per frame and a ParaView time series
     int exportResolution = 128; // cells along the longest axis of each frame's grid
     double termBudget = double(kDefaultTermBudget);
@@ -112,7 +114,9 @@ void exportFrame(FrameSeriesExporter& exporter, const FrameResult& f, const Pres
 int run(const AnimateOptions& o)
 {
     ThreadLimit limit(o.common.threads);
-    const Scene scene = loadScene(o.common); // before the job: its progress counts kernel terms, not parsing
+    Scene scene = loadScene(o.common); // before the job: its progress counts kernel terms, not parsing
+    if (!o.positionsPath.empty())
+        usePositions(scene, readPositionsNpy(o.positionsPath), o.positionsPath);
     MeteredJob job(o.termBudget, "animate", o.quiet);
     PreserveOptions options = optionsFrom(o, scene);
     options.meter = &job.meter;
@@ -211,6 +215,9 @@ Action addAnimateCommand(CLI::App& app)
                     "choose the lattice by refining frame 0 to this estimated relative error (default: a sixth of the "
                     "tolerance, so that each set's true volume stays within the tolerance)")
         ->check(positiveNumber());
+    cmd->add_option("--positions", o->positionsPath,
+                    "every ball's centre at every frame from a NumPy .npy of shape (frames, balls, 3), float32 or "
+                    "float64, as numpy.save writes a simulation's positions; replaces the scene's tracks and frames");
     cmd->add_option("--csv", o->csvPath,
                     "per frame and set: frame,set,balls,target,volume,rel_error,mu,evaluations,seconds");
     cmd->add_option("--params", o->paramsPath,

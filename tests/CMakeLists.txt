@@ -137,3 +137,29 @@ if(TARGET metavol_ui)
     set_tests_properties(ui_on_screen_${size} PROPERTIES LABELS ui TIMEOUT 120)
   endforeach()
 endif()
+
+# The Python module's tests (pytest), one ctest per file, with the built module first on the path and the built
+# metavol to compare against; and the example notebook, run as a teacher would. Label python.
+if(TARGET metavol_python)
+  set(METAVOL_PYTHON_TEST_ENV "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "METAVOL_EXE=$<TARGET_FILE:metavol>"
+    "PYTHONDONTWRITEBYTECODE=1" "MPLBACKEND=Agg")
+  file(GLOB METAVOL_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file ${METAVOL_PYTHON_TESTS})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME python_${test_name}
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python_${test_name} PROPERTIES LABELS python TIMEOUT 180
+      ENVIRONMENT "${METAVOL_PYTHON_TEST_ENV}")
+  endforeach()
+  find_program(METAVOL_NBCONVERT jupyter-nbconvert)
+  if(METAVOL_NBCONVERT)
+    add_test(NAME python_notebook
+      COMMAND ${METAVOL_NBCONVERT} --to notebook --execute --ExecutePreprocessor.timeout=120
+              --output-dir ${CMAKE_CURRENT_BINARY_DIR}/notebook ${PROJECT_SOURCE_DIR}/docs/examples/notebook.ipynb
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/docs/examples)
+    set_tests_properties(python_notebook PROPERTIES LABELS python TIMEOUT 180 ENVIRONMENT "${METAVOL_PYTHON_TEST_ENV}")
+  else()
+    message(STATUS "jupyter-nbconvert not found: the example notebook's test is left out (apt install jupyter-nbconvert)")
+  endif()
+endif()

@@ -1,5 +1,7 @@
 #include "scene/scene.h"
 
+#include "error.h"
+
 #include <algorithm>
 
 namespace mv {
@@ -39,10 +41,33 @@ bool Scene::hasCapsules() const
 std::vector<Ball> Scene::ballsAtFrame(int frame) const
 {
     std::vector<Ball> result = balls;
+    if (const auto& p = animation.positions) {
+        const size_t k = std::min(size_t(std::max(frame, 0)), p->frames() - 1);
+        for (size_t i = 0; i < result.size(); ++i)
+            result[i].center = p->center(k, i);
+        return result;
+    }
     for (const Track& track : animation.tracks)
         if (!track.keys.empty())
             result[size_t(track.ball)].center = centerOnTrack(track, frame);
     return result;
+}
+
+} // namespace mv
+
+namespace mv {
+
+void usePositions(Scene& scene, std::shared_ptr<const ParticlePositions> positions, const std::string& name)
+{
+    if (positions->balls() != scene.balls.size())
+        throw InputError(name + ": holds " + std::to_string(positions->balls()) + " balls per frame (shape (" +
+                         std::to_string(positions->frames()) + ", " + std::to_string(positions->balls()) +
+                         ", 3)), the scene has " + std::to_string(scene.balls.size()));
+    if (const auto bad = positions->firstBadValue())
+        throw InputError(name + *bad);
+    scene.animation.frames = int(positions->frames());
+    scene.animation.tracks.clear();
+    scene.animation.positions = std::move(positions);
 }
 
 } // namespace mv

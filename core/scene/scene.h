@@ -1,6 +1,9 @@
 #pragma once
 #include "enum_names.h"
+#include "scene/particle_positions.h"
+
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,6 +41,9 @@ struct Track {
 struct Animation {
     int frames = 1; // frame 0 is the scene as written
     std::vector<Track> tracks;
+    // Every ball's centre at every frame, from a simulation, instead of tracks; nullptr for none. Shared, not
+    // copied, between copies of the scene. A scene with positions has no tracks and positions->frames() frames.
+    std::shared_ptr<const ParticlePositions> positions;
 };
 
 enum class PreserveMode { None, Global, Local };
@@ -65,9 +71,15 @@ struct Scene {
 
     // Whether some ball is a capsule: such a scene is written as version 2.
     bool hasCapsules() const;
-    // Centres of every ball at a frame, from the tracks (frame 0 is not always the file's centres:
-    // a track's first key wins).
+    // Centres of every ball at a frame, from the positions or else the tracks (frame 0 is not always the file's
+    // centres: a track's first key wins). Past the positions' last frame the balls hold its centres.
     std::vector<Ball> ballsAtFrame(int frame) const;
 };
+
+// Gives the scene's balls their centres from positions at every frame, in place of its tracks; the scene then
+// has positions->frames() frames. Throws InputError "NAME: reason" when the array holds another number of
+// balls than the scene, or "NAME[frame, ball, axis]: reason" for a value no centre may have (numberProblem);
+// `name` stands for the array (a file, "positions").
+void usePositions(Scene& scene, std::shared_ptr<const ParticlePositions> positions, const std::string& name);
 
 } // namespace mv

@@ -7,12 +7,14 @@
 #include "error.h"
 #include "field/kernel.h"
 #include "io/atomic_file.h"
+#include "scene/npy_file.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cctype>
 #include <climits>
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 namespace mv {
@@ -151,9 +153,8 @@ void readBalls(const Reader& r, const json& doc, long long version, Scene& scene
                 r.fail(path + ".axis", "a capsule's axis needs \"version\": 2 (this file says version " +
                                            std::to_string(version) + ")");
             ball.axis = r.point(*a, path + ".axis");
-            // 1 / |a|^2 must stay a finite double; a zero axis is an ordinary ball.
-            if (ball.isCapsule() && !(ball.axis.norm() >= kMinPositive))
-                r.fail(path + ".axis", "must be [0, 0, 0] or at least " + human(kMinPositive) + " long");
+            if (const std::string problem = axisProblem(ball.axis); !problem.empty())
+                r.fail(path + ".axis", problem);
         }
         scene.balls.push_back(ball);
     }
@@ -177,11 +178,10 @@ Track readTrack(const Reader& r, const json& t, const std::string& path, size_t 
         r.expectObject(keys[k], kp);
         TrackKey key;
         const long long frame = r.integer(r.require(keys[k], kp, "frame"), kp + ".frame");
-        if (frame < 0 || frame > 100'000'000)
-            r.fail(kp + ".frame", "must be between 0 and 100000000, got " + std::to_string(frame));
-        if (!track.keys.empty() && frame <= track.keys.back().frame)
-            r.fail(kp + ".frame", "frames must be strictly increasing: " + std::to_string(frame) + " follows " +
-                                      std::to_string(track.keys.back().frame));
+        const std::optional<int> previous =
+            track.keys.empty() ? std::nullopt : std::optional<int>(track.keys.back().frame);
+        if (const std::string problem = keyFrameProblem(frame, previous); !problem.empty())
+            r.fail(kp + ".frame", problem);
         key.frame = int(frame);
         key.center = r.point(r.require(keys[k], kp, "center"), kp + ".center");
         track.keys.push_back(key);
@@ -189,17 +189,38 @@ Track readTrack(const Reader& r, const json& t, const std::string& path, size_t 
     return track;
 }
 
-void readAnimation(const Reader& r, const json& doc, Scene& scene)
+// animation.positions: a .npy beside the scene (a relative path is the scene file's folder's), read in place.
+void readPositions(const Reader& r, const json& a, const std::string& source, Scene& scene)
+{
+    const std::string spelled = r.string(a["positions"], "animation.positions");
+    if (a.contains("tracks"))
+        r.fail("animation.tracks", "a scene with positions has no tracks: the positions place every ball");
+    std::filesystem::path file(spelled);
+    if (file.is_relative())
+        file = std::filesystem::path(source).parent_path() / file;
+    try {
+        usePositions(scene, readPositionsNpy(file.string()), file.string());
+    } catch (const InputError& e) {
+        r.fail("animation.positions", e.what());
+    }
+    if (auto f = a.find("frames"); f != a.end() && r.integer(*f, "animation.frames") != scene.animation.frames)
+        r.fail("animation.frames",
+               "is " + f->dump() + ", but the positions hold " + std::to_string(scene.animation.frames) + " frames");
+}
+
+void readAnimation(const Reader& r, const json& doc, const std::string& source, Scene& scene)
 {
     auto it = doc.find("animation");
     if (it == doc.end())
         return;
     const json& a = *it;
     r.expectObject(a, "animation");
+    if (a.contains("positions"))
+        return readPositions(r, a, source, scene);
     if (auto f = a.find("frames"); f != a.end()) {
         const long long frames = r.integer(*f, "animation.frames");
-        if (frames < 1 || frames > 100'000'000)
-            r.fail("animation.frames", "must be an integer >= 1 (and at most 100000000), got " + f->dump());
+        if (const std::string problem = frameCountProblem(frames); !problem.empty())
+            r.fail("animation.frames", problem + ", got " + f->dump());
         scene.animation.frames = int(frames);
     }
     if (auto t = a.find("tracks"); t != a.end()) {
@@ -272,9 +293,31 @@ Scene parseScene(const std::string& text, const std::string& sourceName)
         r.fail("kernel", "unknown kernel \"" + scene.kernel + "\" (known: " + kernelNames() + ")");
     scene.threshold = r.positive(r.require(doc, "", "threshold"), "threshold");
     readBalls(r, doc, version, scene);
-    readAnimation(r, doc, scene);
+    readAnimation(r, doc, sourceName, scene);
     readPreserve(r, doc, scene);
     return scene;
+}
+
+std::string frameCountProblem(long long frames)
+{
+    return frames < 1 || frames > kMaxFrames ? "must be an integer >= 1 (and at most 100000000)" : "";
+}
+
+std::string keyFrameProblem(long long frame, std::optional<int> previous)
+{
+    if (frame < 0 || frame > kMaxFrames)
+        return "must be between 0 and 100000000, got " + std::to_string(frame);
+    if (previous && frame <= *previous)
+        return "frames must be strictly increasing: " + std::to_string(frame) + " follows " + std::to_string(*previous);
+    return {};
+}
+
+std::string axisProblem(const Vec3& axis)
+{
+    // 1 / |a|^2 must stay a finite double; a zero axis is an ordinary ball.
+    if (axis != Vec3::Zero() && !(axis.norm() >= kMinPositive))
+        return "must be [0, 0, 0] or at least " + human(kMinPositive) + " long";
+    return {};
 }
 
 std::string numberProblem(double value, bool positive)
@@ -322,7 +365,13 @@ std::string sceneToJson(const Scene& scene)
         balls.push_back(std::move(ball));
     }
     doc["balls"] = std::move(balls);
-    if (scene.animation.frames > 1 || !scene.animation.tracks.empty()) {
+    if (const auto& p = scene.animation.positions) {
+        if (p->file().empty())
+            throw InputError("animation.positions: the positions are an array in memory, not a file; write them "
+                             "with numpy.save and give the scene that file");
+        doc["animation"] = {{"frames", scene.animation.frames},
+                            {"positions", std::filesystem::absolute(p->file()).lexically_normal().string()}};
+    } else if (scene.animation.frames > 1 || !scene.animation.tracks.empty()) {
         json tracks = json::array();
         for (const Track& t : scene.animation.tracks) {
             json keys = json::array();

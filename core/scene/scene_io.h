@@ -2,6 +2,7 @@
 #include "scene/scene.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace mv {
@@ -13,6 +14,9 @@ constexpr size_t kMaxBalls = 1'000'000;
 // the limit keeps the parsed document (several times the text) well inside memory.
 constexpr uint64_t kMaxSceneBytes = 256ull << 20;
 
+// Largest animation.frames, and largest key frame.
+constexpr long long kMaxFrames = 100'000'000;
+
 // Coordinates, radii, densities and T0 are limited in magnitude so that the volumes (R^3), the squared
 // distances and 1/R^2 the engine computes from them stay finite doubles: at most kMaxMagnitude in
 // magnitude, and radius, density and T0 at least kMinPositive.
@@ -22,6 +26,16 @@ constexpr double kMinPositive = 1e-100;
 // Why a number breaks that rule ("must be finite", "must be > 0", ...), or empty when it holds. The reader
 // and the window's edits both ask here, so a value the window takes is one the file would take.
 std::string numberProblem(double value, bool positive);
+
+// Why a capsule's half-axis, whose coordinates numberProblem accepts, is no axis ("must be [0, 0, 0] or at
+// least 1e-100 long"), or empty when it is one.
+std::string axisProblem(const Vec3& axis);
+
+// Why a number of frames is refused ("must be an integer >= 1 ..."), or empty.
+std::string frameCountProblem(long long frames);
+
+// Why a track key's frame is refused, after the key at `previous` (none for the first key), or empty.
+std::string keyFrameProblem(long long frame, std::optional<int> previous);
 
 // Reads a metavol-scene version 1 or 2 file (docs/scene-format.md). Throws InputError with
 // "FILE: KEY.PATH: reason" for a file that breaks a rule.
