@@ -15,6 +15,8 @@ packages=(
   dpkg-dev file                      # cpack -G DEB: dpkg-shlibdeps finds the runtime dependencies
   clang-format clang-tidy            # scripts/lint.sh: style (CI) and static checks
   blender                            # the Blender round trip's test (tests/blender), headless
+  pybind11-dev python3-pybind11 python3-dev python3-numpy  # the Python module (python/), for Debian's Python
+  python3-pytest jupyter-nbconvert python3-ipykernel python3-matplotlib  # its tests and the example notebook
 )
 missing=()
 for p in "${packages[@]}"; do

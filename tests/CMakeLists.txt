@@ -142,7 +142,7 @@ endif()
 # metavol to compare against; and the example notebook, run as a teacher would. Label python.
 if(TARGET metavol_python)
   set(METAVOL_PYTHON_TEST_ENV "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "METAVOL_EXE=$<TARGET_FILE:metavol>"
-    "PYTHONDONTWRITEBYTECODE=1" "MPLBACKEND=Agg")
+    "PYTHONDONTWRITEBYTECODE=1")
   file(GLOB METAVOL_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
   foreach(test_file ${METAVOL_PYTHON_TESTS})
     get_filename_component(test_name ${test_file} NAME_WE)
