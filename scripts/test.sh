@@ -27,7 +27,14 @@ cmake --install build --prefix "$prefix" >/dev/null
 for f in share/applications/metavol.desktop share/icons/hicolor/scalable/apps/metavol.svg share/doc/metavol/docs/cli.md; do
   test -s "$prefix/$f" || { echo "cmake --install left out $f" >&2; exit 1; }
 done
+# The Python module where Debian's Python looks: PREFIX/lib/python3.X/dist-packages here, /usr/lib/python3 in the .deb.
+if grep -q '^METAVOL_PYTHON:BOOL=ON' build/CMakeCache.txt; then
+  (cd / && PYTHONPATH=$(echo "$prefix"/lib/python3.*/dist-packages) /usr/bin/python3 -c "import metavol")
+fi
 (cd build && cpack -G DEB >/dev/null && dpkg-deb -f metavol_*.deb Depends | grep -q libvtk9.1)
+if grep -q '^METAVOL_PYTHON:BOOL=ON' build/CMakeCache.txt; then
+  (cd build && dpkg-deb -c metavol_*.deb | grep './usr/lib/python3/dist-packages/metavol\.' >/dev/null)
+fi
 # The command line without Qt (-DMETAVOL_GUI=OFF): volume, graph, animate and mesh, and their tests.
 cmake -S . -B build-cli -DCMAKE_BUILD_TYPE=Release -DMETAVOL_GUI=OFF >/dev/null
 cmake --build build-cli -j2 --target metavol metavol_cli_tests metavol_mesh_tests
