@@ -75,6 +75,13 @@ if(METAVOL_BLENDER AND TARGET metavol)
   add_test(NAME blender_round_trip
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/round_trip.sh $<TARGET_FILE:metavol> ${METAVOL_BLENDER})
   set_tests_properties(blender_round_trip PROPERTIES LABELS blender TIMEOUT 600)
+  # Mantaflow's FLIP liquid, baked headless, kept by the Python module inside Blender (about 35 s).
+  if(TARGET metavol_python)
+    add_test(NAME blender_liquid
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/liquid.sh $<TARGET_FILE:metavol> $<TARGET_FILE_DIR:metavol_python>
+              ${METAVOL_BLENDER})
+    set_tests_properties(blender_liquid PROPERTIES LABELS "blender;python" TIMEOUT 300)
+  endif()
 else()
   message(STATUS "blender not found: the Blender round trip test is left out (apt install blender)")
 endif()
