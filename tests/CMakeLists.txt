@@ -73,7 +73,8 @@ set_tests_properties(fuzz_corpus_replay PROPERTIES LABELS core TIMEOUT 60)
 find_program(METAVOL_BLENDER blender)
 if(METAVOL_BLENDER AND TARGET metavol)
   add_test(NAME blender_round_trip
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/round_trip.sh $<TARGET_FILE:metavol> ${METAVOL_BLENDER})
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/round_trip.sh $<TARGET_FILE:metavol> ${METAVOL_BLENDER}
+            $<$<TARGET_EXISTS:metavol_python>:$<TARGET_FILE_DIR:metavol_python>>)
   set_tests_properties(blender_round_trip PROPERTIES LABELS blender TIMEOUT 600)
   # Mantaflow's FLIP liquid, baked headless, kept by the Python module inside Blender (about 35 s).
   if(TARGET metavol_python)

@@ -3,7 +3,8 @@
 One file, two uses. As a module, it holds the round trip's steps, which metavol_export.py and
 metavol_import.py run from the command line. As an add-on (Edit > Preferences > Add-ons > Install, pick this
 file), it adds a MetaVol panel to a metaball object's Data properties whose button exports the object, runs
-`metavol animate` and keys the result, with the `metavol` executable's path as the add-on's preference.
+MetaVol and keys the result: in-process through the metavol module when Blender's Python can import it, else
+`metavol animate`, with the executable's path as the add-on's preference.
 
 Blender's field is MetaVol's with the kernel "blender": stiffness * (1 - r^2 / R^2)^3 summed over the
 elements, against the object's threshold. A scene exported here samples the object's world-space element
@@ -22,6 +23,11 @@ import threading
 
 import bpy
 import mathutils
+
+try:
+    import metavol  # MetaVol's engine in Blender's own Python (docs/python.md): no process to start
+except ImportError:
+    metavol = None
 
 bl_info = {
     "name": "MetaVol: keep metaball volume",
@@ -333,6 +339,42 @@ def animate_command(executable, scene_path, params_path, settings):
             "--tolerance", repr(settings.tolerance), "--control", settings.control]
 
 
+class Stopped(Exception):
+    """Esc: raised from the progress callback, which stops metavol.animate at its next check."""
+
+
+class InProcessRun:
+    """metavol.animate on a thread of its own: the call releases the GIL, so Blender keeps drawing, and its
+    progress callback hands the share done to the modal operator and stops the run on Esc."""
+
+    def __init__(self, scene_path, mode, tolerance, control):
+        self.share, self.stop, self.run, self.error = 0.0, False, None, None
+        scene = metavol.Scene.load(scene_path)
+        self.thread = threading.Thread(target=self._work, args=(scene, mode, tolerance, control), daemon=True)
+        self.thread.start()
+
+    def _progress(self, share):
+        self.share = share
+        if self.stop:
+            raise Stopped("stopped (Esc); nothing was keyed")
+
+    def _work(self, scene, mode, tolerance, control):
+        try:
+            self.run = metavol.animate(scene, mode=mode, tolerance=tolerance, control=control, progress=self._progress)
+        except Exception as e:  # reported on Blender's thread, in _finish
+            self.error = e
+
+    def running(self):
+        return self.thread.is_alive()
+
+    def table(self):
+        """{(frame, ball): (radius, density)}, as read_params gives it from a params table."""
+        if self.error is not None:
+            raise MetaVolError(str(self.error))
+        r, q = self.run.radii, self.run.densities
+        return {(k, i): (float(r[k, i]), float(q[k, i])) for k in range(r.shape[0]) for i in range(r.shape[1])}
+
+
 def progress_share(line):
     """The share of the predicted work in a progress line of metavol ("... (45 % of the predicted work")."""
     head, sep, _ = line.partition(" % of the predicted work")
@@ -349,9 +391,13 @@ class MetaVolPreferences(bpy.types.AddonPreferences):
     executable: bpy.props.StringProperty(
         name="metavol", subtype="FILE_PATH", default="metavol",
         description="The metavol executable (a full path, or a name found on PATH)")
+    in_process: bpy.props.BoolProperty(
+        name="In-process", default=True,
+        description="Run MetaVol inside Blender when its Python can import the metavol module")
 
     def draw(self, context):
         self.layout.prop(self, "executable")
+        self.layout.prop(self, "in_process")
 
 
 class MetaVolSettings(bpy.types.PropertyGroup):
@@ -387,8 +433,15 @@ class METAVOL_OT_keep_volume(bpy.types.Operator):
         scene_path = os.path.join(self._folder.name, "scene.json")
         self._params = os.path.join(self._folder.name, "params.csv")
         export_scene(obj, scene, self._first, self._last, scene_path)
-        executable = context.preferences.addons[__name__].preferences.executable
-        command = animate_command(bpy.path.abspath(executable), scene_path, self._params, obj.data.metavol)
+        preferences = context.preferences.addons[__name__].preferences
+        settings = obj.data.metavol
+        if metavol is not None and preferences.in_process:
+            try:
+                return InProcessRun(scene_path, settings.mode, settings.tolerance, settings.control)
+            except ValueError as e:
+                raise MetaVolError(str(e))
+        executable = preferences.executable
+        command = animate_command(bpy.path.abspath(executable), scene_path, self._params, settings)
         try:
             return subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         except OSError as e:
@@ -396,9 +449,15 @@ class METAVOL_OT_keep_volume(bpy.types.Operator):
 
     def _finish(self, context, process, out, err):
         obj = context.object
+        frames = self._last - self._first + 1
+        if isinstance(process, InProcessRun):
+            key_elements(obj, context.scene, process.table(), self._first, frames)
+            v = process.run.volumes
+            self.report({"INFO"}, f"MetaVol: keyed {len(obj.data.elements)} elements over frames {self._first} to "
+                                  f"{self._last} (in-process); total volume {v[0]:.6g} to {v[-1]:.6g}")
+            return
         if process.returncode != 0:
             raise MetaVolError(err.strip().splitlines()[-1] if err.strip() else f"metavol exited {process.returncode}")
-        frames = self._last - self._first + 1
         table = read_params(self._params, len(obj.data.elements), frames)
         key_elements(obj, context.scene, table, self._first, frames)
         summary = next((line for line in out.splitlines() if line.startswith("total volume")), "done")
@@ -408,7 +467,11 @@ class METAVOL_OT_keep_volume(bpy.types.Operator):
     def execute(self, context):
         try:
             process = self._start(context)
-            out, err = process.communicate()
+            if isinstance(process, InProcessRun):
+                process.thread.join()
+                out = err = ""
+            else:
+                out, err = process.communicate()
             self._finish(context, process, out, err)
         except MetaVolError as e:
             self.report({"ERROR"}, str(e))
@@ -421,36 +484,53 @@ class METAVOL_OT_keep_volume(bpy.types.Operator):
         except MetaVolError as e:
             self.report({"ERROR"}, str(e))
             return {"CANCELLED"}
+        self._timer = context.window_manager.event_timer_add(0.25, window=context.window)
+        context.window_manager.progress_begin(0, 1)
+        context.window_manager.modal_handler_add(self)
+        if isinstance(self._process, InProcessRun):
+            return {"RUNNING_MODAL"}
         # Pipes are read on threads: the window stays responsive, and neither pipe can fill and stall metavol.
         self._lines = {"out": [], "err": []}
         self._readers = [threading.Thread(target=lambda p=pipe, k=key: self._lines[k].extend(p), daemon=True)
                          for pipe, key in ((self._process.stdout, "out"), (self._process.stderr, "err"))]
         for reader in self._readers:
             reader.start()
-        self._timer = context.window_manager.event_timer_add(0.25, window=context.window)
-        context.window_manager.progress_begin(0, 1)
-        context.window_manager.modal_handler_add(self)
         return {"RUNNING_MODAL"}
 
-    def modal(self, context, event):
-        if event.type == "ESC":
-            self._process.terminate()
-        if event.type != "TIMER":
-            return {"PASS_THROUGH"}
+    def _report_progress(self, context):
+        """The share done in the status bar; True while MetaVol runs."""
+        if isinstance(self._process, InProcessRun):
+            context.window_manager.progress_update(self._process.share)
+            context.workspace.status_text_set(f"MetaVol: {self._process.share:.0%} of the predicted work (Esc stops)")
+            return self._process.running()
         err = self._lines["err"]
         share = progress_share(err[-1]) if err else None
         if share is not None:
             context.window_manager.progress_update(share)
             context.workspace.status_text_set(f"MetaVol: {err[-1].strip()} (Esc stops)")
         if self._process.poll() is None:
-            return {"RUNNING_MODAL"}
+            return True
         for reader in self._readers:
             reader.join()
+        return False
+
+    def modal(self, context, event):
+        in_process = isinstance(self._process, InProcessRun)
+        if event.type == "ESC":
+            if in_process:
+                self._process.stop = True
+            else:
+                self._process.terminate()
+        if event.type != "TIMER":
+            return {"PASS_THROUGH"}
+        if self._report_progress(context):
+            return {"RUNNING_MODAL"}
         context.window_manager.event_timer_remove(self._timer)
         context.window_manager.progress_end()
         context.workspace.status_text_set(None)
         try:
-            self._finish(context, self._process, "".join(self._lines["out"]), "".join(self._lines["err"]))
+            lines = {"out": [], "err": []} if in_process else self._lines
+            self._finish(context, self._process, "".join(lines["out"]), "".join(lines["err"]))
         except MetaVolError as e:
             self.report({"ERROR"}, str(e))
             return {"CANCELLED"}

@@ -9,10 +9,12 @@
 # - bad input (a plane element, a params table for another object, --out naming the input) is refused with exit
 #   code 2 and writes nothing;
 # - the add-on, installed into a throw-away user folder, keys the same object from its button.
-# Usage: round_trip.sh METAVOL BLENDER
+# - with the metavol module on Blender's path (MODULE_DIR), the add-on runs in-process and keys the same.
+# Usage: round_trip.sh METAVOL BLENDER [MODULE_DIR]
 set -euo pipefail
 metavol=$(realpath "$1")
 blender=$2
+module=${3:+$(realpath "$3")}
 here=$(cd "$(dirname "$0")" && pwd)
 scripts=$(cd "$here/../../scripts/blender" && pwd)
 work=$(mktemp -d)
@@ -111,4 +113,23 @@ row = next(r for r in csv.DictReader(open("params.csv")) if r["frame"] == "23" a
 got = float(next(line for line in open("addon.log") if line.startswith("ADDON")).split()[-1])
 assert abs(got - float(row["radius"])) <= 1e-6 * got, f"add-on keyed {got}, params {row['radius']}"
 PY
+
+# The add-on again with the metavol module on Blender's path: it runs MetaVol in-process, with the same keys.
+if [ -n "$module" ]; then
+  run in.blend --python-expr "
+import bpy, sys
+sys.path.insert(0, '$module')
+bpy.ops.preferences.addon_install(filepath='$scripts/metavol_blender.py')
+bpy.ops.preferences.addon_enable(module='metavol_blender')
+bpy.context.preferences.addons['metavol_blender'].preferences.executable = '/nonexistent/metavol'
+obj = bpy.data.objects['Drops']
+bpy.context.view_layer.objects.active = obj
+result = bpy.ops.metavol.keep_volume('EXEC_DEFAULT')
+bpy.context.scene.frame_set(24)
+print('ADDON', result, obj.data.elements[8].radius * obj.scale[0])
+" >addon-module.log
+  grep -q "(in-process)" addon-module.log || fail "the add-on did not run in-process: $(tail -5 addon-module.log)"
+  [ "$(grep '^ADDON' addon-module.log)" = "$(grep '^ADDON' addon.log)" ] ||
+    fail "in-process keys differ: $(grep '^ADDON' addon-module.log) against $(grep '^ADDON' addon.log)"
+fi
 echo "round_trip: passed"
