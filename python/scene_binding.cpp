@@ -166,7 +166,8 @@ void bindScene(py::module_& m)
         .def(
             "save", [](const Scene& s, const std::string& path) { writeScene(s, path); }, py::arg("path"),
             "Writes the scene as a metavol-scene file, atomically.")
-        .def("to_json", &sceneToJson, "The scene file's text.")
+        .def(
+            "to_json", [](const Scene& s) { return sceneToJson(s); }, "The scene file's text.")
         .def("__len__", [](const Scene& s) { return s.balls.size(); })
         .def("__repr__", &sceneRepr)
         .def_property_readonly("centers", [](const Scene& s) { return ballPoints(s.balls, &Ball::center); })

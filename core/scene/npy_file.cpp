@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <optional>
@@ -177,6 +178,42 @@ std::shared_ptr<const ParticlePositions> readPositionsNpy(const std::string& pat
                          " bytes of data, the file holds " + std::to_string(data));
     return std::make_shared<const ParticlePositions>(mapped, bytes + offset, precision, size_t(frames), size_t(balls),
                                                      path);
+}
+
+namespace {
+
+// numpy's own header: the dict, padded with spaces and a newline so that the data starts on a 64-byte line.
+std::string npyHeader(const ParticlePositions& p)
+{
+    const bool single = p.precision() == ParticlePositions::Precision::Float32;
+    std::string dict = std::string("{'descr': '") + (single ? "<f4" : "<f8") + "', 'fortran_order': False, 'shape': (" +
+                       std::to_string(p.frames()) + ", " + std::to_string(p.balls()) + ", 3), }";
+    const size_t unpadded = kMagicSize + 4 + dict.size() + 1;
+    dict += std::string((64 - unpadded % 64) % 64, ' ') + '\n';
+    std::string header(kMagic, kMagicSize);
+    header += '\x01';
+    header += '\x00';
+    header += char(dict.size() & 0xff);
+    header += char(dict.size() >> 8);
+    return header + dict;
+}
+
+} // namespace
+
+void writePositionsNpy(const ParticlePositions& p, const std::string& file, const std::string& target)
+{
+    const std::string header = npyHeader(p);
+    const size_t item = p.precision() == ParticlePositions::Precision::Float32 ? 4 : 8;
+    const size_t bytes = p.frames() * p.balls() * 3 * item;
+    std::FILE* out = std::fopen(file.c_str(), "wb");
+    if (!out)
+        throw IoError("cannot write " + target + ": " + std::strerror(errno));
+    bool ok = std::fwrite(header.data(), 1, header.size(), out) == header.size() &&
+              (bytes == 0 || std::fwrite(p.data(), 1, bytes, out) == bytes);
+    const int err = errno;
+    ok = std::fclose(out) == 0 && ok;
+    if (!ok)
+        throw IoError("cannot write " + target + ": " + std::strerror(err ? err : errno));
 }
 
 } // namespace mv

@@ -13,4 +13,8 @@ namespace mv {
 // or a data size that does not match the shape. The values are checked when a scene takes them (usePositions).
 std::shared_ptr<const ParticlePositions> readPositionsNpy(const std::string& path);
 
+// Writes the positions into `file` as a .npy (version 1.0, its precision, C order) that readPositionsNpy and
+// numpy.load read back bit for bit. Throws IoError naming `target`, the file the writing stands for.
+void writePositionsNpy(const ParticlePositions& positions, const std::string& file, const std::string& target);
+
 } // namespace mv

@@ -3,6 +3,7 @@
 #include "scene/scene_io.h"
 
 #include <cstring>
+#include <vector>
 
 namespace mv {
 
@@ -44,6 +45,19 @@ std::optional<std::string> ParticlePositions::firstBadValue() const
         }
     }
     return std::nullopt;
+}
+
+std::shared_ptr<const ParticlePositions> ParticlePositions::withBallShifted(size_t ball,
+                                                                            const Eigen::Vector3d& delta) const
+{
+    auto copy = std::make_shared<std::vector<double>>(frames_ * balls_ * 3);
+    for (size_t i = 0; i < copy->size(); ++i)
+        (*copy)[i] = value(i);
+    for (size_t frame = 0; frame < frames_; ++frame)
+        for (int k = 0; k < 3; ++k)
+            (*copy)[(frame * balls_ + ball) * 3 + size_t(k)] += delta[k];
+    const double* data = copy->data();
+    return std::make_shared<const ParticlePositions>(std::move(copy), data, Precision::Float64, frames_, balls_);
 }
 
 } // namespace mv

@@ -34,6 +34,10 @@ public:
     // magnitude), as "[frame, ball, axis]: reason", or nullopt when every value is fine. One pass over the array.
     std::optional<std::string> firstBadValue() const;
 
+    // A copy in memory (float64, no file) in which `ball` is moved by delta at every frame: what an edit
+    // of a ball placed by positions makes, as a track is shifted whole.
+    std::shared_ptr<const ParticlePositions> withBallShifted(size_t ball, const Eigen::Vector3d& delta) const;
+
 private:
     double value(size_t index) const;
 

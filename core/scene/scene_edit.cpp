@@ -21,10 +21,9 @@ void checkBall(const Scene& scene, size_t ball)
 void moveBallAtFrame(Scene& scene, size_t ball, int frame, const Vec3& center)
 {
     checkBall(scene, ball);
-    if (const auto& p = scene.animation.positions)
-        throw InputError("ball " + std::to_string(ball) + ": its centres come from the positions" +
-                         (p->file().empty() ? std::string() : " in " + p->file()) + "; move it in the simulation");
     const Vec3 delta = center - scene.ballsAtFrame(frame)[ball].center;
+    if (const auto& p = scene.animation.positions)
+        scene.animation.positions = p->withBallShifted(ball, delta);
     for (Track& track : scene.animation.tracks) {
         if (size_t(track.ball) != ball || track.keys.empty())
             continue;

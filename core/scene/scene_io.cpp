@@ -7,6 +7,7 @@
 #include "error.h"
 #include "field/kernel.h"
 #include "io/atomic_file.h"
+#include "io/file_set.h"
 #include "scene/npy_file.h"
 
 #include <nlohmann/json.hpp>
@@ -347,7 +348,7 @@ json pointJson(const Vec3& p)
 
 } // namespace
 
-std::string sceneToJson(const Scene& scene)
+std::string sceneToJson(const Scene& scene, const std::string& positionsFile)
 {
     json doc;
     doc["format"] = "metavol-scene";
@@ -366,11 +367,12 @@ std::string sceneToJson(const Scene& scene)
     }
     doc["balls"] = std::move(balls);
     if (const auto& p = scene.animation.positions) {
-        if (p->file().empty())
-            throw InputError("animation.positions: the positions are an array in memory, not a file; write them "
-                             "with numpy.save and give the scene that file");
-        doc["animation"] = {{"frames", scene.animation.frames},
-                            {"positions", std::filesystem::absolute(p->file()).lexically_normal().string()}};
+        if (p->file().empty() && positionsFile.empty())
+            throw InputError("animation.positions: the positions are an array in memory, not a file; save the "
+                             "scene to a file, which writes them beside it, or write them with numpy.save");
+        const std::string file =
+            !positionsFile.empty() ? positionsFile : std::filesystem::absolute(p->file()).lexically_normal().string();
+        doc["animation"] = {{"frames", scene.animation.frames}, {"positions", file}};
     } else if (scene.animation.frames > 1 || !scene.animation.tracks.empty()) {
         json tracks = json::array();
         for (const Track& t : scene.animation.tracks) {
@@ -390,7 +392,15 @@ std::string sceneToJson(const Scene& scene)
 
 void writeScene(const Scene& scene, const std::string& path)
 {
-    writeFileAtomically(path, sceneToJson(scene));
+    const auto& positions = scene.animation.positions;
+    if (!positions || !positions->file().empty())
+        return writeFileAtomically(path, sceneToJson(scene));
+    std::filesystem::path npy(path);
+    npy.replace_extension(".positions.npy");
+    FileToWrite array{npy.string(), [positions, target = npy.string()](const std::string& file) {
+                          writePositionsNpy(*positions, file, target);
+                      }};
+    writeFilesTogether({fileWithContent(path, sceneToJson(scene, npy.filename().string())), std::move(array)});
 }
 
 } // namespace mv

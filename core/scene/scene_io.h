@@ -44,10 +44,13 @@ Scene readScene(const std::string& path);
 // The same, from text; sourceName stands for the file in messages.
 Scene parseScene(const std::string& text, const std::string& sourceName);
 
-// The scene as metavol-scene JSON; doubles are written so that they read back bit-identical.
-std::string sceneToJson(const Scene& scene);
+// The scene as metavol-scene JSON; doubles are written so that they read back bit-identical. Positions are
+// named by positionsFile when given, else by their file's absolute path; positions in memory with no file
+// and no positionsFile are refused (InputError): JSON names a .npy file for them.
+std::string sceneToJson(const Scene& scene, const std::string& positionsFile = {});
 
-// Writes the scene atomically; throws IoError when it cannot.
+// Writes the scene atomically; throws IoError when it cannot. Positions in memory (from arrays, or edited)
+// are written beside it as STEM.positions.npy, which the scene names; both files change together.
 void writeScene(const Scene& scene, const std::string& path);
 
 } // namespace mv

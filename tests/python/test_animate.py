@@ -63,15 +63,28 @@ def test_preservation_keeps_what_mode_none_loses():
     assert np.array_equal(lost.radii, np.repeat(s.radii[None], 5, axis=0))
 
 
-def test_a_scene_may_carry_its_positions():
+def test_a_scene_may_carry_its_positions(tmp_path):
     s0 = metavol.Scene.load(data("fig3-five-balls.json"))
     p = drag(s0, 4, 3, [4.0, 2.0, 0.0])
     s = metavol.Scene(centers=s0.centers, radii=s0.radii, densities=s0.densities, positions=p)
     assert s.frames == 4 and np.array_equal(s.positions, p) and not s.positions.flags.writeable
     assert np.array_equal(s.centers_at(3), p[3])
     assert np.array_equal(metavol.animate(s).radii, metavol.animate(s0, positions=p).radii)
-    with pytest.raises(ValueError, match="numpy.save"):
-        s.save("/tmp/never-written.json")
+    with pytest.raises(ValueError, match="array in memory"):
+        s.to_json()
+    s.save(str(tmp_path / "carried.json"))
+    assert np.array_equal(np.load(tmp_path / "carried.positions.npy"), p)
+    assert np.array_equal(metavol.Scene.load(str(tmp_path / "carried.json")).positions, p)
+
+
+def test_positions_are_read_in_place():
+    s = metavol.Scene.load(data("fig3-five-balls.json"))
+    p = drag(s, 3, 0, [1.0, 0, 0])
+    carried = metavol.Scene(centers=s.centers, radii=s.radii, densities=s.densities, positions=p)
+    assert np.shares_memory(carried.positions, p)
+    single = p.astype(np.float32)
+    assert np.shares_memory(metavol.Scene(centers=s.centers, radii=1.0, densities=1.0, positions=single).positions,
+                            single)
 
 
 def test_a_scene_file_names_its_positions_file(tmp_path, has_cli):
