@@ -50,3 +50,28 @@ def positions_array(frames, start, stop):
     """Frames start .. stop - 1 as one C-ordered (frames, N, 3) array: what metavol.animate(positions=) and
     metavol animate --positions (after numpy.save) take."""
     return np.ascontiguousarray(np.stack(frames[start:stop]))
+
+
+def key_metaball(name, positions, radii, densities, threshold, first_frame, resolution):
+    """A new metaball object with one ball element per particle, whose centre (positions (frames, N, 3)),
+    radius and stiffness (radii and densities (frames, N), as metavol.animate returns them) are keyed at
+    every frame from first_frame on: a preserved particle run, drawn by Blender's own metaballs (field
+    stiffness * (1 - r^2 / R^2)^3, MetaVol's kernel "blender"). Refuses stiffnesses past Blender's maximum,
+    which Blender would clamp without a word."""
+    import bpy
+    data = bpy.data.metaballs.new(name)
+    stiffness_max = bpy.types.MetaElement.bl_rna.properties["stiffness"].hard_max
+    if float(np.max(densities)) > stiffness_max:
+        raise ValueError(f"a density of {float(np.max(densities)):g} is past Blender's maximum stiffness "
+                         f"{stiffness_max:g}")
+    data.threshold = threshold
+    data.resolution = data.render_resolution = resolution
+    obj = bpy.data.objects.new(name, data)
+    bpy.context.scene.collection.objects.link(obj)
+    elements = [data.elements.new(type="BALL") for _ in range(positions.shape[1])]
+    for k in range(positions.shape[0]):
+        for i, e in enumerate(elements):
+            e.co, e.radius, e.stiffness = positions[k, i], radii[k, i], densities[k, i]
+            for member in ("co", "radius", "stiffness"):
+                e.keyframe_insert(member, frame=first_frame + k)
+    return obj

@@ -3,9 +3,10 @@ scripts/blender/metavol_particles.py and keeps the liquid's volume with the meta
 
     blender -b --factory-startup --python tests/blender/liquid.py -- MODULE_DIR WORK_DIR
 
-Writes WORK_DIR/positions.npy (the frames where the particles persist), and for sampled frames the scenes of
-the preserved run (kept_K.json) and of the positions alone (lost_K.json), for an independent measure
-(tests/blender/liquid.sh), with WORK_DIR/liquid.json saying what was done.
+Writes WORK_DIR/positions.npy (the frames where the particles persist), scene.json (frame 0's balls), and
+liquid.blend, in which both runs are imported as Blender metaballs keyed at every frame ("Kept", preserved;
+"Lost", the positions alone) for an independent measure (tests/blender/liquid.sh), with WORK_DIR/liquid.json
+saying what was done.
 """
 import json
 import os
@@ -55,32 +56,33 @@ def dam_break():
     scene.frame_set(1)
     with bpy.context.temp_override(object=domain, active_object=domain):
         bpy.ops.fluid.bake_all()
-    return scene, domain
-
-
-def frame_scene(centers, radii, densities):
-    return metavol.Scene(centers=centers, radii=radii, densities=densities, kernel="blender", threshold=THRESHOLD)
+    return scene, domain, block
 
 
 def main():
     start = time.monotonic()
-    scene, domain = dam_break()
+    scene, domain, block = dam_break()
     baked = time.monotonic()
     frames = mvp.particle_frames(domain, scene, 1, FRAMES)
     first, stop = mvp.persistent_window(frames, max_step=2 * CELL)
     positions = mvp.positions_array(frames, first, stop).astype("float64")
     import numpy as np
     np.save(os.path.join(work, "positions.npy"), positions)
-    s = frame_scene(positions[0], RADIUS, DENSITY)
+    s = metavol.Scene(centers=positions[0], radii=RADIUS, densities=DENSITY, kernel="blender", threshold=THRESHOLD)
     kept = metavol.animate(s, positions=positions, mode="global", tolerance=TOLERANCE)
     lost = metavol.animate(s, positions=positions, mode="none")
     animated = time.monotonic()
-    sampled = sorted(set(range(0, len(positions), 3)) | {len(positions) - 1})
-    for k in sampled:
-        frame_scene(positions[k], kept.radii[k], kept.densities[k]).save(os.path.join(work, f"kept_{k}.json"))
-        frame_scene(positions[k], lost.radii[k], lost.densities[k]).save(os.path.join(work, f"lost_{k}.json"))
+    # The run as Blender's own metaballs, keyed at every frame: the preserved one at a fine resolution, to
+    # measure; the other coarser, since it only has to show the drift.
+    for obj in (domain, block):
+        bpy.data.objects.remove(obj)
+    scene.frame_start, scene.frame_end = 1, len(positions)
+    mvp.key_metaball("Kept", positions, kept.radii, kept.densities, THRESHOLD, 1, resolution=0.008)
+    mvp.key_metaball("Lost", positions, lost.radii, lost.densities, THRESHOLD, 1, resolution=0.02)
+    bpy.ops.wm.save_as_mainfile(filepath=os.path.join(work, "liquid.blend"))
+    s.save(os.path.join(work, "scene.json"))
     report = {"counts": [len(f) for f in frames], "window": [first + 1, stop], "particles": positions.shape[1],
-              "frames": positions.shape[0], "sampled": sampled, "tolerance": TOLERANCE,
+              "frames": positions.shape[0], "tolerance": TOLERANCE,
               "kept_volumes": kept.volumes.tolist(), "lost_volumes": lost.volumes.tolist(),
               "kept_drift_max": kept.drift_max, "lost_drift_max": lost.drift_max, "threshold": THRESHOLD,
               "seconds": {"bake": baked - start, "read_and_animate": animated - baked}}

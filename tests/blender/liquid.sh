@@ -3,8 +3,9 @@
 # particles (in the frames where they persist) become a positions array for metavol.animate, run in
 # Blender's Python with a fixed R per particle. Then:
 # - the same positions through metavol animate --positions give the module's numbers, bit for bit;
-# - Blender's own surface of the preserved run (metaballs at each frame's R and q, polygonized at 0.008 and
-#   measured by bmesh) stays within tau of frame 0's on every sampled frame;
+# - the run, imported into Blender as a metaball object keyed at every frame (metavol_particles.key_metaball),
+#   has a surface (Blender's own, polygonized at 0.008 and measured by bmesh) that stays within tau of frame
+#   0's on every third frame;
 # - and the liquid with the positions alone drifts by far more (its surface measured the same way).
 # Usage: liquid.sh METAVOL MODULE_DIR BLENDER
 set -euo pipefail
@@ -20,10 +21,10 @@ fail() { echo "liquid: $*" >&2; exit 1; }
 
 run --python "$here/liquid.py" -- "$module" "$work" | grep '^LIQUID' || fail "the bake or the animation failed"
 tolerance=$(python3 -c "import json; print(json.load(open('$work/liquid.json'))['tolerance'])")
-"$metavol" animate "$work/kept_0.json" --positions "$work/positions.npy" --mode global --tolerance "$tolerance" \
+"$metavol" animate "$work/scene.json" --positions "$work/positions.npy" --mode global --tolerance "$tolerance" \
   --json --quiet >"$work/cli.json"
-run --python "$here/liquid_volumes.py" -- "$work" kept 0.008 | grep '^VOLUME' >"$work/kept.txt"
-run --python "$here/liquid_volumes.py" -- "$work" lost 0.02 | grep '^VOLUME' >"$work/lost.txt"
+run "$work/liquid.blend" --python "$here/liquid_volumes.py" -- Kept 3 | grep '^VOLUME' >"$work/kept.txt"
+run "$work/liquid.blend" --python "$here/liquid_volumes.py" -- Lost 3 | grep '^VOLUME' >"$work/lost.txt"
 
 cd "$work"
 python3 - <<'PY'

@@ -141,3 +141,15 @@ def test_the_command_line_refuses_a_bad_positions_file(tmp_path, has_cli, conten
     _, err = cli("animate", data("fig3-five-balls.json"), "--positions", bad, "--csv", tmp_path / "o.csv", expect=2)
     assert err.startswith(f"metavol: {bad}: ") and reason in err, err
     assert not (tmp_path / "o.csv").exists()
+
+
+@pytest.mark.skipif(not metavol.has_mesh, reason="built without the mesh module")
+def test_export_writes_the_frames_the_positions_place(tmp_path, has_cli):
+    s = metavol.Scene.load(data("fig3-five-balls.json"))
+    p = drag(s, 4, 3, [4.0, 2.0, 0.0])
+    np.save(tmp_path / "p.npy", p)
+    out, _ = cli("animate", data("fig3-five-balls.json"), "--positions", tmp_path / "p.npy", "--export",
+                 tmp_path / "series", "--export-resolution", 16, "--json", "--quiet")
+    assert json.loads(out)["export"]["frames"] == 4
+    last = metavol.Scene.load(str(tmp_path / "series" / "frame_0003.json"))
+    assert np.array_equal(last.centers, p[3])
