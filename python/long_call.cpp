@@ -91,7 +91,11 @@ void runLongCall(WorkMeter& meter, const CallControl& control, const std::functi
             meter.requestStop();
         }
     }
-    worker.join();
+    {
+        // A worker that drops the last reference to a NumPy array takes the GIL to do so: never hold it here.
+        py::gil_scoped_release release;
+        worker.join();
+    }
     if (stopper)
         throw std::move(*stopper);
     if (completion.failure)
