@@ -146,7 +146,8 @@ ParticlePositions::Precision precisionOf(const std::string& descr, const std::st
 
 std::shared_ptr<const ParticlePositions> readPositionsNpy(const std::string& path)
 {
-    OpenFile file{open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+    // O_NONBLOCK: a FIFO without a writer would block the open; it is refused below as not a regular file.
+    OpenFile file{open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
     if (file.fd < 0)
         refuse(path, std::string("cannot open: ") + std::strerror(errno));
     struct stat st {};

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
 
@@ -83,6 +84,10 @@ TEST_F(PositionsFiles, ABadFileIsRefusedWithItsNameAndTheReason)
         },
         InputError);
     EXPECT_THROW(readPositionsNpy(path("missing.npy")), InputError);
+    // A FIFO nobody writes to is refused at once instead of blocking the reader.
+    ASSERT_EQ(::mkfifo(path("fifo.npy").c_str(), 0600), 0);
+    EXPECT_THROW(readPositionsNpy(path("fifo.npy")), InputError);
+    EXPECT_THROW(readPositionsNpy("/dev/zero"), InputError);
 }
 
 TEST(ScenePositions, PlaceEveryBallAtEveryFrameAndHoldPastTheLast)
