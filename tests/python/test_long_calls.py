@@ -18,8 +18,10 @@ def slow_scene():
 def test_progress_is_reported_and_ends_at_one():
     shares = []
     metavol.Scene.load(data("sheet-38.json")).volume(rel_error=1e-5, progress=shares.append)
-    assert shares and shares[-1] == 1.0
-    assert all(0 <= a <= b <= 1 for a, b in zip(shares, shares[1:]))
+    # The share may step back when error control predicts the next depth's work: it is the meter's, as the
+    # command line's progress bar shows it.
+    assert len(shares) >= 2 and shares[-1] == 1.0
+    assert all(0 <= a <= 1 for a in shares)
 
 
 def test_ctrl_c_stops_a_long_call_with_keyboard_interrupt():

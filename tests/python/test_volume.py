@@ -6,10 +6,12 @@ import metavol
 from conftest import cli_json, data
 
 
-def test_volume_is_the_command_lines_bit_for_bit(has_cli):
+@pytest.mark.parametrize("certified", [False, True])
+def test_volume_is_the_command_lines_bit_for_bit(has_cli, certified):
     path = data("sheet-38.json")
-    v = metavol.Scene.load(path).volume(rel_error=1e-4)
-    j = cli_json("volume", path, "--rel-error", "1e-4", "--quiet")
+    v = metavol.Scene.load(path).volume(rel_error=1e-4 if not certified else 1e-3, certified=certified)
+    j = cli_json("volume", path, "--rel-error", "1e-4" if not certified else "1e-3", "--quiet",
+                 *(["--certified"] if certified else []))
     assert (v.volume, v.lower, v.upper, v.estimated_error, v.depth, v.converged, v.certified) == (
         j["volume"], j["lower"], j["upper"], j["estimated_error"], j["depth"], j["converged"], j["certified"])
     assert (v.cells_inside, v.cells_visited, v.evaluations, v.passes) == (
