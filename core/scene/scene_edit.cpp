@@ -22,6 +22,8 @@ void moveBallAtFrame(Scene& scene, size_t ball, int frame, const Vec3& center)
 {
     checkBall(scene, ball);
     const Vec3 delta = center - scene.ballsAtFrame(frame)[ball].center;
+    if (const auto& p = scene.animation.positions)
+        scene.animation.positions = p->withBallShifted(ball, delta);
     for (Track& track : scene.animation.tracks) {
         if (size_t(track.ball) != ball || track.keys.empty())
             continue;
