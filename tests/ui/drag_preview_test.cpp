@@ -11,7 +11,6 @@
 #include <QAction>
 #include <QApplication>
 #include <QLabel>
-#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QUndoStack>
 
@@ -110,16 +109,6 @@ protected:
     QLabel* preserve = nullptr;
 };
 
-// The numbers of a status field, in the order written ("target 7.5, drift -1e-05": 7.5, -1e-05).
-std::vector<double> numbersIn(const QString& text)
-{
-    std::vector<double> out;
-    const QRegularExpression number(R"([-+]?\d+(\.\d+)?([eE][-+]?\d+)?)");
-    for (auto it = number.globalMatch(text); it.hasNext();)
-        out.push_back(it.next().captured(0).toDouble());
-    return out;
-}
-
 TEST_F(PreviewTest, ADragShowsACheaperPictureAndSaysSoThenTheFullFrame)
 {
     ASSERT_TRUE(window->certifiedVolume().done);
@@ -151,7 +140,7 @@ TEST_F(PreviewTest, ADragShowsACheaperPictureAndSaysSoThenTheFullFrame)
         EXPECT_TRUE(window->snapshot().cgalVolume.has_value());
     // After the release the target is the series' again, the drift from it is within the tolerance, and the
     // certified interval of V holds the target to within that tolerance.
-    const std::vector<double> kept = numbersIn(preserve->text());
+    const std::vector<double> kept = test::numbersIn(preserve->text());
     ASSERT_EQ(kept.size(), 2u) << preserve->text().toStdString();
     EXPECT_NEAR(kept[0], targetBefore, tau * targetBefore) << preserve->text().toStdString();
     EXPECT_LE(std::abs(kept[1]), tau) << preserve->text().toStdString();

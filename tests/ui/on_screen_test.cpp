@@ -17,7 +17,6 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QLabel>
-#include <QRegularExpression>
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
@@ -159,16 +158,6 @@ TEST_F(OnScreen, LectureModeGivesTheViewMostOfTheWindowWithTheStepsPanelBesideIt
     onScreen("after lecture");
 }
 
-// The numbers of a status field, in the order written.
-std::vector<double> numbersIn(const QString& text)
-{
-    std::vector<double> out;
-    const QRegularExpression number(R"([-+]?\d+(\.\d+)?([eE][-+]?\d+)?)");
-    for (auto it = number.globalMatch(text); it.hasNext();)
-        out.push_back(it.next().captured(0).toDouble());
-    return out;
-}
-
 // Every figure of the status bar can be read whole on this screen, and each says what is true: V lies in its
 // certified interval, which is at most the chosen width and holds the oracle's volume (a ray integration that
 // shares no code with the engine); the mesh's figure carries its error; the drift is within the tolerance.
@@ -188,7 +177,7 @@ TEST_F(OnScreen, TheStatusBarsFiguresAreWholeAndTrue)
     const CertifiedVolume& v = window->certifiedVolume();
     const QString volume = window->findChild<QLabel*>("statusVolume")->text();
     ASSERT_TRUE(v.certified) << v.stopReason << volume.toStdString();
-    const std::vector<double> vlu = numbersIn(volume);
+    const std::vector<double> vlu = test::numbersIn(volume);
     ASSERT_EQ(vlu.size(), 3u) << volume.toStdString();
     EXPECT_NEAR(vlu[0], v.volume, 1e-5 * v.volume) << volume.toStdString();
     EXPECT_LE(vlu[1], vlu[0]) << volume.toStdString();
@@ -199,12 +188,12 @@ TEST_F(OnScreen, TheStatusBarsFiguresAreWholeAndTrue)
     EXPECT_GE(v.upper, truth);
     const QString mesh = window->findChild<QLabel*>("statusMesh")->text();
     if (!mesh.isEmpty()) {
-        const std::vector<double> m = numbersIn(mesh);
+        const std::vector<double> m = test::numbersIn(mesh);
         ASSERT_EQ(m.size(), 2u) << mesh.toStdString();
         EXPECT_LE(std::abs(m[0] - truth), m[1] * 1.01) << mesh.toStdString(); // the expected error covers it
     }
     const QString preserve = window->findChild<QLabel*>("statusPreserve")->text();
-    const std::vector<double> td = numbersIn(preserve);
+    const std::vector<double> td = test::numbersIn(preserve);
     ASSERT_EQ(td.size(), 2u) << preserve.toStdString();
     EXPECT_LE(std::abs(td[1]), window->scene().preserve.tolerance) << preserve.toStdString();
 }
@@ -220,7 +209,7 @@ TEST_F(OnScreen, TheVolumePlotIsTallEnoughToRead)
     EXPECT_GE(plot->height(), 200);
     const QString readout = window->findChild<QLabel*>("plotReadout")->text();
     EXPECT_TRUE(readout.contains("frame 0")) << readout.toStdString();
-    EXPECT_GE(numbersIn(readout).size(), 4u) << readout.toStdString();
+    EXPECT_GE(test::numbersIn(readout).size(), 4u) << readout.toStdString();
 }
 
 } // namespace

@@ -1,5 +1,7 @@
 #include "ui_test_support.h"
 
+#include <QRegularExpression>
+
 #include <QApplication>
 #include <QSettings>
 #include <QStandardPaths>
@@ -64,6 +66,15 @@ double differingFraction(const QImage& a, const QImage& b, int channelTolerance)
         }
     }
     return double(differing) / (double(x.width()) * x.height());
+}
+
+std::vector<double> numbersIn(const QString& text)
+{
+    std::vector<double> out;
+    const QRegularExpression number(R"([-+]?\d+(\.\d+)?([eE][-+]?\d+)?)");
+    for (auto it = number.globalMatch(text); it.hasNext();)
+        out.push_back(it.next().captured(0).toDouble());
+    return out;
 }
 
 } // namespace mv::test

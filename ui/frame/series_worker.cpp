@@ -2,13 +2,9 @@
 
 #include "error.h"
 
-#include <QMetaObject>
-#include <QPointer>
-#include <QThread>
-
 namespace mv::ui {
 
-SeriesWorker::SeriesWorker(QObject* parent) : QObject(parent)
+SeriesWorker::SeriesWorker(QObject* parent) : QObject(parent), run_(this)
 {
 }
 
@@ -27,20 +23,8 @@ void SeriesWorker::start(const Scene& scene, const PreserveOptions& options, uin
     // asks the meter to stop, which ends the frame in progress too.
     auto meter = std::make_shared<WorkMeter>(termBudget, "metavol animate --term-budget");
     meter_ = meter;
-    const int generation = ++generation_;
-    QPointer<SeriesWorker> self(this);
-    thread_ = QThread::create([scene, options, meter, generation, self] {
-        // Results go back through the owner's event loop; a stale run's are dropped there.
-        auto post = [&](auto fn) {
-            if (self)
-                QMetaObject::invokeMethod(
-                    self.data(),
-                    [self, generation, fn] {
-                        if (self && self->generation_ == generation)
-                            fn(self.data());
-                    },
-                    Qt::QueuedConnection);
-        };
+    // Results go back through the owner's event loop; a stale run's are dropped there.
+    run_.start([scene, options, meter](const WorkerRun<SeriesWorker>::Post& post) {
         try {
             auto series = std::make_shared<FrameSeries>();
             series->options = options;
@@ -70,7 +54,6 @@ void SeriesWorker::start(const Scene& scene, const PreserveOptions& options, uin
             post([message](SeriesWorker* w) { emit w->failed(message); });
         }
     });
-    thread_->start();
 }
 
 void SeriesWorker::cancel()
@@ -78,23 +61,19 @@ void SeriesWorker::cancel()
     if (!meter_ || meter_->stopRequested())
         return;
     meter_->requestStop();
-    ++generation_; // what the stopped run posted before it saw the stop is dropped: it says so here instead
+    run_.drop(); // what the stopped run posted before it saw the stop is dropped: it says so here instead
     if (running())
         emit cancelled();
 }
 
 bool SeriesWorker::running() const
 {
-    return thread_ && thread_->isRunning();
+    return run_.running();
 }
 
 void SeriesWorker::wait()
 {
-    if (thread_) {
-        thread_->wait();
-        delete thread_;
-        thread_ = nullptr;
-    }
+    run_.wait();
 }
 
 } // namespace mv::ui

@@ -1,14 +1,13 @@
 #pragma once
 #include "preserve/animation.h"
 #include "scene/scene.h"
+#include "ui/frame/worker_run.h"
 #include "work_meter.h"
 
 #include <QObject>
 
 #include <memory>
 #include <vector>
-
-class QThread;
 
 namespace mv::ui {
 
@@ -45,9 +44,8 @@ signals:
     void cancelled();
 
 private:
-    QThread* thread_ = nullptr;
     std::shared_ptr<WorkMeter> meter_; // the run in progress's; its stop request is the cancel
-    int generation_ = 0;
+    WorkerRun<SeriesWorker> run_;
 };
 
 } // namespace mv::ui

@@ -7,10 +7,6 @@
 #include "wall_clock.h"
 #include "work_meter.h"
 
-#include <QMetaObject>
-#include <QPointer>
-#include <QThread>
-
 namespace mv::ui {
 
 namespace {
@@ -29,7 +25,7 @@ CertifiedVolume fromEstimate(const DepthEstimate& e, int depth, double relError,
 
 } // namespace
 
-VolumeWorker::VolumeWorker(QObject* parent) : QObject(parent)
+VolumeWorker::VolumeWorker(QObject* parent) : QObject(parent), run_(this)
 {
 }
 
@@ -48,73 +44,56 @@ void VolumeWorker::start(std::vector<Ball> balls, const std::string& kernel, dou
     // hours, and the window says so.
     auto meter = std::make_shared<WorkMeter>(kDefaultTermBudget, "metavol volume --term-budget");
     meter_ = meter;
-    const int generation = ++generation_;
-    QPointer<VolumeWorker> self(this);
-    thread_ = QThread::create(
-        [balls = std::move(balls), kernel, threshold, options, relError, meter, generation, self]() mutable {
-            const auto post = [&](auto fn) {
-                if (self)
-                    QMetaObject::invokeMethod(
-                        self.data(),
-                        [self, generation, fn] {
-                            if (self && self->generation_ == generation)
-                                fn(self.data());
-                        },
-                        Qt::QueuedConnection);
-            };
-            const auto start = Clock::now();
-            try {
-                if (balls.empty()) {
-                    CertifiedVolume empty;
-                    empty.relError = relError;
-                    empty.done = empty.certified = true;
-                    post([empty](VolumeWorker* w) { emit w->refined(empty); });
-                    return;
-                }
-                const Field field(balls, kernelByName(kernel), threshold);
-                options.meter = meter.get();
-                ErrorControlOptions control;
-                control.relError = relError;
-                control.certified = true;
-                const ControlledVolume c =
-                    refineToRelativeError(field, options, control, [&](const VolumeResult& r, const DepthEstimate& e) {
-                        const CertifiedVolume pass = fromEstimate(e, r.depth, relError, secondsSince(start));
-                        post([pass](VolumeWorker* w) { emit w->refined(pass); });
-                    });
-                CertifiedVolume last = fromEstimate(c.estimate, c.result.depth, relError, secondsSince(start));
-                last.done = true;
-                last.certified = c.certified;
-                last.stopReason = c.stopReason;
-                post([last](VolumeWorker* w) { emit w->refined(last); });
-            } catch (const Interrupted&) {
-                // a newer start or the window closing: nobody waits for this one
-            } catch (const std::exception& e) {
-                const QString message = QString::fromStdString(e.what());
-                post([message](VolumeWorker* w) { emit w->failed(message); });
+    run_.start([balls = std::move(balls), kernel, threshold, options, relError,
+                meter](const WorkerRun<VolumeWorker>::Post& post) mutable {
+        const auto start = Clock::now();
+        try {
+            if (balls.empty()) {
+                CertifiedVolume empty;
+                empty.relError = relError;
+                empty.done = empty.certified = true;
+                post([empty](VolumeWorker* w) { emit w->refined(empty); });
+                return;
             }
-        });
-    thread_->start();
+            const Field field(balls, kernelByName(kernel), threshold);
+            options.meter = meter.get();
+            ErrorControlOptions control;
+            control.relError = relError;
+            control.certified = true;
+            const ControlledVolume c =
+                refineToRelativeError(field, options, control, [&](const VolumeResult& r, const DepthEstimate& e) {
+                    const CertifiedVolume pass = fromEstimate(e, r.depth, relError, secondsSince(start));
+                    post([pass](VolumeWorker* w) { emit w->refined(pass); });
+                });
+            CertifiedVolume last = fromEstimate(c.estimate, c.result.depth, relError, secondsSince(start));
+            last.done = true;
+            last.certified = c.certified;
+            last.stopReason = c.stopReason;
+            post([last](VolumeWorker* w) { emit w->refined(last); });
+        } catch (const Interrupted&) {
+            // a newer start or the window closing: nobody waits for this one
+        } catch (const std::exception& e) {
+            const QString message = QString::fromStdString(e.what());
+            post([message](VolumeWorker* w) { emit w->failed(message); });
+        }
+    });
 }
 
 void VolumeWorker::cancel()
 {
     if (meter_)
         meter_->requestStop();
-    ++generation_; // what the stopped run posted before it saw the stop is dropped too
+    run_.drop(); // what the stopped run posted before it saw the stop is dropped too
 }
 
 bool VolumeWorker::running() const
 {
-    return thread_ && thread_->isRunning();
+    return run_.running();
 }
 
 void VolumeWorker::wait()
 {
-    if (thread_) {
-        thread_->wait();
-        delete thread_;
-        thread_ = nullptr;
-    }
+    run_.wait();
 }
 
 } // namespace mv::ui

@@ -1,5 +1,6 @@
 #pragma once
 #include "scene/scene.h"
+#include "ui/frame/worker_run.h"
 #include "volume/octree_volume.h"
 
 #include <QObject>
@@ -7,8 +8,6 @@
 #include <memory>
 #include <string>
 #include <vector>
-
-class QThread;
 
 namespace mv {
 class WorkMeter;
@@ -57,9 +56,8 @@ signals:
     void failed(const QString& message);
 
 private:
-    QThread* thread_ = nullptr;
-    std::shared_ptr<WorkMeter> meter_;
-    int generation_ = 0;
+    std::shared_ptr<WorkMeter> meter_; // the run in progress's; its stop request is the cancel
+    WorkerRun<VolumeWorker> run_;
 };
 
 } // namespace mv::ui
