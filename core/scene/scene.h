@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,19 @@ struct PreserveSettings {
     double tolerance = 1e-4;                      // relative volume error per set and frame
 };
 
+// How the window shows the scene, kept in the file so that each scene opens as it was saved: the octree
+// picture's depth, the subdivision's criterion and leaf rule (their names as the command line spells them), and
+// the certified width of the window's volume. No command-line result depends on them.
+constexpr int kMostOctreeDepth = 10; // deeper pictures are more cells than a window draws
+
+struct WindowSettings {
+    int octreeDepth = 6;
+    std::string criterion = "tight";
+    std::string leaf = "quadratic";
+    double volumeRelError = 1e-3;
+    bool operator==(const WindowSettings&) const = default;
+};
+
 struct Scene {
     std::string name;
     std::string kernel = "murakami";
@@ -68,6 +82,7 @@ struct Scene {
     std::vector<Ball> balls;
     Animation animation;
     PreserveSettings preserve;
+    std::optional<WindowSettings> window; // absent: the window's defaults
 
     // Whether some ball is a capsule: such a scene is written as version 2.
     bool hasCapsules() const;

@@ -9,6 +9,8 @@
 #include "io/atomic_file.h"
 #include "io/file_set.h"
 #include "scene/npy_file.h"
+#include "volume/inclusion.h"
+#include "volume/leaf_estimate.h"
 
 #include <nlohmann/json.hpp>
 
@@ -273,6 +275,37 @@ void readPreserve(const Reader& r, const json& doc, Scene& scene)
         scene.preserve.tolerance = r.positive(*t, "preserve.tolerance");
 }
 
+// The window's settings (WindowSettings); a name that is no criterion or leaf rule is refused as the command
+// line refuses it.
+void readWindow(const Reader& r, const json& doc, Scene& scene)
+{
+    auto it = doc.find("window");
+    if (it == doc.end())
+        return;
+    const json& w = *it;
+    r.expectObject(w, "window");
+    WindowSettings settings;
+    if (auto d = w.find("octree_depth"); d != w.end()) {
+        const long long depth = r.integer(*d, "window.octree_depth");
+        if (depth < 1 || depth > kMostOctreeDepth)
+            r.fail("window.octree_depth", "must be 1 to " + std::to_string(kMostOctreeDepth) + ", got " + d->dump());
+        settings.octreeDepth = int(depth);
+    }
+    if (auto c = w.find("criterion"); c != w.end()) {
+        settings.criterion = r.string(*c, "window.criterion");
+        if (!fromString<Criterion>(settings.criterion))
+            r.fail("window.criterion", "must be " + enumList<Criterion>() + ", got " + c->dump());
+    }
+    if (auto l = w.find("leaf"); l != w.end()) {
+        settings.leaf = r.string(*l, "window.leaf");
+        if (!fromString<LeafRule>(settings.leaf))
+            r.fail("window.leaf", "must be " + enumList<LeafRule>() + ", got " + l->dump());
+    }
+    if (auto e = w.find("volume_rel_error"); e != w.end())
+        settings.volumeRelError = r.positive(*e, "window.volume_rel_error");
+    scene.window = settings;
+}
+
 } // namespace
 
 Scene parseScene(const std::string& text, const std::string& sourceName)
@@ -296,6 +329,7 @@ Scene parseScene(const std::string& text, const std::string& sourceName)
     readBalls(r, doc, version, scene);
     readAnimation(r, doc, sourceName, scene);
     readPreserve(r, doc, scene);
+    readWindow(r, doc, scene);
     return scene;
 }
 
@@ -386,6 +420,11 @@ std::string sceneToJson(const Scene& scene, const std::string& positionsFile)
     doc["preserve"] = {{"mode", toString(scene.preserve.mode)},
                        {"coefficients", scene.preserve.coefficients},
                        {"tolerance", scene.preserve.tolerance}};
+    if (const auto& w = scene.window)
+        doc["window"] = {{"octree_depth", w->octreeDepth},
+                         {"criterion", w->criterion},
+                         {"leaf", w->leaf},
+                         {"volume_rel_error", w->volumeRelError}};
     // Compact balls keep large scenes small; two-space indentation keeps small ones readable.
     return doc.dump(scene.balls.size() > 200 ? -1 : 2) + "\n";
 }

@@ -188,7 +188,32 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"c_0 > 0", withTop(R"(, "preserve": {"coefficients": [0, 1]})"),
                 "preserve.coefficients[0]: c_0 must be > 0"},
         BadCase{"tolerance > 0", withTop(R"(, "preserve": {"tolerance": 0})"),
-                "preserve.tolerance: must be > 0, got 0"}));
+                "preserve.tolerance: must be > 0, got 0"},
+        BadCase{"window depth", withTop(R"(, "window": {"octree_depth": 11})"),
+                "window.octree_depth: must be 1 to 10, got 11"},
+        BadCase{"window criterion", withTop(R"(, "window": {"criterion": "loose"})"),
+                "window.criterion: must be tight, range or interval, got \"loose\""},
+        BadCase{"window leaf", withTop(R"(, "window": {"leaf": "cubic"})"),
+                "window.leaf: must be quadratic, linear or half, got \"cubic\""},
+        BadCase{"window width > 0", withTop(R"(, "window": {"volume_rel_error": 0})"),
+                "window.volume_rel_error: must be > 0, got 0"}));
+
+// How the window shows a scene is kept in its file when the window set it, and a file without it writes none.
+TEST(SceneFormat, TheWindowsSettingsReadAndWriteBack)
+{
+    const Scene s = parseScene(
+        withTop(R"(, "window": {"octree_depth": 4, "criterion": "range", "leaf": "half", "volume_rel_error": 0.0005})"),
+        "w.json");
+    ASSERT_TRUE(s.window.has_value());
+    EXPECT_EQ(s.window->octreeDepth, 4);
+    EXPECT_EQ(s.window->criterion, "range");
+    EXPECT_EQ(s.window->leaf, "half");
+    EXPECT_EQ(s.window->volumeRelError, 0.0005);
+    const Scene back = parseScene(sceneToJson(s), "back.json");
+    EXPECT_EQ(back.window, s.window);
+    EXPECT_FALSE(parseScene(kMinimal, "m.json").window.has_value());
+    EXPECT_EQ(sceneToJson(parseScene(kMinimal, "m.json")).find("\"window\""), std::string::npos);
+}
 
 // Version 2 adds a capsule's half-axis; a scene is written as version 2 only when some ball has one, so a
 // version 1 file round trips to the same bytes.

@@ -96,6 +96,38 @@ std::string fileText(const QString& path)
     return s.str();
 }
 
+// The octree depth, criterion, leaf rule and volume width are the scene's: set in the window they are an
+// undoable edit saved in the file, a scene without them opens with the defaults, and the frames are not
+// computed again for them.
+TEST_F(MainWindowTest, TheSubdivisionSettingsAreTheScenesAndSavedInIt)
+{
+    ASSERT_TRUE(window->openScene(test::dataFile("fig3-five-balls.json")));
+    const ViewParameters defaults;
+    EXPECT_EQ(window->viewParameters().subdivision.depth, defaults.subdivision.depth);
+    ViewParameters p = window->viewParameters();
+    p.subdivision.depth = 4;
+    p.subdivision.criterion = Criterion::Range;
+    emit find<ParametersPanel>("parametersPanel")->viewParametersChanged(p);
+    ASSERT_TRUE(window->scene().window.has_value());
+    EXPECT_EQ(window->scene().window->octreeDepth, 4);
+    EXPECT_EQ(window->scene().window->criterion, "range");
+    EXPECT_EQ(window->undoStack()->count(), 1);
+    window->undoStack()->undo();
+    EXPECT_FALSE(window->scene().window.has_value());
+    EXPECT_EQ(window->viewParameters().subdivision.depth, defaults.subdivision.depth);
+    window->undoStack()->redo();
+    EXPECT_EQ(window->viewParameters().subdivision.depth, 4);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("settings.json");
+    ASSERT_TRUE(window->saveSceneAs(path)) << window->lastError().toStdString();
+    ASSERT_TRUE(window->openScene(test::dataFile("drops-38.json")));
+    EXPECT_EQ(window->viewParameters().subdivision.depth, defaults.subdivision.depth);
+    EXPECT_EQ(window->viewParameters().subdivision.criterion, defaults.subdivision.criterion);
+    ASSERT_TRUE(window->openScene(path));
+    EXPECT_EQ(window->viewParameters().subdivision.depth, 4);
+    EXPECT_EQ(window->viewParameters().subdivision.criterion, Criterion::Range);
+}
+
 TEST_F(MainWindowTest, OpensOnTheDefaultScene)
 {
     ASSERT_TRUE(window->openScene(test::dataFile("default.json"))) << window->lastError().toStdString();

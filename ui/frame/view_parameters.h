@@ -38,6 +38,12 @@ ViewParameters previewParameters(ViewParameters parameters, bool octreeShown, bo
 // A full frame: everything but the volume, which the window certifies in the background.
 ViewParameters fullFrameParameters(ViewParameters parameters);
 
+// The scene's window settings (or the defaults when it has none) in place of those of parameters; the rest of
+// parameters (layers, weights, control, mesh resolution) is kept.
+ViewParameters withWindowSettings(ViewParameters parameters, const std::optional<WindowSettings>& settings);
+// The part of parameters a scene file keeps.
+WindowSettings windowSettingsOf(const ViewParameters& parameters);
+
 // The scene's preserve block with the window's choices of weights and control on top.
 PreserveOptions preserveOptionsFor(const Scene& scene, const ViewParameters& parameters);
 

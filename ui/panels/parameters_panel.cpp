@@ -33,7 +33,7 @@ ParametersPanel::ParametersPanel(QWidget* parent)
     threshold_->setDecimals(4);
     threshold_->setSingleStep(0.01);
     threshold_->setToolTip("T0: the liquid is {F > 0}, F = sum q f(r / R) - T0");
-    depth_->setRange(1, 10);
+    depth_->setRange(1, kMostOctreeDepth);
     depth_->setToolTip("the octree picture's depth: smallest cell = bounding cube / 2^depth (the octree layer records "
                        "at most 7 levels); a teaching setting that never changes the volume");
     relError_->setRange(1e-5, 1e-2);

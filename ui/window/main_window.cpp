@@ -43,6 +43,15 @@ namespace mv::ui {
 namespace {
 
 constexpr int kMergeThreshold = 1;
+
+// Whether two scenes differ in their window settings alone (the file's text without them is the same).
+bool onlyWindowDiffers(const Scene& a, Scene b)
+{
+    b.window = a.window;
+    // Positions held in memory are written as the file named here: the same name for both.
+    const std::string positions = "positions.npy";
+    return sceneToJson(a, positions) == sceneToJson(b, positions);
+}
 // An edit burst (typing, a spin box) starts one series run, not one per step.
 constexpr int kSeriesDelayMs = 250;
 
@@ -148,7 +157,14 @@ void MainWindow::connectPanels()
     connect(parameters, &ParametersPanel::viewParametersChanged, this, [this](const ViewParameters& p) {
         const bool series = p.weights != parameters_.weights || p.control != parameters_.control;
         parameters_ = p;
-        refresh();
+        const WindowSettings settings = windowSettingsOf(p);
+        if (scene_.window.value_or(WindowSettings{}) != settings) { // kept in the scene file: an undoable edit
+            Scene after = scene_;
+            after.window = settings;
+            editScene(after, "Subdivision settings");
+        } else {
+            refresh();
+        }
         if (series) // the weights and the control change every preserved frame
             startSeries();
     });
@@ -211,6 +227,15 @@ void MainWindow::moveBall(int ball, const Vec3& centre)
 
 void MainWindow::applyScene(const Scene& scene)
 {
+    if (scene.window != scene_.window && onlyWindowDiffers(scene_, scene)) {
+        // How the window shows the scene: the frames stay as they are.
+        scene_ = scene;
+        parameters_ = withWindowSettings(parameters_, scene_.window);
+        panels_.parameters->setViewParameters(parameters_);
+        refresh();
+        updateTitle();
+        return;
+    }
     scene_ = scene;
     series_.reset(); // computed for the scene before the edit
     worker_->cancel();

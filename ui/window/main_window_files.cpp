@@ -89,12 +89,12 @@ void MainWindow::adoptScene(Scene scene, const QString& path)
     // A section chosen for the last scene would cut this one where nobody asked: each scene opens whole.
     panels_.octree->setSection(SectionPlane{});
     view_.setSection(SectionPlane{});
-    // So are the subdivision's settings: the last scene's depth or criterion would change this one's picture
-    // unasked. What the window draws and the mesh resolution stay the user's.
+    // The subdivision's settings are the scene file's, or the defaults: the last scene's depth or criterion
+    // would change this one's picture unasked. What the window draws and the mesh resolution stay the user's.
     ViewParameters fresh;
     fresh.surface = parameters_.surface;
     fresh.meshResolution = parameters_.meshResolution;
-    parameters_ = fresh;
+    parameters_ = withWindowSettings(fresh, scene_.window);
     panels_.parameters->setViewParameters(parameters_);
     panels_.parameters->setScene(scene_);
     timeline_->setFrameCount(scene_.animation.frames);
