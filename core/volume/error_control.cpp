@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace mv {
 
@@ -71,10 +72,29 @@ void refuseFirstDepthOverBudget(const Field& field, SubdivisionOptions options, 
     meter->refuseIfPredictedOver(predicted, "the first depth (" + std::to_string(depth) + ")");
 }
 
+// The estimate is aimed at this share of the target, so that a pass predicted from the estimate's own fall
+// lands under the target even when the fall is a little slower than predicted.
+constexpr double kAim = 0.8;
+// Once the cells resolve the surface, the estimate is led by the part of the error that depends on where the
+// lattice lies: each cell's error (h^p of its own volume h^3) has a sign of its own, so over the N ~ 1/h^2
+// cells of the surface they add like a random walk, sqrt(N) h^(p + 3) = h^(p + 2), two orders faster than the
+// part that falls with depth. A prediction that falls short costs one more pass; one that overshoots costs
+// the refinement the estimate never needed.
+constexpr int kNoiseOrderGain = 2;
+// A pass refines by at most three levels' worth and at least this much over the last pass's edge.
+constexpr double kLeastRefinement = 0.75;
+
+// What one pass (both lattices) reached: its finest edge and its estimated error.
+struct PassReach {
+    double leafEdge = 0;
+    double error = 0;
+};
+
 // The pass after one that missed the target.
 struct NextPass {
-    int levels = 1;     // how much deeper the lattice goes
-    bool split = false; // whether its finest cells are split (certified control)
+    double leafEdge = 0; // its finest edge: any length, on an eps lattice (SubdivisionOptions::eps)
+    double levels = 1;   // log2 of the last pass's edge over it
+    bool split = false;  // whether its finest cells are split (certified control)
     // Its cost over the last pass's: growth per level and, for the first split pass, the split boxes, which
     // can cost several times what the lattice's growth predicts. Later split passes grow like the lattice.
     double passCost(double growth, bool splitBefore) const
@@ -83,43 +103,60 @@ struct NextPass {
     }
 };
 
-// Jump to the depth the convergence order predicts (the bounds' width falls 4 times per level), one level at a
-// time while nothing is seen under a positive upper bound. Certified passes then split the cells that are still
-// too wide, down to kSplitLevels more levels, and the lattice deepens only by the levels splitting cannot make
-// up. Where one level is predicted to do, it does, unsplit: splitting costs more than a level of the lattice
-// for the same width. After a split pass every pass splits: an unsplit one would be wider than the pass before.
-NextPass planNextPass(const ErrorControlOptions& control, const DepthEstimate& e, double scale, LeafRule leaf,
-                      bool splitBefore)
+// The error falls as the edge to this power: as measured between the last two passes when there are two
+// (within one of the assumed order), else the assumed order.
+double observedOrder(const PassReach& last, const PassReach* before, double order)
+{
+    if (!before || !(before->error > last.error) || !(last.error > 0))
+        return order;
+    const double observed = std::log(before->error / last.error) / std::log(before->leafEdge / last.leafEdge);
+    return std::clamp(observed, std::max(1.0, order - 1), order + 1);
+}
+
+// The edge at which the estimate is predicted to be kAim of the target, so that a run lands near what was
+// asked instead of a whole level (up to 2^p in error) under it. Certified passes split the cells that are
+// still too wide once the width must fall by more than a level's 4, down to kSplitLevels more levels, and
+// the lattice deepens only by the levels splitting cannot make up; after a split pass every pass splits,
+// since an unsplit one would be wider than the pass before.
+NextPass planNextPass(const ErrorControlOptions& control, const PassReach& last, const PassReach* before,
+                      double wanted, LeafRule leaf, bool splitBefore)
 {
     NextPass next;
-    next.split = control.certified && splitBefore;
-    if (!(scale > 0))
+    const double order = control.certified ? 2.0 : double(convergenceOrder(leaf) + kNoiseOrderGain);
+    const double ratio = last.error / wanted;
+    if (!(wanted > 0) || !std::isfinite(ratio)) { // nothing seen yet, or no estimate: one level at a time
+        next.split = control.certified && splitBefore;
+        next.leafEdge = 0.5 * last.leafEdge;
         return next;
-    const double ratio = e.estimatedError / (control.relError * scale);
-    const double fall = control.certified ? 4.0 : std::ldexp(1.0, convergenceOrder(leaf));
-    const int predicted = int(std::ceil(std::log(ratio) / std::log(fall)));
-    next.split = control.certified && (predicted > 1 || splitBefore);
-    next.levels = std::clamp(next.split ? predicted - kSplitLevels : predicted, 1, 3);
+    }
+    const double levels = std::log2(ratio / kAim) / observedOrder(last, before, order);
+    next.split = control.certified && (levels > 1 || splitBefore);
+    if (next.split) {
+        next.levels = std::clamp(std::ceil(levels) - kSplitLevels, 1.0, 3.0);
+    } else {
+        next.levels = std::clamp(levels, std::log2(1 / kLeastRefinement), 3.0);
+    }
+    next.leafEdge = last.leafEdge * std::exp2(-next.levels);
     return next;
 }
 
-// Why the pass at depth `next`, costing `cost` times the last passes (a, b), would break a budget; empty when
-// it would not. The work meter is told what to expect.
-std::string passOverBudget(const SubdivisionOptions& options, const VolumeResult& a, const VolumeResult& b, int next,
-                           double cost)
+// Why the pass `what`, costing `cost` times the last passes (a, b), would break a budget; empty when it would
+// not. The work meter is told what to expect.
+std::string passOverBudget(const SubdivisionOptions& options, const VolumeResult& a, const VolumeResult& b,
+                           const std::string& what, double cost)
 {
     const double cells = double(std::max(a.cells.visited, b.cells.visited)) * cost;
     if (cells > double(options.cellBudget))
-        return "depth " + std::to_string(next) + " would visit about " + number(cells) +
-               " cells, past the cell budget of " + std::to_string(options.cellBudget);
+        return what + " would visit about " + number(cells) + " cells, past the cell budget of " +
+               std::to_string(options.cellBudget);
     WorkMeter* meter = options.meter;
     if (!meter)
         return {};
     const double terms = double(a.ballTerms + b.ballTerms) * cost;
     if (double(meter->terms()) + terms > double(meter->budget()))
-        return "depth " + std::to_string(next) + " would sum about " + number(terms) +
-               " more kernel terms, past the work budget of " + number(double(meter->budget())) + " (" +
-               meter->option() + "; about " + number(1.2 * (double(meter->terms()) + terms)) + " would do)";
+        return what + " would sum about " + number(terms) + " more kernel terms, past the work budget of " +
+               number(double(meter->budget())) + " (" + meter->option() + "; about " +
+               number(1.2 * (double(meter->terms()) + terms)) + " would do)";
     meter->setExpected(double(meter->terms()) + terms);
     return {};
 }
@@ -199,6 +236,9 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
     }
     const double growth = options.criterion == Criterion::Range ? 8.0 : 4.5;
     refuseFirstDepthOverBudget(field, options, depth, control.certified ? 1 : 2, growth);
+    // Later passes lie on eps lattices whose edge error control picks (planNextPass).
+    std::optional<PassReach> before;
+    double firstRoot = 0;
     for (;;) {
         options.depth = depth;
         options.placement = first;
@@ -234,21 +274,27 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
             break;
         }
         const bool splitBefore = options.refinement.levels > 0;
-        const NextPass plan = planNextPass(control, e, scale, options.leaf, splitBefore);
-        const int next = depth + plan.levels;
-        if (next > control.maxDepth) {
+        const PassReach reach{a.leafEdge, e.estimatedError};
+        const NextPass plan = planNextPass(control, reach, before ? &*before : nullptr, control.relError * scale,
+                                          options.leaf, splitBefore);
+        before = reach;
+        // The depth the first pass's root would need for that edge: the limit is on levels of that root.
+        if (firstRoot == 0)
+            firstRoot = a.lattice.rootEdge;
+        if (std::log2(firstRoot / plan.leafEdge) > control.maxDepth + 1e-9) {
             out.stopReason = "reached the deepest level allowed (" + std::to_string(control.maxDepth) + ")";
             break;
         }
-        out.stopReason = passOverBudget(options, a, b, next, plan.passCost(growth, splitBefore));
+        out.stopReason = passOverBudget(options, a, b, "a pass with finest cells of " + number(plan.leafEdge),
+                                        plan.passCost(growth, splitBefore));
         if (!out.stopReason.empty())
             break;
-        depth = next;
+        options.eps = plan.leafEdge;
         options.refinement = {};
         if (plan.split)
             options.refinement = certifiedRefinement(control.relError, e.lower,
-                                                     double(a.cells.undetermined) * std::ldexp(1.0, 2 * plan.levels),
-                                                     std::ldexp(a.leafEdge, -plan.levels));
+                                                     double(a.cells.undetermined) * std::exp2(2 * plan.levels),
+                                                     plan.leafEdge);
     }
     if (!out.converged && out.estimate.volume == 0 && out.estimate.upper > 0)
         out.stopReason += "; no liquid was seen, but up to " + number(out.estimate.upper) + " may be there";

@@ -55,8 +55,10 @@ DepthEstimate estimateAtDepth(const VolumeResult& a, const VolumeResult& b, Leaf
 
 // Refines until the estimated relative error is at most relError, or with certified, until the certified
 // bounds are that close (the volume is then their midpoint). The first depth resolves every ball; an
-// estimate of 0 under a positive upper bound is not converged. When the error is too large the next depth
-// is the one the convergence order predicts. It stops, and says so, before a depth whose predicted cells
+// estimate of 0 under a positive upper bound is not converged. When the error is too large, the next pass
+// runs on eps lattices whose finest edge is the one at which the error is predicted to fall to 0.8 of the
+// target (from its fall between the last two passes), so that a run lands near the target rather than up
+// to a whole level's fall under it. It stops, and says so, before a depth whose predicted cells
 // would pass the budget or past maxDepth. progress (may be empty) hears each pass's estimate.
 ControlledVolume refineToRelativeError(
     const Field& field, SubdivisionOptions options, const ErrorControlOptions& control,
