@@ -68,6 +68,7 @@ struct PreservingAnimation::State {
     std::vector<Ball> balls; // after the last computed frame
     Partition lastSets;      // the sets of the last frame's final graph
     std::vector<double> lastTargets, lastVolumes;
+    std::vector<double> lastExponents; // of the solve that left each set, 0 when none did
 
     State(const Scene& s, PreserveOptions o)
         : scene(s), options(std::move(o)), solver(kernelByName(s.kernel), s.threshold, options)
@@ -100,6 +101,7 @@ struct PreservingAnimation::State {
         });
         lastTargets.assign(lastSets.size(), 0.0);
         lastVolumes.assign(lastSets.size(), 0.0);
+        lastExponents.assign(lastSets.size(), 0.0);
         for (size_t b = 0; b < lastSets.size(); ++b)
             lastTargets[b] = lastVolumes[b] = sets[b].result.volume;
         return assemble(0, sets, std::vector<char>(balls.size(), 0));
@@ -119,15 +121,16 @@ struct PreservingAnimation::State {
     // reached volumes, for the paper's rule), and its known volume when it is one unchanged previous set.
     struct Targets {
         std::vector<double> target;
-        std::vector<const double*> known;
+        std::vector<SetHistory> history;
     };
 
-    Targets unionSetTargets(const Partition& unionSets, const std::vector<char>& moving) const
+    Targets unionSetTargets(const Partition& unionSets, const std::vector<Ball>& now,
+                            const std::vector<char>& moving) const
     {
         const std::vector<uint32_t> unionSetOf = setIndex(unionSets, balls.size());
         Targets t;
         t.target.assign(unionSets.size(), 0.0);
-        t.known.assign(unionSets.size(), nullptr);
+        t.history.assign(unionSets.size(), SetHistory{});
         std::vector<int> previousCount(unionSets.size(), 0);
         std::vector<int> previousIndex(unionSets.size(), -1);
         for (size_t b = 0; b < lastSets.size(); ++b) {
@@ -136,10 +139,17 @@ struct PreservingAnimation::State {
             ++previousCount[u];
             previousIndex[u] = int(b);
         }
-        // A previous set whose balls are all still in place kept its field, hence its volume.
-        for (size_t u = 0; u < unionSets.size(); ++u)
-            if (previousCount[u] == 1 && !anyMoving(unionSets[u], moving))
-                t.known[u] = &lastVolumes[size_t(previousIndex[u])];
+        // A previous set whose balls are all still in place, or all moved by one translation, kept its field up
+        // to that motion, hence its volume: measuring it again on the fixed lattice would only see the
+        // lattice's own error move.
+        for (size_t u = 0; u < unionSets.size(); ++u) {
+            if (previousCount[u] != 1)
+                continue;
+            const size_t b = size_t(previousIndex[u]);
+            t.history[u].exponent = lastExponents[b];
+            if (!anyMoving(unionSets[u], moving) || movedRigidly(unionSets[u], balls, now))
+                t.history[u].known = &lastVolumes[b];
+        }
         return t;
     }
 
@@ -174,7 +184,7 @@ struct PreservingAnimation::State {
                     before.merges += sets[u].result.merges;
                     before.seconds += sets[u].result.seconds;
                 }
-                next[j] = solver.solve(joined[j], before.target, nullptr, now, graph, moving);
+                next[j] = solver.solve(joined[j], before.target, SetHistory{}, now, graph, moving);
                 next[j].result.evaluations += before.evaluations;
                 next[j].result.merges = before.merges + int(parts[j].size()) - 1;
                 next[j].result.seconds += before.seconds;
@@ -193,6 +203,7 @@ struct PreservingAnimation::State {
         lastSets = connectedComponents(balls);
         lastTargets.assign(lastSets.size(), 0.0);
         lastVolumes.assign(lastSets.size(), 0.0);
+        lastExponents.assign(lastSets.size(), 0.0);
         const std::vector<uint32_t> unionSetOf = setIndex(unionSets, balls.size());
         std::vector<std::vector<size_t>> setsIn(unionSets.size());
         for (size_t b = 0; b < lastSets.size(); ++b)
@@ -202,6 +213,7 @@ struct PreservingAnimation::State {
             if (setsIn[u].size() == 1) {
                 lastTargets[setsIn[u].front()] = r.target;
                 lastVolumes[setsIn[u].front()] = r.volume;
+                lastExponents[setsIn[u].front()] = sets[u].exponent;
                 return;
             }
             double still = 0, active = 0;
@@ -237,11 +249,11 @@ struct PreservingAnimation::State {
         // Step 3: classify (Sect. 4.1) and take the union with the previous partition (Appendix).
         const MetaballGraph graph = buildMetaballGraph(f.now);
         f.unionSets = unionPartitions(lastSets, connectedComponents(graph), f.now.size());
-        const Targets targets = unionSetTargets(f.unionSets, f.moving);
+        const Targets targets = unionSetTargets(f.unionSets, f.now, f.moving);
         // Step 4: solve every set; they share no ball, so they run side by side.
         f.sets.resize(f.unionSets.size());
         tbb::parallel_for(size_t(0), f.unionSets.size(), [&](size_t u) {
-            f.sets[u] = solver.solve(f.unionSets[u], targets.target[u], targets.known[u], f.now, graph, f.moving);
+            f.sets[u] = solver.solve(f.unionSets[u], targets.target[u], targets.history[u], f.now, graph, f.moving);
         });
         joinGrownSets(f.unionSets, f.sets, f.now, graph, f.moving);
         return f;

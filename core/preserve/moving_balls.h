@@ -1,6 +1,9 @@
 #pragma once
 #include "scene/scene.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace mv {
@@ -13,6 +16,28 @@ inline std::vector<char> movingBalls(const std::vector<Ball>& previous, const st
     for (size_t i = 0; i < now.size() && i < previous.size(); ++i)
         moving[i] = now[i].center != previous[i].center ? 1 : 0;
     return moving;
+}
+
+// Whether the balls ids of now are those of previous moved by one translation, to the rounding of their
+// tracks (a millionth of a millionth of the coordinates), with R, q and axes unchanged. The set's field is
+// then the previous field moved, and so is {F > 0}, whose volume a rigid motion keeps.
+inline bool movedRigidly(const std::vector<uint32_t>& ids, const std::vector<Ball>& previous,
+                         const std::vector<Ball>& now)
+{
+    constexpr double kRounding = 1e-12;
+    if (ids.empty())
+        return true;
+    const Vec3 shift = now[ids.front()].center - previous[ids.front()].center;
+    for (uint32_t i : ids) {
+        const Ball& a = previous[i];
+        const Ball& b = now[i];
+        if (a.radius != b.radius || a.density != b.density || a.axis != b.axis)
+            return false;
+        const double scale = std::max({1.0, a.center.cwiseAbs().maxCoeff(), b.center.cwiseAbs().maxCoeff()});
+        if (!((b.center - a.center - shift).cwiseAbs().maxCoeff() <= kRounding * scale))
+            return false;
+    }
+    return true;
 }
 
 } // namespace mv

@@ -33,6 +33,23 @@ double volumeExponent(const Kernel& kernel, double threshold, const std::vector<
     return exponent + 1;
 }
 
+// The exponent of the solver's model that a solve saw: V(mu) / V(0) = s^exponent with s = 1 + mu / n.
+double seenExponent(double v0, double v, double mu, size_t balls)
+{
+    const double s = 1 + mu / double(balls);
+    if (!(v0 > 0) || !(v > 0) || !(s > 0) || !(std::fabs(std::log(s)) > 1e-12))
+        return 0;
+    return std::log(v / v0) / std::log(s);
+}
+
+// The first step's exponent: the one the set's last solve saw, where there is one near the kernel's, since the
+// set changes little between frames; so the first step mostly lands within the tolerance. A far one (the lattice's
+// noise over a tiny step) is not trusted.
+double firstStepExponent(double model, double seen)
+{
+    return seen > model / 3 && seen < 3 * model ? seen : model;
+}
+
 WeightOptions weightOptions(const PreserveOptions& o)
 {
     WeightOptions w;
@@ -99,7 +116,7 @@ bool SetSolver::reached(double v, double target) const
     return std::fabs(v - target) <= tolerance_ * target;
 }
 
-SolvedSet SetSolver::solve(const std::vector<uint32_t>& ids, double target, const double* known,
+SolvedSet SetSolver::solve(const std::vector<uint32_t>& ids, double target, const SetHistory& history,
                            const std::vector<Ball>& frameBalls, const MetaballGraph& graph,
                            const std::vector<char>& moving) const
 {
@@ -110,9 +127,10 @@ SolvedSet SetSolver::solve(const std::vector<uint32_t>& ids, double target, cons
     for (uint32_t i : ids)
         out.balls.push_back(frameBalls[i]);
     out.weights.assign(ids.size(), 0.0);
+    out.exponent = history.exponent; // kept until a solve sees another
     double v0 = 0;
-    if (known) {
-        v0 = *known;
+    if (history.known) {
+        v0 = *history.known;
     } else {
         v0 = measure(out.balls);
         ++out.result.evaluations;
@@ -122,7 +140,8 @@ SolvedSet SetSolver::solve(const std::vector<uint32_t>& ids, double target, cons
         out.weights = weightsOfSet(graph, ids, moving, weightOptions(options_));
         SolverOptions solver = options_.solver;
         solver.tolerance = tolerance_;
-        solver.volumeExponent = volumeExponent(kernel_, threshold_, out.balls, solver.control);
+        solver.volumeExponent = firstStepExponent(volumeExponent(kernel_, threshold_, out.balls, solver.control),
+                                                  history.exponent);
         const std::vector<Ball> base = out.balls;
         const SolveResult r =
             solveMu([&](double mu) { return measure(scaledBalls(base, out.weights, mu, solver.control)); }, target, v0,
@@ -132,6 +151,8 @@ SolvedSet SetSolver::solve(const std::vector<uint32_t>& ids, double target, cons
         out.result.volume = r.volume;
         out.result.evaluations += r.evaluations;
         out.balls = scaledBalls(base, out.weights, r.mu, solver.control);
+        if (const double seen = seenExponent(v0, r.volume, r.mu, ids.size()); seen != 0)
+            out.exponent = seen;
     }
     out.result.reached = target > 0 ? reached(out.result.volume, target) : out.result.volume == 0;
     out.result.seconds = secondsSince(start);

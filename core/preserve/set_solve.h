@@ -15,6 +15,14 @@ struct SolvedSet {
     SetResult result;
     std::vector<double> weights; // aligned with result.balls
     std::vector<Ball> balls;     // the set's balls after the solve, aligned with result.balls
+    double exponent = 0;         // dlog V / dlog s that its last solve saw (SolverOptions::volumeExponent); 0: none
+};
+
+// What the previous frame knew of a set that is one previous set: its volume when its field did not change
+// but for a rigid motion (else null), and the volume exponent its last solve saw (0: none).
+struct SetHistory {
+    const double* known = nullptr;
+    double exponent = 0;
 };
 
 // Measures and solves one set of an animation (paper Sect. 2 Step 4): the lattice, the weights of
@@ -27,9 +35,8 @@ public:
     // estimated relative error on it (0 when eps was given).
     double chooseLattice(const std::vector<Ball>& frame0);
     double measure(const std::vector<Ball>& set) const;
-    // Solves the set of balls ids of the frame's balls for the target; known is its volume when the caller
-    // knows it (an unchanged set), else null.
-    SolvedSet solve(const std::vector<uint32_t>& ids, double target, const double* known,
+    // Solves the set of balls ids of the frame's balls for the target, from what the previous frame knew of it.
+    SolvedSet solve(const std::vector<uint32_t>& ids, double target, const SetHistory& history,
                     const std::vector<Ball>& frameBalls, const MetaballGraph& graph,
                     const std::vector<char>& moving) const;
     double leafEdge() const { return volume_.eps; }

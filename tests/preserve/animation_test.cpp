@@ -79,6 +79,30 @@ TEST(Animation, Drops38TrueVolumeStaysWithinTheTolerance)
     EXPECT_LE(std::fabs(last - first), scene.preserve.tolerance * first);
 }
 
+// Step 4: a drop that fell clear of the sheet moves whole, so its field is the last frame's moved and its
+// volume is known: its set costs no measurement and keeps its volume, R and q.
+TEST(Animation, Drops38ADropMovingWholeIsNotMeasuredAgain)
+{
+    const Scene scene = test::loadData("drops-38.json");
+    const std::vector<FrameResult> frames = runAnimation(scene, optionsFor(scene, PreserveMode::Global));
+    int checked = 0;
+    for (size_t k = 1; k < frames.size(); ++k)
+        for (const SetResult& r : frames[k].sets) {
+            const uint32_t id = r.balls.front();
+            if (r.balls.size() != 1 || !frames[k].balls[id].moving)
+                continue;
+            for (const SetResult& before : frames[k - 1].sets)
+                if (before.balls == r.balls) {
+                    EXPECT_EQ(r.evaluations, 0) << "frame " << k;
+                    EXPECT_EQ(r.volume, before.volume) << "frame " << k;
+                    EXPECT_EQ(frames[k].balls[id].ball.radius, frames[k - 1].balls[id].ball.radius);
+                    EXPECT_EQ(frames[k].balls[id].ball.density, frames[k - 1].balls[id].ball.density);
+                    ++checked;
+                }
+        }
+    EXPECT_GT(checked, 30); // three drops, falling apart from frame 15 on
+}
+
 // Sect. 4.2 and Fig. 8: local preservation with c = [4, 4, 2, 0.2]. The change of q fades with the hop
 // distance from the drops, and balls beyond the last non-zero coefficient keep their R and q exactly.
 TEST(Animation, Drops38LocalGradesWithDistanceAndFarBallsKeepTheirParameters)
