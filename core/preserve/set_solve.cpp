@@ -140,8 +140,8 @@ SolvedSet SetSolver::solve(const std::vector<uint32_t>& ids, double target, cons
         out.weights = weightsOfSet(graph, ids, moving, weightOptions(options_));
         SolverOptions solver = options_.solver;
         solver.tolerance = tolerance_;
-        solver.volumeExponent = firstStepExponent(volumeExponent(kernel_, threshold_, out.balls, solver.control),
-                                                  history.exponent);
+        solver.volumeExponent =
+            firstStepExponent(volumeExponent(kernel_, threshold_, out.balls, solver.control), history.exponent);
         const std::vector<Ball> base = out.balls;
         const SolveResult r =
             solveMu([&](double mu) { return measure(scaledBalls(base, out.weights, mu, solver.control)); }, target, v0,

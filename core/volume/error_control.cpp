@@ -118,8 +118,8 @@ double observedOrder(const PassReach& last, const PassReach* before, double orde
 // still too wide once the width must fall by more than a level's 4, down to kSplitLevels more levels, and
 // the lattice deepens only by the levels splitting cannot make up; after a split pass every pass splits,
 // since an unsplit one would be wider than the pass before.
-NextPass planNextPass(const ErrorControlOptions& control, const PassReach& last, const PassReach* before,
-                      double wanted, LeafRule leaf, bool splitBefore)
+NextPass planNextPass(const ErrorControlOptions& control, const PassReach& last, const PassReach* before, double wanted,
+                      LeafRule leaf, bool splitBefore)
 {
     NextPass next;
     const double order = control.certified ? 2.0 : double(convergenceOrder(leaf) + kNoiseOrderGain);
@@ -276,7 +276,7 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
         const bool splitBefore = options.refinement.levels > 0;
         const PassReach reach{a.leafEdge, e.estimatedError};
         const NextPass plan = planNextPass(control, reach, before ? &*before : nullptr, control.relError * scale,
-                                          options.leaf, splitBefore);
+                                           options.leaf, splitBefore);
         before = reach;
         // The depth the first pass's root would need for that edge: the limit is on levels of that root.
         if (firstRoot == 0)
@@ -292,9 +292,8 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
         options.eps = plan.leafEdge;
         options.refinement = {};
         if (plan.split)
-            options.refinement = certifiedRefinement(control.relError, e.lower,
-                                                     double(a.cells.undetermined) * std::exp2(2 * plan.levels),
-                                                     plan.leafEdge);
+            options.refinement = certifiedRefinement(
+                control.relError, e.lower, double(a.cells.undetermined) * std::exp2(2 * plan.levels), plan.leafEdge);
     }
     if (!out.converged && out.estimate.volume == 0 && out.estimate.upper > 0)
         out.stopReason += "; no liquid was seen, but up to " + number(out.estimate.upper) + " may be there";

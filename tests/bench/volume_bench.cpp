@@ -63,9 +63,16 @@ double relative(double v, double ref)
     return ref != 0 ? std::fabs(v - ref) / ref : std::fabs(v);
 }
 
+// The tightest certified run's bounds: a stand-in reference where the oracle has none.
+struct CertifiedReference {
+    double midpoint = NAN;
+    double halfWidth = NAN; // relative to the midpoint: the stand-in's own error is at most this
+};
+
 // Certified error control: the depth, time and evaluations that prove each relative width.
-void benchCertified(const Field& field, double reference)
+CertifiedReference benchCertified(const Field& field, double reference)
 {
+    CertifiedReference tightest;
     std::printf("| --certified | depth | lower | upper | half width / lower | holds | evaluations | s "
                 "|\n|---|---|---|---|---|---|---|---|\n");
     for (double target : {1e-2, 1e-3, 1e-4}) {
@@ -83,8 +90,37 @@ void benchCertified(const Field& field, double reference)
                     : e.lower <= reference && reference <= e.upper ? "yes"
                                                                    : "NO",
                     (unsigned long long)v.result.evaluations, v.result.seconds);
+        tightest.midpoint = 0.5 * (e.lower + e.upper);
+        tightest.halfWidth = 0.5 * (e.upper - e.lower) / tightest.midpoint;
     }
+    return tightest;
 }
+
+#ifdef METAVOL_WITH_MESH
+// Without an oracle reference, the VTK pipeline at 384^3 against the certified midpoint, and error control
+// asked for the error VTK reached there: the same error, both ways measured against the same stand-in.
+void benchVtkAtItsOwnError(const Field& field, const CertifiedReference& stand, double controlledSeconds, double target)
+{
+    constexpr int kResolution = 384;
+    const VtkPipelineVolume p = vtkPipelineVolume(field, kResolution);
+    const double vtkError = relative(p.volume, stand.midpoint);
+    std::printf("\nVTK pipeline at %d^3: volume %.10g, %.3f s; against the certified midpoint %.10g (itself within "
+                "%.1e): error %.2e\n",
+                kResolution, p.volume, p.seconds, stand.midpoint, stand.halfWidth, vtkError);
+    std::printf("  time ratio VTK at %d^3 / --rel-error %g = %.1fx\n", kResolution, target,
+                p.seconds / controlledSeconds);
+    ErrorControlOptions c;
+    c.relError = std::max(vtkError, target);
+    const ControlledVolume atVtk = fastestOf(3, [&] {
+                                       ControlledVolume r = refineToRelativeError(field, SubdivisionOptions{}, c);
+                                       return Timed<ControlledVolume>{r, r.result.seconds};
+                                   }).value;
+    std::printf("  --rel-error %.2e (VTK's error): volume %.10g, against the midpoint %.2e, %.4f s; time ratio "
+                "VTK / subdivision = %.1fx\n",
+                c.relError, atVtk.estimate.volume, relative(atVtk.estimate.volume, stand.midpoint),
+                atVtk.result.seconds, p.seconds / atVtk.result.seconds);
+}
+#endif
 
 // The certified bounds against the paper's enclosure (inside cells; inside plus undetermined) at the default
 // depth: as every run reports them, and with wide cells split as --certified does.
@@ -123,7 +159,7 @@ void benchScene(const std::string& file, double target)
                 target, controlled.result.depth, controlled.estimate.volume, achieved,
                 controlled.estimate.estimatedError / controlled.estimate.volume, controlled.passes,
                 (unsigned long long)controlled.result.evaluations, controlled.result.seconds);
-    benchCertified(field, reference);
+    const CertifiedReference stand = benchCertified(field, reference);
     benchWidth(field);
 
     std::printf(
@@ -151,7 +187,11 @@ void benchScene(const std::string& file, double target)
     }
 
     if (std::isnan(reference)) {
-        std::printf("\n(no independent reference for this scene: the baselines are not compared)\n");
+        std::printf("\n(no independent reference for this scene: uniform sampling is not compared; the VTK pipeline "
+                    "is, against the tightest certified run's midpoint)\n");
+#ifdef METAVOL_WITH_MESH
+        benchVtkAtItsOwnError(field, stand, controlled.result.seconds, target);
+#endif
         return;
     }
     // The baselines must meet the same requirement: a true error at most the target (the subdivision's own
