@@ -29,8 +29,7 @@ void AnimateTotals::add(const FrameResult& f, PreserveMode mode, const std::stri
     if (f.frame == 0)
         firstTotal = f.totalVolume;
     lastTotal = f.totalVolume;
-    if (firstTotal > 0)
-        maxDrift = std::max(maxDrift, std::fabs(f.totalVolume - firstTotal) / firstTotal);
+    maxDrift = std::max(maxDrift, std::fabs(relativeDrift(firstTotal, f.totalVolume)));
     if (f.frame > 0) {
         solveSeconds += f.seconds;
         evaluations += f.evaluations;

@@ -1,5 +1,6 @@
 #pragma once
 #include "preserve/animation.h"
+#include "preserve/volume_drift.h"
 #include "scene/scene.h"
 
 #include <nlohmann/json.hpp>
@@ -18,7 +19,7 @@ struct AnimateTotals {
     // Adds a frame, and warns on stderr of each of its sets that cannot reach the target (control: the
     // --control spelling, which the warning names).
     void add(const FrameResult& frame, PreserveMode mode, const std::string& control);
-    double driftLast() const { return firstTotal > 0 ? (lastTotal - firstTotal) / firstTotal : 0.0; }
+    double driftLast() const { return relativeDrift(firstTotal, lastTotal); }
     double evaluationsPerSolvedSet() const
     {
         return solvedSets > 0 ? double(solvedEvaluations) / double(solvedSets) : 0.0;

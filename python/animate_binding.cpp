@@ -5,6 +5,7 @@
 
 #include "enum_names.h"
 #include "preserve/animation.h"
+#include "preserve/volume_drift.h"
 
 #include <pybind11/stl.h>
 
@@ -58,14 +59,14 @@ struct Run {
     double driftLast() const
     {
         const auto v = volumes.unchecked<1>();
-        return v.shape(0) && v(0) > 0 ? (v(v.shape(0) - 1) - v(0)) / v(0) : 0.0;
+        return v.shape(0) ? relativeDrift(v(0), v(v.shape(0) - 1)) : 0.0;
     }
     double driftMax() const
     {
         const auto v = volumes.unchecked<1>();
         double worst = 0;
-        for (py::ssize_t k = 0; v.shape(0) && v(0) > 0 && k < v.shape(0); ++k)
-            worst = std::max(worst, std::fabs(v(k) - v(0)) / v(0));
+        for (py::ssize_t k = 0; k < v.shape(0); ++k)
+            worst = std::max(worst, std::fabs(relativeDrift(v(0), v(k))));
         return worst;
     }
 };
