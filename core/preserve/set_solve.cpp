@@ -73,8 +73,10 @@ SetVolumeOptions volumeOptionsForSet(const PreserveOptions& options, double eps)
 SetSolver::SetSolver(const Kernel& kernel, double threshold, const PreserveOptions& options)
     : kernel_(kernel), threshold_(threshold), options_(options),
       tolerance_(kSolverShareOfTolerance * options.solver.tolerance),
-      volume_(volumeOptionsForSet(options, SetVolumeOptions{}.eps)) // its lattice comes with chooseLattice
+      volume_(volumeOptionsForSet(options, SetVolumeOptions{}.eps)), // its lattice comes with chooseLattice
+      blocks_(std::make_unique<BlockCache>())
 {
+    volume_.blocks = blocks_.get();
 }
 
 double SetSolver::chooseLattice(const std::vector<Ball>& frame0)

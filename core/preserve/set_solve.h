@@ -3,6 +3,7 @@
 #include "preserve/animation.h"
 #include "preserve/set_volume.h"
 
+#include <memory>
 #include <vector>
 
 namespace mv {
@@ -50,6 +51,9 @@ private:
     const PreserveOptions& options_;
     double tolerance_; // the solver's share of the user's tolerance
     SetVolumeOptions volume_;
+    // The blocks of every measurement so far: a set measured again after a few of its balls changed reuses
+    // the rest (thread safe, so the sets measured side by side share it).
+    std::unique_ptr<BlockCache> blocks_;
 };
 
 } // namespace mv

@@ -22,6 +22,8 @@ SetVolume volumeOfSet(const std::vector<Ball>& balls, const Kernel& kernel, doub
     s.leaf = options.leaf;
     s.cellBudget = options.cellBudget;
     s.meter = options.meter;
+    s.blocks = options.blocks;
+    s.placement.rootGrid = kBlockLevels;
     s.certify = false;
     s.successiveDepths = false;
     const VolumeResult r = subdivisionVolume(Field(balls, kernel, threshold), s);

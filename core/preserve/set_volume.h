@@ -16,6 +16,7 @@ struct SetVolumeOptions {
     LeafRule leaf = LeafRule::Quadratic;      // continuous in the parameters, so the solver sees no steps
     uint64_t cellBudget = kDefaultCellBudget; // visited cells per measurement
     WorkMeter* meter = nullptr;               // the run's kernel terms (SubdivisionOptions::meter)
+    BlockCache* blocks = nullptr;             // earlier measurements' blocks (SubdivisionOptions::blocks)
 };
 
 struct SetVolume {

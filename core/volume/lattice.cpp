@@ -81,7 +81,8 @@ LatticeBasis latticeBasis(const std::vector<Ball>& balls, const LatticePlacement
         eps = exactLatticeEdge(eps);
         // Corners at (i + shift) eps: one grid of space for every set and frame, so an unchanged set keeps its
         // cells and the measure moves continuously with the balls.
-        const Vec3 index = (lo / eps - placement.shift).array().floor().matrix();
+        const double grid = std::ldexp(1.0, placement.rootGrid);
+        const Vec3 index = ((lo / eps - placement.shift) / grid).array().floor().matrix() * grid;
         basis.rootLo = (index + placement.shift) * eps;
         const double need = (hi - basis.rootLo).maxCoeff();
         for (int d = 0; d <= maxDepth && basis.rootLo.allFinite() && std::isfinite(need); ++d) {

@@ -18,6 +18,9 @@ struct LatticePlacement {
     Eigen::Matrix3d axes = Eigen::Matrix3d::Identity(); // the lattice's axes in scene coordinates (columns)
     Vec3 shift = Vec3::Zero(); // in [0, 1)^3: the root's offset within its margin, or the lattice's in eps
     bool centred = false;      // the paper's root: the bounding cube of the influence spheres, no margin
+    // eps lattices: the root's corner lies on the grid of 2^rootGrid eps, so that the cells rootGrid levels
+    // above the finest lie on one grid of space whatever the balls' extent (a block cache's blocks).
+    int rootGrid = 0;
 };
 
 // The axis-aligned root of the paper's pictures (Fig. 2, Sect. 3.2).

@@ -1,5 +1,6 @@
 #pragma once
 #include "field/field.h"
+#include "volume/block_cache.h"
 #include "volume/inclusion.h"
 #include "volume/lattice.h"
 #include "volume/leaf_estimate.h"
@@ -18,6 +19,9 @@ constexpr uint64_t kDefaultCellBudget = 1'000'000'000;
 constexpr int kMaxDepth = 40;
 // The depth of a fixed run when none is given: finest cells of 1/256 of the root's edge.
 constexpr int kDefaultDepth = 8;
+// A block cache (SubdivisionOptions::blocks) keeps cells this many levels above the finest: 16^3 finest cells
+// at most, small enough that a changed ball spoils few of them, large enough that a lookup is rare.
+constexpr int kBlockLevels = BlockSums::kLevels - 1;
 // Estimates at depth - 1 .. depth - kCoarseLevels come with every run (VolumeResult::coarser).
 constexpr int kCoarseLevels = 3;
 
@@ -33,6 +37,10 @@ struct SubdivisionOptions {
     uint64_t cellBudget = kDefaultCellBudget; // visited cells; the job is refused or stopped past it
     WorkMeter* meter = nullptr; // the job's kernel terms go here as they are summed; stops the pass when it
                                 // says so (budget or stop request). nullptr: unmetered
+    // Blocks of earlier passes to reuse (a few levels above the finest, whose balls and place are unchanged),
+    // and to add this pass's to. Used only without certified bounds and coarser levels, whose sums it does
+    // not keep; the estimate is the same bit for bit, while evaluations and terms count only the work done.
+    BlockCache* blocks = nullptr;
 };
 
 struct CellCounts {

@@ -1,7 +1,8 @@
 #include "volume/subdivision.h"
 
+#include "volume/subdivision_sums.h"
+
 #include "error.h"
-#include "volume/compensated_sum.h"
 #include "volume/pod_stack.h"
 #include "wall_clock.h"
 
@@ -20,41 +21,6 @@ namespace {
 constexpr int kSpawnLevels = 3;
 // The certified bounds' last widening: the compensated sums and the per-level products round to a few eps.
 constexpr double kSumRounding = 1e-13;
-
-struct Sums {
-    std::array<uint64_t, kMaxDepth + 1> insideAt{}, visitedAt{}, splitAt{};
-    uint64_t visited = 0;
-    uint64_t undetermined = 0;
-    CompensatedSum fraction, certifiedLow, certifiedHigh; // finest undetermined cells, in finest-cell units
-    // A run at depth d also gives the runs at d - k: the cells at level d - k that this run split are the
-    // finest cells of that run, counted here in their own units (inside ones and leaf fractions).
-    double coarseInside[kCoarseLevels + 1] = {};
-    double coarseFraction[kCoarseLevels + 1] = {};
-    uint64_t evaluations = 0;
-    uint64_t ballTerms = 0;
-    uint64_t reportedTerms = 0; // the part of ballTerms already added to the job's meter
-
-    void add(const Sums& o)
-    {
-        for (int l = 0; l <= kMaxDepth; ++l) {
-            insideAt[size_t(l)] += o.insideAt[size_t(l)];
-            visitedAt[size_t(l)] += o.visitedAt[size_t(l)];
-            splitAt[size_t(l)] += o.splitAt[size_t(l)];
-        }
-        visited += o.visited;
-        undetermined += o.undetermined;
-        fraction.add(o.fraction);
-        certifiedLow.add(o.certifiedLow);
-        certifiedHigh.add(o.certifiedHigh);
-        for (int k = 1; k <= kCoarseLevels; ++k) {
-            coarseInside[k] += o.coarseInside[k];
-            coarseFraction[k] += o.coarseFraction[k];
-        }
-        evaluations += o.evaluations;
-        ballTerms += o.ballTerms;
-        reportedTerms += o.reportedTerms;
-    }
-};
 
 // A cell by the integer coordinates of its lower corner on the finest lattice, and its level.
 struct CellKey {
@@ -97,6 +63,8 @@ public:
             edges_[level] = std::ldexp(basis_.rootEdge, -level);
             span_[level] = level <= depth_ ? int64_t(1) << (depth_ - level) : 0;
         }
+        const bool cacheable = options_.blocks && !options_.certify && !options_.successiveDepths && !record_;
+        blockLevel_ = cacheable ? std::max(kSpawnLevels, depth_ - kBlockLevels) : -1;
     }
 
     VolumeResult run()
@@ -281,6 +249,39 @@ private:
 
     void visit(const CellKey& key, Scratch& scratch, size_t begin, size_t end, Sums& sums)
     {
+        if (key.level == blockLevel_)
+            visitBlock(key, scratch, begin, end, sums);
+        else
+            visitCell(key, scratch, begin, end, sums);
+    }
+
+    // A block: its sums from the cache when a pass saw it with the same balls and place, else visited and kept.
+    void visitBlock(const CellKey& key, Scratch& scratch, size_t begin, size_t end, Sums& sums)
+    {
+        BlockKeyBuilder k;
+        for (const int64_t v : {key.i, key.j, key.k, int64_t(key.level), int64_t(depth_), int64_t(options_.leaf),
+                                int64_t(options_.criterion), int64_t(reinterpret_cast<uintptr_t>(&local_.kernel()))})
+            k.add(uint64_t(v));
+        for (const double v :
+             {edges_[0], local_.threshold(), rounding_.maxDensity, rounding_.minRadius, rounding_.position})
+            k.add(v);
+        for (size_t n = begin; n < end; ++n)
+            k.add(local_.balls()[scratch.ids[n]]);
+        const BlockKey blockKey = k.key();
+        BlockSums block;
+        if (options_.blocks->find(blockKey, block)) {
+            sums.add(block, key.level);
+            return;
+        }
+        Sums own;
+        visitCell(key, scratch, begin, end, own);
+        if (!overBudget_.load())
+            options_.blocks->store(blockKey, own.block(key.level, depth_));
+        sums.add(own);
+    }
+
+    void visitCell(const CellKey& key, Scratch& scratch, size_t begin, size_t end, Sums& sums)
+    {
         PodStack<uint32_t>& ids = scratch.ids;
         if (!countVisit(sums, key.level))
             return;
@@ -464,6 +465,7 @@ private:
     LatticeBasis basis_;
     Field local_; // the balls in lattice coordinates
     RoundingBound rounding_;
+    int blockLevel_ = -1;              // the level whose cells the block cache keeps; -1: none
     double edges_[kMaxDepth + 2] = {}; // cell edge per level
     int64_t span_[kMaxDepth + 2] = {}; // finest cells along an edge, per level
     std::atomic<uint64_t> visitedShared_{0};
