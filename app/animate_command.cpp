@@ -138,7 +138,7 @@ int run(const AnimateOptions& o)
 
     std::string setsCsv = setsCsvHeader();
     // The axis columns only for a scene with capsules: a point scene's table has no columns it cannot fill.
-    const bool axes = scene.hasCapsules();
+    const BallColumns axes = ballColumnsOf(scene);
     std::string ballsCsv = ballsCsvHeader(axes);
     AnimateTotals totals;
     while (!animation.finished()) {

@@ -119,7 +119,7 @@ Report controlledRun(const Field& field, const SubdivisionOptions& s, const Volu
     c = namingScene(o.common.scenePath, [&] {
         return refineToRelativeError(field, s, control, [&](const VolumeResult& r, const DepthEstimate& e) {
             if (!o.quiet && r.cells.visited > 5'000'000)
-                std::cerr << "metavol volume: depth " << r.depth << ": " << human(e.volume) << " (error "
+                std::cerr << "metavol volume: leaf edge " << human(r.leafEdge) << ": " << human(e.volume) << " (error "
                           << human(e.volume != 0 ? e.estimatedError / e.volume : 0) << ", " << r.cells.visited
                           << " cells)\n";
         });
@@ -192,11 +192,13 @@ Action addVolumeCommand(CLI::App& app)
     cmd->add_option("--depth", o->depth, "smallest cell = root cube / 2^D; one pass")->check(CLI::Range(0, kMaxDepth));
     cmd->add_option("--rel-error", o->relError,
                     "refine until the estimated relative error is at most R (the default, with R = 1e-4). Each "
-                    "depth runs on two unrelated tilted lattices; the volume is their mean. The error estimate is "
-                    "the larger of the mean's change from the previous depth over (2^p - 1) (p = 3 quadratic, 2 "
-                    "linear, 1 half) and twice the half difference of the two lattices (coarser levels' differences "
-                    "count a quarter per level), and never more than the certified bounds allow. The first depth "
-                    "resolves the smallest ball (cells at most R_min / 4); an estimate of 0 under a positive upper "
+                    "pass runs on two unrelated tilted lattices; the volume is their mean. The error estimate is "
+                    "the larger of the mean's change from the previous level over (f - 1) (f = 2^p, p = 3 quadratic "
+                    "(2 with a plane or cube), 2 linear, 1 half; or the fall seen over the last levels when smaller) "
+                    "and twice the half difference of the two lattices (coarser levels' differences count a quarter "
+                    "per level), and never more than the certified bounds allow. The first pass resolves the "
+                    "smallest ball (cells at most R_min / 4); a pass that misses is followed by one whose finest "
+                    "edge is predicted to land the estimate near 0.8 R. An estimate of 0 under a positive upper "
                     "bound is not converged. Evaluations and seconds count every pass, cells the last")
         ->check(positiveNumber());
     cmd->add_flag("--certified", o->certified,

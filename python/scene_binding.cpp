@@ -118,6 +118,26 @@ py::array_t<double> ballPoints(const std::vector<Ball>& balls, Vec3 Ball::*membe
     return arrayOf(std::move(v), {py::ssize_t(balls.size()), 3});
 }
 
+// Every element's rotation as (N, 4) rows w, x, y, z.
+py::array_t<double> ballRotations(const std::vector<Ball>& balls)
+{
+    std::vector<double> v(balls.size() * 4);
+    for (size_t i = 0; i < balls.size(); ++i) {
+        const Eigen::Quaterniond& q = balls[i].rotation;
+        const double row[4] = {q.w(), q.x(), q.y(), q.z()};
+        std::copy(row, row + 4, v.begin() + std::ptrdiff_t(4 * i));
+    }
+    return arrayOf(std::move(v), {py::ssize_t(balls.size()), 4});
+}
+
+py::list ballTypes(const std::vector<Ball>& balls)
+{
+    py::list out;
+    for (const Ball& b : balls)
+        out.append(toString(b.type()));
+    return out;
+}
+
 py::list tracksList(const Scene& s)
 {
     py::list out;
@@ -174,6 +194,15 @@ void bindScene(py::module_& m)
         .def_property_readonly("radii", [](const Scene& s) { return ballColumn(s, &Ball::radius); })
         .def_property_readonly("densities", [](const Scene& s) { return ballColumn(s, &Ball::density); })
         .def_property_readonly("axes", [](const Scene& s) { return ballPoints(s.balls, &Ball::axis); })
+        .def_property_readonly(
+            "types", [](const Scene& s) { return ballTypes(s.balls); },
+            "Each element's type: ball, capsule, plane, ellipsoid or cube (a negative one has a negative density).")
+        .def_property_readonly(
+            "sizes", [](const Scene& s) { return ballPoints(s.balls, &Ball::size); },
+            "(N, 3): a plane's and cube's half sizes, an ellipsoid's stretch; 0 for balls and capsules.")
+        .def_property_readonly(
+            "rotations", [](const Scene& s) { return ballRotations(s.balls); },
+            "(N, 4): each element's rotation as a unit quaternion w, x, y, z.")
         .def_readonly("name", &Scene::name)
         .def_readonly("kernel", &Scene::kernel)
         .def_readonly("threshold", &Scene::threshold)

@@ -18,8 +18,27 @@ def ball(c, r=1.0, q=1.0, axis=None):
     return b
 
 
+def element(c, r, q, kind, size, rotation):
+    """One of Blender's other element types (scene format version 3): a size and a unit quaternion w, x, y, z."""
+    b = ball(c, r, q)
+    b.update({"type": kind, "size": [float(x) for x in size], "rotation": [float(x) for x in rotation]})
+    return b
+
+
+def turn(angle, axis):
+    """The unit quaternion of a turn by angle (radians) about a unit axis, as w, x, y, z."""
+    s = math.sin(angle / 2)
+    return [math.cos(angle / 2)] + [s * a for a in axis]
+
+
+def needs_version_3(balls, animation):
+    keys = [k for t in (animation or {}).get("tracks", []) for k in t["keys"]]
+    return any("type" in b or b["density"] < 0 for b in balls) or any("rotation" in k for k in keys)
+
+
 def scene(name, balls, kernel="murakami", threshold=0.25, animation=None, preserve=None):
-    version = 2 if any("axis" in b for b in balls) else 1  # version 2: capsules
+    # version 3: other element types, negative elements or turning keys; version 2: capsules
+    version = 3 if needs_version_3(balls, animation) else (2 if any("axis" in b for b in balls) else 1)
     s = {"format": "metavol-scene", "version": version, "name": name, "kernel": kernel,
          "threshold": threshold, "balls": balls}
     if animation:
@@ -123,6 +142,23 @@ def capsules():
     return balls, {"frames": 40, "tracks": [{"ball": 2, "keys": keys}]}
 
 
+def elements():
+    """Every one of Blender's element types and a negative one, with Blender's kernel: a turned cube with an
+    ellipsoid, a plane, a capsule and a ball on it, a negative ball carving the top; the cube turns 80 degrees
+    over 24 frames, the ball leaves as a drop and the negative ball moves."""
+    start = turn(math.radians(30), [0, 0, 1])
+    balls = [element([0, 0, 0], 1.0, 2.0, "cube", [0.6, 0.4, 0.25], start),
+             element([0.9, 0.6, 0.1], 0.8, 2.0, "ellipsoid", [1.4, 0.8, 0.7], turn(math.radians(45), [1, 0, 0])),
+             element([-0.9, 0.3, 0], 0.7, 2.0, "plane", [0.5, 0.35, 0], turn(math.radians(60), [0, 1, 0])),
+             element([0.2, -0.9, 0.2], 0.7, 2.0, "capsule", [0.45, 0, 0], turn(math.radians(90), [0, 0, 1])),
+             ball([1.0, -0.5, 0.4], 0.7, 2.0), ball([0.1, 0.1, 0.55], 0.6, -1.6)]
+    tracks = [{"ball": 0, "keys": [{"frame": 0, "center": [0, 0, 0], "rotation": start},
+                                   {"frame": 23, "center": [0, 0, 0.1], "rotation": turn(math.radians(80), [0.1961161351381841, 0.9805806756909202, 0])}]},
+              {"ball": 4, "keys": [{"frame": 0, "center": [1.0, -0.5, 0.4]}, {"frame": 23, "center": [2.6, -0.9, 0.6]}]},
+              {"ball": 5, "keys": [{"frame": 0, "center": [0.1, 0.1, 0.55]}, {"frame": 23, "center": [-0.2, 0.2, 0.3]}]}]
+    return balls, {"frames": 24, "tracks": tracks}
+
+
 def cloud10k():
     """10,000 balls of radius 1 at random (seed 10000) in a cube of side 30: the window's big scene, about
     11 neighbours a ball and one set holding nearly all of them."""
@@ -153,6 +189,9 @@ def main():
     balls, anim = capsules()
     write("capsules.json", scene("a bar and a post (capsules) and a falling drop", balls, kernel="blender",
                                  threshold=0.6, animation=anim))
+    balls, anim = elements()
+    write("elements.json", scene("every element type and a negative one", balls, kernel="blender", threshold=0.6,
+                                 animation=anim))
 
 
 if __name__ == "__main__":

@@ -76,6 +76,15 @@ if(METAVOL_BLENDER AND TARGET metavol)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/round_trip.sh $<TARGET_FILE:metavol> ${METAVOL_BLENDER}
             $<$<TARGET_EXISTS:metavol_python>:$<TARGET_FILE_DIR:metavol_python>>)
   set_tests_properties(blender_round_trip PROPERTIES LABELS blender TIMEOUT 600)
+  # Every element type, negative elements, a turning element and a family against Blender's own surfaces and
+  # field; and their round trip.
+  add_test(NAME blender_field_identity
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/field_identity.sh $<TARGET_FILE:metavol> ${METAVOL_BLENDER})
+  set_tests_properties(blender_field_identity PROPERTIES LABELS blender TIMEOUT 300)
+  add_test(NAME blender_round_trip_v3
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/round_trip_v3.sh $<TARGET_FILE:metavol> ${METAVOL_BLENDER}
+            $<$<TARGET_EXISTS:metavol_python>:$<TARGET_FILE_DIR:metavol_python>>)
+  set_tests_properties(blender_round_trip_v3 PROPERTIES LABELS blender TIMEOUT 600)
   # Mantaflow's FLIP liquid, baked headless, kept by the Python module inside Blender (about 35 s).
   if(TARGET metavol_python)
     add_test(NAME blender_liquid

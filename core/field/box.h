@@ -1,4 +1,5 @@
 #pragma once
+#include "field/element_frame.h"
 #include "field/segment_distance.h"
 #include "scene/scene.h"
 
@@ -28,17 +29,32 @@ inline double squaredDistance(const Box& box, const Vec3& p)
     return d2;
 }
 
-// The box of a ball's influence region: its skeleton's box (the segment's, for a capsule) grown by R.
+// The box of a ball's influence region: its skeleton's box (the segment's, for a capsule) grown by R; for a
+// plane or cube the turned box of its half sizes grown by R, for an ellipsoid the box of its semi-axes R s_k.
 inline Box influenceBox(const Ball& b)
 {
-    const Vec3 reach = b.axis.cwiseAbs() + Vec3::Constant(b.radius);
+    Vec3 reach = b.axis.cwiseAbs() + Vec3::Constant(b.radius);
+    if (b.shape != Shape::Ball) {
+        const Eigen::Matrix3d turn = b.rotation.toRotationMatrix();
+        reach = b.shape == Shape::Ellipsoid ? Vec3(b.radius * (turn * b.size.asDiagonal()).rowwise().norm())
+                                            : Vec3(turn.cwiseAbs() * b.size + Vec3::Constant(b.radius));
+        reach *= 1 + 0x1p-40; // past the rotation's roundings: the index must list every bin the region meets
+    }
     return Box{b.center - reach, b.center + reach};
 }
 
 // Whether the box meets the ball's influence region (within R of its skeleton). A capsule's distance is a
-// lower bound within 2^-40 (segment_distance.h), so a box that only grazes it may count as meeting.
+// lower bound within 2^-40 (segment_distance.h), so a box that only grazes it may count as meeting; so may a
+// box near a plane, ellipsoid or cube, whose distance is bounded as the element loops bound it
+// (elementBoxNearSq).
 inline bool meetsInfluence(const Box& box, const Ball& b)
 {
+    if (b.shape != Shape::Ball) {
+        const ElementFrame f = elementFrame(b);
+        const double lo[3] = {box.lo.x(), box.lo.y(), box.lo.z()}, hi[3] = {box.hi.x(), box.hi.y(), box.hi.z()};
+        const double c[3] = {b.center.x(), b.center.y(), b.center.z()};
+        return elementBoxNearSq(f.m, f.half, c, lo, hi) < b.radius * b.radius;
+    }
     if (!b.isCapsule())
         return squaredDistance(box, b.center) < b.radius * b.radius;
     const double lo[3] = {box.lo.x(), box.lo.y(), box.lo.z()}, hi[3] = {box.hi.x(), box.hi.y(), box.hi.z()};

@@ -299,6 +299,7 @@ public:
     }
     double radiusAtLevel(double level) const override { return points_.radiusAtLevel(level); }
     const Kernel& withCapsules() const override { return *this; }
+    const Kernel& withElements() const override { return points_.withElements(); }
 
 private:
     const Kernel& points_;

@@ -1,5 +1,7 @@
 #include "field/field.h"
 
+#include "field/element_frame.h"
+
 #include <algorithm>
 
 namespace mv {
@@ -21,6 +23,10 @@ Field::Field(std::vector<Ball> balls, const Kernel& kernel, double threshold)
         arrays_.capsules = arrays_.capsules || b.isCapsule();
     }
     arrays_.reachSq = arrays_.radiusSq;
+    if (anyElement(balls_)) {
+        useElementLoops(kernel);
+        return;
+    }
     if (!arrays_.capsules)
         return;
     kernel_ = &kernel.withCapsules(); // the loops over segment distances
@@ -40,9 +46,27 @@ Field::Field(std::vector<Ball> balls, const Kernel& kernel, double threshold)
     }
 }
 
+void Field::useElementLoops(const Kernel& kernel)
+{
+    kernel_ = &kernel.withElements();
+    arrays_.elements = true;
+    arrays_.capsules = false; // the element loops take capsules as elements, without the axis arrays
+    const size_t n = balls_.size();
+    arrays_.frame.resize(9 * n);
+    arrays_.half.resize(3 * n);
+    for (size_t i = 0; i < n; ++i) {
+        const ElementFrame f = elementFrame(balls_[i]);
+        std::copy(f.m, f.m + 9, arrays_.frame.begin() + std::ptrdiff_t(9 * i));
+        std::copy(f.half, f.half + 3, arrays_.half.begin() + std::ptrdiff_t(3 * i));
+        // Widened past the roundings of the culling's distances: a box that meets the region is never dropped.
+        const double reach = balls_[i].reach() * (1 + 0x1p-40);
+        arrays_.reachSq[i] = reach * reach;
+    }
+}
+
 double Field::valueOver(const Vec3& p, const uint32_t* ids, size_t count) const
 {
-    if (arrays_.capsules)
+    if (arrays_.capsules || arrays_.elements)
         return sampleOver(p, ids, count).value;
     double sum = 0;
     for (size_t k = 0; k < count; ++k) {

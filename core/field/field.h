@@ -19,6 +19,10 @@ struct BallArrays {
     // point ball, whose culling is then its own influence sphere.
     std::vector<double> reachSq;
     bool capsules = false;
+    // Filled only when some element needs the element loops (elements true, needsElementLoops): every
+    // element's ElementFrame, M row-major (9 each) and half sizes (3 each).
+    std::vector<double> frame, half;
+    bool elements = false;
 
     size_t size() const { return x.size(); }
     BallView view() const
@@ -29,6 +33,10 @@ struct BallArrays {
             v.ay = ay.data();
             v.az = az.data();
             v.invAxisSq = invAxisSq.data();
+        }
+        if (elements) {
+            v.frame = frame.data();
+            v.half = half.data();
         }
         return v;
     }
@@ -46,8 +54,8 @@ struct SecondOrderSample {
     Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
 };
 
-// F(p) = sum_i q_i f(|p - c_i| / R_i) - T0 (paper Eq. 1), with |p - c_i| the distance to the segment
-// c_i +- a_i for a capsule; the liquid is {F > 0}.
+// F(p) = sum_i q_i f(D_i(p) / R_i) - T0 (paper Eq. 1), with D_i the distance to the centre, to the segment
+// c_i +- a_i for a capsule, or in the element's frame for Blender's other types (Shape); the liquid is {F > 0}.
 // Immutable once built, so it may be shared by threads.
 class Field {
 public:
@@ -69,6 +77,9 @@ public:
     Box bounds() const { return influenceBounds(balls_); }
 
 private:
+    // The element loops and their arrays, for a field with some element that needs them.
+    void useElementLoops(const Kernel& kernel);
+
     std::vector<Ball> balls_;
     BallArrays arrays_;
     const Kernel* kernel_;

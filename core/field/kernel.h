@@ -26,6 +26,10 @@ struct BallView {
     const double* ay = nullptr;
     const double* az = nullptr;
     const double* invAxisSq = nullptr;
+    // Every element's ElementFrame (9 entries of M, row-major, then 3 half sizes each). Null unless some element
+    // is a plane, ellipsoid or cube or is negative; set, they need the kernel's withElements() loops.
+    const double* frame = nullptr;
+    const double* half = nullptr;
 };
 
 // sum q f over some balls, near a box: value, gradient and Hessian (xx, yy, zz, xy, xz, yz) at a point p,
@@ -89,6 +93,9 @@ public:
     // This kernel for fields with capsules (BallView::ax set): the same f, with loops over the distance to
     // each ball's segment. Field picks it when some ball has an axis; it is its own withCapsules().
     virtual const Kernel& withCapsules() const = 0;
+    // This kernel for fields with Blender's other element types or negative elements (BallView::frame set):
+    // the same f over each element's distance in its own frame, with signed ranges.
+    virtual const Kernel& withElements() const = 0;
 
     double value(double s) const { return s >= 1 ? 0.0 : valueAtU(s * s); }
     double derivative(double s) const { return s >= 1 ? 0.0 : gradientFactorAtU(s * s) * s; }

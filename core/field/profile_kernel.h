@@ -1,5 +1,6 @@
 #pragma once
 #include "field/capsule_sums.h"
+#include "field/element_sums.h"
 #include "field/kernel.h"
 #include "field/point_terms.h"
 
@@ -99,6 +100,11 @@ public:
     const Kernel& withCapsules() const final
     {
         static const CapsuleKernel<Derived> kernel(*this);
+        return kernel;
+    }
+    const Kernel& withElements() const final
+    {
+        static const ElementKernel<Derived> kernel(*this);
         return kernel;
     }
     double valueAtU(double u) const final { return Derived::f(u); }

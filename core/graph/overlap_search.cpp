@@ -11,6 +11,13 @@ namespace mv {
 
 bool influenceOverlaps(const Ball& a, const Ball& b)
 {
+    if (a.isNegative() || b.isNegative())
+        return false; // a negative element joins no liquid (carving.h)
+    if (a.shape != Shape::Ball || b.shape != Shape::Ball) {
+        // Blender's other types: the spheres about the centres that hold the regions.
+        const double reach = a.reach() + b.reach();
+        return (a.center - b.center).squaredNorm() < reach * reach;
+    }
     const double reach = a.radius + b.radius;
     const double d2 = !a.isCapsule() && !b.isCapsule()
                           ? (a.center - b.center).squaredNorm()

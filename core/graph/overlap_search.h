@@ -8,7 +8,9 @@
 namespace mv {
 
 // Condition I for one pair (paper Sect. 4.1): the skeletons (centres, or capsules' segments) are closer
-// than R_i + R_j, so the influence regions overlap.
+// than R_i + R_j, so the influence regions overlap. For Blender's other types the spheres about the centres
+// that hold the regions overlap (a pair may then count as overlapping when only the spheres do, which only
+// merges sets); a negative element overlaps nothing, since it joins no liquid.
 bool influenceOverlaps(const Ball& a, const Ball& b);
 
 // Calls fn(i, j), i < j, once for every pair of balls whose influence regions overlap, in no particular

@@ -23,6 +23,13 @@ SurfaceComponents matchSurfacesToGraph(const Field& field, const Partition& sets
         // a point whose grid bin lists no ball is matched against every ball.
         const auto units = [&](uint32_t i) {
             const double d[3] = {p.x() - balls.x[i], p.y() - balls.y[i], p.z() - balls.z[i]};
+            if (balls.elements) {
+                double e[3];
+                const double units =
+                    elementOffset(balls.frame.data() + 9 * size_t(i), balls.half.data() + 3 * size_t(i), d, e) *
+                    balls.invRadiusSq[i];
+                return balls.density[i] < 0 ? INFINITY : units; // a carver holds no liquid
+            }
             if (!balls.capsules)
                 return (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * balls.invRadiusSq[i];
             const double a[3] = {balls.ax[i], balls.ay[i], balls.az[i]};

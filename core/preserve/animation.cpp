@@ -1,5 +1,7 @@
 #include "preserve/animation.h"
 
+#include "preserve/carving.h"
+
 #include "graph/duty_coefficients.h"
 #include "wall_clock.h"
 
@@ -95,7 +97,7 @@ struct PreservingAnimation::State {
             s.result.balls = lastSets[b];
             s.balls = gather(balls, lastSets[b]);
             s.weights.assign(lastSets[b].size(), 0.0);
-            s.result.volume = s.result.target = solver.measure(s.balls);
+            s.result.volume = s.result.target = solver.measure(withCarvers(s.balls, carversOf(s.balls, balls)));
             s.result.evaluations = 1;
             s.result.seconds = secondsSince(start);
         });
@@ -112,8 +114,11 @@ struct PreservingAnimation::State {
     {
         moving = movingBalls(balls, placed);
         std::vector<Ball> now = balls;
-        for (size_t i = 0; i < now.size(); ++i)
+        for (size_t i = 0; i < now.size(); ++i) {
             now[i].center = placed[i].center;
+            now[i].axis = placed[i].axis; // a turning element's frame comes from its keys, as its centre
+            now[i].rotation = placed[i].rotation;
+        }
         return now;
     }
 
@@ -218,7 +223,8 @@ struct PreservingAnimation::State {
             }
             double still = 0, active = 0;
             for (size_t b : setsIn[u]) {
-                lastVolumes[b] = solver.measure(gather(balls, lastSets[b]));
+                lastVolumes[b] = solver.measure(
+                    withCarvers(gather(balls, lastSets[b]), carversOf(gather(balls, lastSets[b]), balls)));
                 ++r.evaluations;
                 (anyMoving(lastSets[b], moving) ? active : still) += lastVolumes[b];
             }

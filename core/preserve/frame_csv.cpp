@@ -18,9 +18,20 @@ std::string setsCsvHeader()
     return "frame,set,balls,target,volume,rel_error,mu,evaluations,seconds\n";
 }
 
-std::string ballsCsvHeader(bool axes)
+BallColumns ballColumnsOf(const Scene& scene)
 {
-    return std::string("frame,ball,x,y,z,radius,density,weight,set") + (axes ? ",axis_x,axis_y,axis_z" : "") + '\n';
+    return scene.needsElements() ? BallColumns::Elements
+                                 : (scene.hasCapsules() ? BallColumns::Axes : BallColumns::Points);
+}
+
+std::string ballsCsvHeader(BallColumns columns)
+{
+    std::string header = "frame,ball,x,y,z,radius,density,weight,set";
+    if (columns != BallColumns::Points)
+        header += ",axis_x,axis_y,axis_z";
+    if (columns == BallColumns::Elements)
+        header += ",type,size_x,size_y,size_z,rotation_w,rotation_x,rotation_y,rotation_z";
+    return header + '\n';
 }
 
 void appendSetRows(std::string& csv, const FrameResult& f)
@@ -33,7 +44,7 @@ void appendSetRows(std::string& csv, const FrameResult& f)
     }
 }
 
-void appendBallRows(std::string& csv, const FrameResult& f, bool axes)
+void appendBallRows(std::string& csv, const FrameResult& f, BallColumns columns)
 {
     for (size_t i = 0; i < f.balls.size(); ++i) {
         const BallResult& b = f.balls[i];
@@ -41,9 +52,15 @@ void appendBallRows(std::string& csv, const FrameResult& f, bool axes)
                exactNumber(b.ball.center.y()) + ',' + exactNumber(b.ball.center.z()) + ',' +
                exactNumber(b.ball.radius) + ',' + exactNumber(b.ball.density) + ',' + exactNumber(b.weight) + ',' +
                std::to_string(b.set);
-        if (axes)
+        if (columns != BallColumns::Points)
             csv += ',' + exactNumber(b.ball.axis.x()) + ',' + exactNumber(b.ball.axis.y()) + ',' +
                    exactNumber(b.ball.axis.z());
+        if (columns == BallColumns::Elements) {
+            const Eigen::Quaterniond& q = b.ball.rotation;
+            csv += std::string(",") + toString(b.ball.type());
+            for (double v : {b.ball.size.x(), b.ball.size.y(), b.ball.size.z(), q.w(), q.x(), q.y(), q.z()})
+                csv += ',' + exactNumber(v);
+        }
         csv += '\n';
     }
 }

@@ -14,11 +14,18 @@ std::string setsCsvHeader();
 // One row per set of the frame; balls joined by ';'.
 void appendSetRows(std::string& csv, const FrameResult& frame);
 
-// "frame,ball,x,y,z,radius,density,weight,set\n", and with axes (a scene with capsules)
-// ",axis_x,axis_y,axis_z" at the end: the columns before stay as they are for the readers of point scenes.
-std::string ballsCsvHeader(bool axes = false);
-// One row per ball of the frame, with its half-axis (0,0,0 for a point ball) when axes.
-void appendBallRows(std::string& csv, const FrameResult& frame, bool axes = false);
+// Which columns the balls table has: the point scene's nine, then a capsule's axis (scene format version 2),
+// then an element's type, size and rotation (version 3). Each adds at the end, so the columns before stay as
+// they are for the readers of older scenes.
+enum class BallColumns { Points, Axes, Elements };
+BallColumns ballColumnsOf(const Scene& scene);
+
+// "frame,ball,x,y,z,radius,density,weight,set\n", with ",axis_x,axis_y,axis_z" for Axes and Elements, and
+// ",type,size_x,size_y,size_z,rotation_w,rotation_x,rotation_y,rotation_z" for Elements.
+std::string ballsCsvHeader(BallColumns columns = BallColumns::Points);
+// One row per ball of the frame, with its half-axis (0,0,0 for all but a capsule) and its element columns as
+// the header has them.
+void appendBallRows(std::string& csv, const FrameResult& frame, BallColumns columns = BallColumns::Points);
 
 // "0;4;7": ball indices joined by ';'.
 std::string joinedIndices(const std::vector<uint32_t>& ids);

@@ -150,6 +150,8 @@ std::vector<Ball> scaledBalls(const std::vector<Ball>& balls, const std::vector<
 {
     std::vector<Ball> out = balls;
     for (size_t k = 0; k < out.size(); ++k) {
+        if (out[k].isNegative())
+            continue; // a carver keeps its R and q: mu restores the liquid, not the hole
         const double factor = 1 + weights[k] * mu;
         if (control != Control::Q)
             out[k].radius *= factor;

@@ -2,6 +2,7 @@
 
 #include "error.h"
 #include "field/field.h"
+#include "preserve/carving.h"
 #include "wall_clock.h"
 
 #include <chrono>
@@ -130,11 +131,12 @@ SolvedSet SetSolver::solve(const std::vector<uint32_t>& ids, double target, cons
         out.balls.push_back(frameBalls[i]);
     out.weights.assign(ids.size(), 0.0);
     out.exponent = history.exponent; // kept until a solve sees another
+    const std::vector<Ball> carvers = carversOf(out.balls, frameBalls);
     double v0 = 0;
-    if (history.known) {
+    if (history.known && carvers.empty()) { // a carver that stood still while the set moved changed its field
         v0 = *history.known;
     } else {
-        v0 = measure(out.balls);
+        v0 = measure(withCarvers(out.balls, carvers));
         ++out.result.evaluations;
     }
     out.result.volume = v0;
@@ -145,9 +147,11 @@ SolvedSet SetSolver::solve(const std::vector<uint32_t>& ids, double target, cons
         solver.volumeExponent =
             firstStepExponent(volumeExponent(kernel_, threshold_, out.balls, solver.control), history.exponent);
         const std::vector<Ball> base = out.balls;
-        const SolveResult r =
-            solveMu([&](double mu) { return measure(scaledBalls(base, out.weights, mu, solver.control)); }, target, v0,
-                    out.weights, solver);
+        const SolveResult r = solveMu(
+            [&](double mu) {
+                return measure(withCarvers(scaledBalls(base, out.weights, mu, solver.control), carvers));
+            },
+            target, v0, out.weights, solver);
         out.result.solved = true;
         out.result.mu = r.mu;
         out.result.volume = r.volume;

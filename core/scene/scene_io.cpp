@@ -3,6 +3,7 @@
 #include "graph/duty_coefficients.h"
 #include "number_text.h"
 #include "scene/scene_json.h"
+#include "scene/scene_reader.h"
 
 #include "error.h"
 #include "field/kernel.h"
@@ -26,118 +27,6 @@ using nlohmann::json;
 
 namespace {
 
-// Reads values out of the parsed document and names the offending key on any failure.
-class Reader {
-public:
-    explicit Reader(std::string source) : source_(std::move(source)) {}
-
-    [[noreturn]] void fail(const std::string& path, const std::string& reason) const
-    {
-        throw InputError(source_ + ": " + (path.empty() ? std::string("(top level)") : path) + ": " + reason);
-    }
-
-    const json& require(const json& obj, const std::string& parent, const char* key) const
-    {
-        auto it = obj.find(key);
-        if (it == obj.end())
-            fail(join(parent, key), "missing required key");
-        return *it;
-    }
-
-    static std::string join(const std::string& parent, const std::string& key)
-    {
-        return parent.empty() ? key : parent + "." + key;
-    }
-
-    static std::string index(const std::string& parent, size_t i) { return parent + "[" + std::to_string(i) + "]"; }
-
-    void expectObject(const json& v, const std::string& path) const
-    {
-        if (!v.is_object())
-            fail(path, "must be an object, not " + describe(v));
-    }
-
-    void expectArray(const json& v, const std::string& path) const
-    {
-        if (!v.is_array())
-            fail(path, "must be an array, not " + describe(v));
-    }
-
-    // A value as a message may quote it: numbers, short strings, or else the type.
-    static std::string describe(const json& v)
-    {
-        if (v.is_number() || v.is_boolean() || v.is_null())
-            return v.dump();
-        if (v.is_string() && v.get_ref<const std::string&>().size() <= 40)
-            return "the string " + v.dump();
-        return std::string(v.is_array() || v.is_object() ? "an " : "a ") + v.type_name();
-    }
-
-    double finite(const json& v, const std::string& path) const
-    {
-        if (v.is_string()) {
-            const std::string& s = v.get_ref<const std::string&>();
-            std::string lower;
-            for (char c : s)
-                lower += char(std::tolower((unsigned char)c));
-            if (lower == "nan" || lower == "inf" || lower == "infinity" || lower == "-inf" || lower == "-infinity" ||
-                lower == "+inf" || lower == "+infinity" || lower == "-nan")
-                fail(path, "must be a finite number, not the string " + v.dump() + " (JSON has no NaN or Infinity)");
-        }
-        if (!v.is_number())
-            fail(path, "must be a number, not " + describe(v));
-        return checked(v, path, false);
-    }
-
-    double positive(const json& v, const std::string& path) const
-    {
-        finite(v, path);
-        return checked(v, path, true);
-    }
-
-    double checked(const json& v, const std::string& path, bool positive) const
-    {
-        const double d = v.get<double>();
-        if (const std::string problem = numberProblem(d, positive); !problem.empty())
-            fail(path, problem + (std::isfinite(d) ? ", got " + v.dump() : ""));
-        return d;
-    }
-
-    long long integer(const json& v, const std::string& path) const
-    {
-        if (v.is_number_unsigned() && v.get<json::number_unsigned_t>() > json::number_unsigned_t(LLONG_MAX))
-            fail(path, "must be an integer, got " + v.dump() + ", which is far too large");
-        if (v.is_number_integer())
-            return v.get<long long>();
-        if (v.is_number_float()) {
-            const double d = v.get<double>();
-            if (std::isfinite(d) && std::floor(d) == d && std::fabs(d) < 9e15)
-                return (long long)d;
-        }
-        fail(path, "must be an integer, got " + describe(v));
-    }
-
-    std::string string(const json& v, const std::string& path) const
-    {
-        if (!v.is_string())
-            fail(path, "must be a string, not " + describe(v));
-        return v.get<std::string>();
-    }
-
-    Vec3 point(const json& v, const std::string& path) const
-    {
-        if (!v.is_array() || v.size() != 3)
-            fail(path, "must be an array of three numbers");
-        return Vec3(finite(v[0], index(path, 0)), finite(v[1], index(path, 1)), finite(v[2], index(path, 2)));
-    }
-
-private:
-    std::string source_;
-};
-
-// The format version that introduced a ball's half-axis (capsules).
-constexpr long long kCapsuleVersion = 2;
-
 void readBalls(const Reader& r, const json& doc, long long version, Scene& scene)
 {
     const json& balls = r.require(doc, "", "balls");
@@ -150,7 +39,15 @@ void readBalls(const Reader& r, const json& doc, long long version, Scene& scene
         Ball ball;
         ball.center = r.point(r.require(b, path, "center"), path + ".center");
         ball.radius = r.positive(r.require(b, path, "radius"), path + ".radius");
-        ball.density = r.positive(r.require(b, path, "density"), path + ".density");
+        const json& density = r.require(b, path, "density");
+        const double signedDensity = r.finite(density, path + ".density");
+        if (signedDensity < 0 && version < kElementVersion)
+            r.fail(path + ".density", "a negative element needs \"version\": 3 (this file says version " +
+                                          std::to_string(version) + "), got " + density.dump());
+        if (const std::string problem = numberProblem(std::fabs(signedDensity), true); !problem.empty())
+            r.fail(path + ".density",
+                   (signedDensity < 0 ? "its magnitude " : "") + problem + ", got " + density.dump());
+        ball.density = signedDensity;
         if (auto a = b.find("axis"); a != b.end()) {
             if (version < kCapsuleVersion)
                 r.fail(path + ".axis", "a capsule's axis needs \"version\": 2 (this file says version " +
@@ -159,11 +56,12 @@ void readBalls(const Reader& r, const json& doc, long long version, Scene& scene
             if (const std::string problem = axisProblem(ball.axis); !problem.empty())
                 r.fail(path + ".axis", problem);
         }
+        readElement(r, b, path, version, ball);
         scene.balls.push_back(ball);
     }
 }
 
-Track readTrack(const Reader& r, const json& t, const std::string& path, size_t ballCount)
+Track readTrack(const Reader& r, const json& t, const std::string& path, size_t ballCount, long long version)
 {
     r.expectObject(t, path);
     Track track;
@@ -187,6 +85,9 @@ Track readTrack(const Reader& r, const json& t, const std::string& path, size_t 
             r.fail(kp + ".frame", problem);
         key.frame = int(frame);
         key.center = r.point(r.require(keys[k], kp, "center"), kp + ".center");
+        readKeyRotation(r, keys[k], kp, version, key);
+        if (k > 0 && key.rotation.has_value() != track.keys.front().rotation.has_value())
+            r.fail(kp + ".rotation", "every key of a track has a rotation, or none has");
         track.keys.push_back(key);
     }
     return track;
@@ -211,7 +112,7 @@ void readPositions(const Reader& r, const json& a, const std::string& source, Sc
                "is " + f->dump() + ", but the positions hold " + std::to_string(scene.animation.frames) + " frames");
 }
 
-void readAnimation(const Reader& r, const json& doc, const std::string& source, Scene& scene)
+void readAnimation(const Reader& r, const json& doc, const std::string& source, long long version, Scene& scene)
 {
     auto it = doc.find("animation");
     if (it == doc.end())
@@ -231,7 +132,7 @@ void readAnimation(const Reader& r, const json& doc, const std::string& source, 
         std::set<int> seen;
         for (size_t k = 0; k < t->size(); ++k) {
             const std::string path = Reader::index("animation.tracks", k);
-            Track track = readTrack(r, (*t)[k], path, scene.balls.size());
+            Track track = readTrack(r, (*t)[k], path, scene.balls.size(), version);
             if (!seen.insert(track.ball).second)
                 r.fail(path + ".ball", "ball " + std::to_string(track.ball) + " already has a track");
             scene.animation.tracks.push_back(std::move(track));
@@ -318,8 +219,9 @@ Scene parseScene(const std::string& text, const std::string& sourceName)
     if (format != "metavol-scene")
         r.fail("format", "must be \"metavol-scene\", got \"" + format + "\"");
     const long long version = r.integer(r.require(doc, "", "version"), "version");
-    if (version != 1 && version != kCapsuleVersion)
-        r.fail("version", "unsupported version " + std::to_string(version) + " (this program reads versions 1 and 2)");
+    if (version < 1 || version > kElementVersion)
+        r.fail("version",
+               "unsupported version " + std::to_string(version) + " (this program reads versions 1, 2 and 3)");
     if (auto n = doc.find("name"); n != doc.end())
         scene.name = r.string(*n, "name");
     scene.kernel = r.string(r.require(doc, "", "kernel"), "kernel");
@@ -327,7 +229,7 @@ Scene parseScene(const std::string& text, const std::string& sourceName)
         r.fail("kernel", "unknown kernel \"" + scene.kernel + "\" (known: " + kernelNames() + ")");
     scene.threshold = r.positive(r.require(doc, "", "threshold"), "threshold");
     readBalls(r, doc, version, scene);
-    readAnimation(r, doc, sourceName, scene);
+    readAnimation(r, doc, sourceName, version, scene);
     readPreserve(r, doc, scene);
     readWindow(r, doc, scene);
     return scene;
@@ -386,8 +288,9 @@ std::string sceneToJson(const Scene& scene, const std::string& positionsFile)
 {
     json doc;
     doc["format"] = "metavol-scene";
-    // Version 1 unless a ball needs the axis, so that a reader of version 1 still reads every point scene.
-    doc["version"] = scene.hasCapsules() ? kCapsuleVersion : 1;
+    // The oldest version that holds the scene, so that older readers still read every scene they could.
+    const bool elements = scene.needsElements();
+    doc["version"] = elements ? kElementVersion : scene.hasCapsules() ? kCapsuleVersion : 1;
     if (!scene.name.empty())
         doc["name"] = scene.name;
     doc["kernel"] = scene.kernel;
@@ -397,6 +300,8 @@ std::string sceneToJson(const Scene& scene, const std::string& positionsFile)
         json ball = {{"center", pointJson(b.center)}, {"radius", b.radius}, {"density", b.density}};
         if (b.isCapsule())
             ball["axis"] = pointJson(b.axis);
+        if (elements)
+            writeElement(b, ball);
         balls.push_back(std::move(ball));
     }
     doc["balls"] = std::move(balls);
@@ -411,8 +316,12 @@ std::string sceneToJson(const Scene& scene, const std::string& positionsFile)
         json tracks = json::array();
         for (const Track& t : scene.animation.tracks) {
             json keys = json::array();
-            for (const TrackKey& k : t.keys)
-                keys.push_back({{"frame", k.frame}, {"center", pointJson(k.center)}});
+            for (const TrackKey& k : t.keys) {
+                json key = {{"frame", k.frame}, {"center", pointJson(k.center)}};
+                if (k.rotation)
+                    key["rotation"] = {k.rotation->w(), k.rotation->x(), k.rotation->y(), k.rotation->z()};
+                keys.push_back(std::move(key));
+            }
             tracks.push_back({{"ball", t.ball}, {"keys", std::move(keys)}});
         }
         doc["animation"] = {{"frames", scene.animation.frames}, {"tracks", std::move(tracks)}};

@@ -37,7 +37,7 @@ std::string frameCountProblem(long long frames);
 // Why a track key's frame is refused, after the key at `previous` (none for the first key), or empty.
 std::string keyFrameProblem(long long frame, std::optional<int> previous);
 
-// Reads a metavol-scene version 1 or 2 file (docs/scene-format.md). Throws InputError with
+// Reads a metavol-scene version 1, 2 or 3 file (docs/scene-format.md). Throws InputError with
 // "FILE: KEY.PATH: reason" for a file that breaks a rule.
 Scene readScene(const std::string& path);
 

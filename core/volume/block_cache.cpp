@@ -38,6 +38,13 @@ void BlockKeyBuilder::add(const Ball& ball)
     add(ball.density);
     for (int k = 0; k < 3; ++k)
         add(ball.axis[k]);
+    if (ball.shape == Shape::Ball)
+        return; // a point's or capsule's field does not depend on its rotation
+    add(uint64_t(ball.shape));
+    for (int k = 0; k < 3; ++k)
+        add(ball.size[k]);
+    for (int k = 0; k < 4; ++k)
+        add(ball.rotation.coeffs()[k]);
 }
 
 bool BlockCache::find(const BlockKey& key, BlockSums& out)

@@ -38,7 +38,7 @@ std::string unresolvable(const Field& field, int levels, int maxDepth)
         const Box own = influenceBox(b);
         lo = lo.cwiseMin(own.lo);
         hi = hi.cwiseMax(own.hi);
-        smallest = std::min(smallest, b.radius);
+        smallest = std::min(smallest, b.featureRadius());
     }
     levels = std::max(levels, int(std::ceil(std::log2((hi - lo).maxCoeff() / (kResolvingEdgePerRadius * smallest)))));
     return "the scene spans " + number((hi - lo).maxCoeff()) + " but its smallest influence radius is " +
@@ -119,10 +119,10 @@ double observedOrder(const PassReach& last, const PassReach* before, double orde
 // the lattice deepens only by the levels splitting cannot make up; after a split pass every pass splits,
 // since an unsplit one would be wider than the pass before.
 NextPass planNextPass(const ErrorControlOptions& control, const PassReach& last, const PassReach* before, double wanted,
-                      LeafRule leaf, bool splitBefore)
+                      int leafOrder, bool splitBefore)
 {
     NextPass next;
-    const double order = control.certified ? 2.0 : double(convergenceOrder(leaf) + kNoiseOrderGain);
+    const double order = control.certified ? 2.0 : double(leafOrder + kNoiseOrderGain);
     const double ratio = last.error / wanted;
     if (!(wanted > 0) || !std::isfinite(ratio)) { // nothing seen yet, or no estimate: one level at a time
         next.split = control.certified && splitBefore;
@@ -176,7 +176,7 @@ int resolutionDepth(const Field& field, const LatticePlacement& placement)
         return 0;
     double smallest = INFINITY;
     for (const Ball& b : field.balls())
-        smallest = std::min(smallest, b.radius);
+        smallest = std::min(smallest, b.featureRadius());
     int depth = 0;
     const LatticeBasis basis = latticeBasis(field.balls(), placement, 0, depth, kMaxDepth);
     int d = 0;
@@ -185,13 +185,20 @@ int resolutionDepth(const Field& field, const LatticePlacement& placement)
     return d;
 }
 
-DepthEstimate estimateAtDepth(const VolumeResult& a, const VolumeResult& b, LeafRule leaf)
+int estimateOrder(const Field& field, LeafRule leaf)
+{
+    const bool seams = std::any_of(field.balls().begin(), field.balls().end(),
+                                   [](const Ball& b) { return b.shape == Shape::Plane || b.shape == Shape::Cube; });
+    return seams ? std::min(convergenceOrder(leaf), 2) : convergenceOrder(leaf);
+}
+
+DepthEstimate estimateAtDepth(const VolumeResult& a, const VolumeResult& b, int order)
 {
     DepthEstimate e;
     e.lower = std::max(a.lower, b.lower);
     e.upper = std::min(a.upper, b.upper);
     e.volume = 0.5 * (a.volume + b.volume);
-    const double f = std::ldexp(1.0, convergenceOrder(leaf));
+    const double f = std::ldexp(1.0, order);
     double mean[kCoarseLevels + 1], spread[kCoarseLevels + 1];
     mean[0] = e.volume;
     spread[0] = 0.5 * std::fabs(a.volume - b.volume);
@@ -201,11 +208,16 @@ DepthEstimate estimateAtDepth(const VolumeResult& a, const VolumeResult& b, Leaf
     }
     // Levels above the root (NaN) leave their terms out; the certified cap below still holds.
     const auto term = [](double v) { return std::isnan(v) ? 0.0 : v; };
-    double error =
-        std::max(term(std::fabs(mean[0] - mean[1]) / (f - 1)), term(std::fabs(mean[1] - mean[2]) / (f * (f - 1))));
-    double fall = 1;
-    for (int k = 0; k <= 2; ++k, fall *= kNoiseFallPerLevel)
-        error = std::max(error, term(2 * spread[k] / fall));
+    // Before the rule reaches its order the error falls by less than f per level; the fall seen between the
+    // last three levels, when slower, extrapolates instead (Aitken's), and no fall at all leaves the last
+    // difference whole.
+    const double last = std::fabs(mean[0] - mean[1]), previous = std::fabs(mean[1] - mean[2]);
+    const double seen = previous / last;
+    const double fall = std::isnan(seen) ? f : std::clamp(seen, 2.0, f);
+    double error = std::max(term(last / (fall - 1)), term(previous / (f * (f - 1))));
+    double noiseFall = 1;
+    for (int k = 0; k <= 2; ++k, noiseFall *= kNoiseFallPerLevel)
+        error = std::max(error, term(2 * spread[k] / noiseFall));
     if (std::isnan(mean[1]))
         error = INFINITY; // one level only: nothing to compare
     e.volume = std::clamp(e.volume, std::min(e.lower, e.upper), std::max(e.lower, e.upper));
@@ -262,7 +274,7 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
             e.volume = 0.5 * (e.lower + e.upper);
             e.estimatedError = 0.5 * (e.upper - e.lower);
         } else {
-            e = estimateAtDepth(a, b, options.leaf);
+            e = estimateAtDepth(a, b, estimateOrder(field, options.leaf));
         }
         out.estimate = e;
         if (progress)
@@ -276,7 +288,7 @@ ControlledVolume refineToRelativeError(const Field& field, SubdivisionOptions op
         const bool splitBefore = options.refinement.levels > 0;
         const PassReach reach{a.leafEdge, e.estimatedError};
         const NextPass plan = planNextPass(control, reach, before ? &*before : nullptr, control.relError * scale,
-                                           options.leaf, splitBefore);
+                                           estimateOrder(field, options.leaf), splitBefore);
         before = reach;
         // The depth the first pass's root would need for that edge: the limit is on levels of that root.
         if (firstRoot == 0)

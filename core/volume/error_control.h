@@ -50,8 +50,13 @@ int resolutionDepth(const Field& field, const LatticePlacement& placement);
 //                 2 S_d, 2 S_(d-1) / 4, 2 S_(d-2) / 16),
 // capped by max(V - lower, upper - V), which holds by the certified bounds. The first two terms are the
 // error that falls with depth; the others the part that depends on where the lattice lies, which a single
-// lattice cannot see (docs/method.md, "Error control").
-DepthEstimate estimateAtDepth(const VolumeResult& a, const VolumeResult& b, LeafRule leaf);
+// lattice cannot see (docs/method.md, "Error control"). order is p, from estimateOrder.
+DepthEstimate estimateAtDepth(const VolumeResult& a, const VolumeResult& b, int order);
+
+// The order p the estimate takes for the leaf rule on this field: the rule's own (convergenceOrder), or at most
+// 2 where a plane or cube leaves seams, curves where its flat faces meet its rounded edges, along which F is
+// only C^1 and the quadratic rule's error falls as h^2 per level.
+int estimateOrder(const Field& field, LeafRule leaf);
 
 // Refines until the estimated relative error is at most relError, or with certified, until the certified
 // bounds are that close (the volume is then their midpoint). The first depth resolves every ball; an

@@ -26,6 +26,13 @@ Range tightInclusion(const Field& field, const Box& box, const uint32_t* ids, si
 Interval squaredUnits(const Box& box, const BallArrays& a, uint32_t i, const Interval& X, const Interval& Y,
                       const Interval& Z)
 {
+    if (a.elements) {
+        const double lo[3] = {box.lo.x(), box.lo.y(), box.lo.z()}, hi[3] = {box.hi.x(), box.hi.y(), box.hi.z()};
+        const double c[3] = {a.x[i], a.y[i], a.z[i]};
+        const double* m = a.frame.data() + 9 * size_t(i);
+        const double* h = a.half.data() + 3 * size_t(i);
+        return Interval(elementBoxNearSq(m, h, c, lo, hi), elementFarSq(m, h, c, lo, hi)) * a.invRadiusSq[i];
+    }
     if (a.capsules && a.invAxisSq[i] > 0) {
         const double lo[3] = {box.lo.x(), box.lo.y(), box.lo.z()}, hi[3] = {box.hi.x(), box.hi.y(), box.hi.z()};
         const double c[3] = {a.x[i], a.y[i], a.z[i]}, ax[3] = {a.ax[i], a.ay[i], a.az[i]};
@@ -54,7 +61,7 @@ Range intervalInclusion(const Field& field, const Box& box, const uint32_t* ids,
             if (u.upper() >= 1)
                 f.lo = std::min(f.lo, 0.0);
         }
-        sum += Interval(std::min(f.lo, f.hi), std::max(f.lo, f.hi)) * a.density[i];
+        sum += Interval(std::min(f.lo, f.hi), std::max(f.lo, f.hi)) * a.density[i]; // signed: boost flips it
     }
     return {sum.lower() - field.threshold(), sum.upper() - field.threshold()};
 }

@@ -67,7 +67,10 @@ LatticeBasis latticeBasis(const std::vector<Ball>& balls, const LatticePlacement
     for (const Ball& b : balls) {
         const Vec3 c = placement.axes.transpose() * (b.center - basis.anchor);
         // A capsule's segment box, turned: |a| along every lattice axis would do, the turned a is tighter.
-        const Vec3 reach = (placement.axes.transpose() * b.axis).cwiseAbs() + Vec3::Constant(b.radius);
+        // Another element type's sphere about its centre holds its region.
+        const Vec3 reach = b.shape != Shape::Ball
+                               ? Vec3(Vec3::Constant(b.reach()))
+                               : Vec3((placement.axes.transpose() * b.axis).cwiseAbs() + Vec3::Constant(b.radius));
         lo = lo.cwiseMin(c - reach);
         hi = hi.cwiseMax(c + reach);
     }
@@ -112,6 +115,7 @@ std::vector<Ball> ballsInLattice(const std::vector<Ball>& balls, const LatticeBa
     for (Ball& b : out) {
         b.center = basis.toLocal(b.center);
         b.axis = basis.axes.transpose() * b.axis;
+        b.rotation = Eigen::Quaterniond(Eigen::Matrix3d(basis.axes.transpose())) * b.rotation;
     }
     return out;
 }

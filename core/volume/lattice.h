@@ -57,7 +57,8 @@ constexpr double kLatticeMargin = 1.0 / 16.0;
 LatticeBasis latticeBasis(const std::vector<Ball>& balls, const LatticePlacement& placement, double eps, int& depth,
                           int maxDepth);
 
-// The balls in lattice coordinates (centres moved, capsules' axes turned; radius and density as they are).
+// The balls in lattice coordinates (centres moved, capsules' axes and elements' frames turned; radius and
+// density as they are).
 std::vector<Ball> ballsInLattice(const std::vector<Ball>& balls, const LatticeBasis& basis);
 
 } // namespace mv

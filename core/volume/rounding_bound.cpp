@@ -36,10 +36,11 @@ RoundingBound roundingBound(const std::vector<Ball>& scene, const std::vector<Ba
     r.minRadius = std::numeric_limits<double>::infinity();
     double reach = basis.rootLo.cwiseAbs().maxCoeff() + basis.rootEdge;
     for (size_t i = 0; i < scene.size(); ++i) {
-        r.maxDensity = std::max(r.maxDensity, scene[i].density);
+        r.maxDensity = std::max(r.maxDensity, std::fabs(scene[i].density));
         r.minRadius = std::min(r.minRadius, scene[i].radius);
         // A capsule's segment ends are as far out as its centre plus its half-axis (0 for a point ball).
-        const double axis = scene[i].axis.cwiseAbs().maxCoeff();
+        // Another element type's region lies within its reach of its centre.
+        const double axis = scene[i].shape != Shape::Ball ? scene[i].reach() : scene[i].axis.cwiseAbs().maxCoeff();
         reach = std::max(reach, (scene[i].center - basis.anchor).cwiseAbs().maxCoeff() + axis);
         reach = std::max(reach, local[i].center.cwiseAbs().maxCoeff() + axis);
     }

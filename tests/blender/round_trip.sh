@@ -6,9 +6,10 @@
 # - OUT.blend's radii and stiffnesses at every frame are the params table's;
 # - the volume of Blender's own surface of OUT.blend stays within 1 % of frame 1's on every frame, while the
 #   input's drifts by more than 5 %;
-# - bad input (a plane element, a params table for another object, --out naming the input) is refused with exit
-#   code 2 and writes nothing;
-# - the add-on, installed into a throw-away user folder, keys the same object from its button.
+# - bad input (a non-uniform object scale, a params table for another object, --out naming the input) is refused
+#   with exit code 2 and writes nothing;
+# - the add-on, installed from its zip (scripts/blender/make_addon.py) into a throw-away user folder, keys the
+#   same object from its button.
 # - with the metavol module on Blender's path (MODULE_DIR), the add-on runs in-process and keys the same.
 # Usage: round_trip.sh METAVOL BLENDER [MODULE_DIR]
 set -euo pipefail
@@ -81,10 +82,10 @@ refused() { # NAME PATTERN FILE-THAT-MUST-NOT-EXIST COMMAND...
   grep -q "$pattern" "$name.log" || fail "$name: no message matching '$pattern': $(cat "$name.log")"
   [ ! -e "$file" ] || fail "$name: $file was written"
 }
-run in.blend --python-expr "import bpy; e = bpy.data.objects['Drops'].data.elements.new(); e.type = 'PLANE'; \
-bpy.ops.wm.save_as_mainfile(filepath='$work/plane.blend')" >/dev/null
-refused plane "element 12 is a plane" plane.json \
-  "$blender" -b --factory-startup plane.blend --python "$scripts/metavol_export.py" -- --object Drops --out plane.json
+run in.blend --python-expr "import bpy; bpy.data.objects['Drops'].scale = (1.25, 1.25, 2.0); \
+bpy.ops.wm.save_as_mainfile(filepath='$work/stretched.blend')" >/dev/null
+refused stretched 'object "Drops" at frame 1: its transform is not a rotation times one uniform scale' stretched.json \
+  "$blender" -b --factory-startup stretched.blend --python "$scripts/metavol_export.py" -- --object Drops --out stretched.json
 head -n 100 params.csv >short.csv
 refused short-params "short.csv: 99 rows for 12 elements x 24 frames" short.blend \
   "$blender" -b --factory-startup in.blend --python "$scripts/metavol_import.py" -- --object Drops --params short.csv --out short.blend
@@ -93,10 +94,11 @@ refused overwrite "is the input file" nothing.blend \
   "$blender" -b --factory-startup in.blend --python "$scripts/metavol_import.py" -- --object Drops --params params.csv --out in.blend
 [ "$(md5sum in.blend)" = "$sum" ] || fail "in.blend changed"
 
-# The add-on: installed and enabled in the throw-away user folder, its button run on the object.
+# The add-on: built as a zip, installed and enabled in the throw-away user folder, its button run on the object.
+python3 "$scripts/make_addon.py" "$work/metavol_blender.zip" >/dev/null
 run in.blend --python-expr "
 import bpy, sys
-bpy.ops.preferences.addon_install(filepath='$scripts/metavol_blender.py')
+bpy.ops.preferences.addon_install(filepath='$work/metavol_blender.zip')
 bpy.ops.preferences.addon_enable(module='metavol_blender')
 bpy.context.preferences.addons['metavol_blender'].preferences.executable = '$metavol'
 obj = bpy.data.objects['Drops']
@@ -119,7 +121,7 @@ if [ -n "$module" ]; then
   run in.blend --python-expr "
 import bpy, sys
 sys.path.insert(0, '$module')
-bpy.ops.preferences.addon_install(filepath='$scripts/metavol_blender.py')
+bpy.ops.preferences.addon_install(filepath='$work/metavol_blender.zip')
 bpy.ops.preferences.addon_enable(module='metavol_blender')
 bpy.context.preferences.addons['metavol_blender'].preferences.executable = '/nonexistent/metavol'
 obj = bpy.data.objects['Drops']

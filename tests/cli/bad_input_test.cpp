@@ -158,8 +158,8 @@ std::vector<BadInput> cases()
          kVolume, 2, "metavol: {scene}: balls[1].density: missing required key\n"},
         {"WrongFormat", [] { return edited(R"("metavol-scene")", R"("metaball-scene")"); }, kVolume, 2,
          "metavol: {scene}: format: must be \"metavol-scene\", got \"metaball-scene\"\n"},
-        {"Version3", [] { return edited(R"("version": 1)", R"("version": 3)"); }, kVolume, 2,
-         "metavol: {scene}: version: unsupported version 3 (this program reads versions 1 and 2)\n"},
+        {"Version4", [] { return edited(R"("version": 1)", R"("version": 4)"); }, kVolume, 2,
+         "metavol: {scene}: version: unsupported version 4 (this program reads versions 1, 2 and 3)\n"},
         {"AxisInVersion1",
          [] { return edited(R"([0, 0, 0], "radius": 1.0)", R"([0, 0, 0], "axis": [1, 0, 0], "radius": 1.0)"); },
          kVolume, 2,
@@ -218,7 +218,9 @@ std::vector<BadInput> cases()
          [] {
              return edited(R"([0, 0, 0], "radius": 1.0, "density": 1.0)", R"([0, 0, 0], "radius": 1.0, "density": -2)");
          },
-         kVolume, 2, "metavol: {scene}: balls[0].density: must be > 0, got -2\n"},
+         kVolume, 2,
+         "metavol: {scene}: balls[0].density: a negative element needs \"version\": 3 (this file says version 1), got "
+         "-2\n"},
         {"ThresholdZero", [] { return edited(R"("threshold": 0.25)", R"("threshold": 0)"); }, kVolume, 2,
          "metavol: {scene}: threshold: must be > 0, got 0\n"},
         {"ThresholdNegative", [] { return edited(R"("threshold": 0.25)", R"("threshold": -0.25)"); }, kVolume, 2,

@@ -61,6 +61,14 @@ void checkGraph(const std::vector<mv::Ball>& balls)
         if (i >= j || j >= balls.size())
             broken("edges are i < j < n");
         const mv::Ball &a = balls[i], &b = balls[j];
+        if (a.isNegative() || b.isNegative())
+            broken("a negative element joins no set");
+        if (a.shape != mv::Shape::Ball || b.shape != mv::Shape::Ball) {
+            const double spheres = a.reach() + b.reach();
+            if (!((a.center - b.center).squaredNorm() < spheres * spheres))
+                broken("every edge of another element type joins overlapping spheres");
+            continue;
+        }
         const double reach = a.radius + b.radius;
         if (!a.isCapsule() && !b.isCapsule() && !((a.center - b.center).squaredNorm() < reach * reach))
             broken("every edge satisfies Condition I");

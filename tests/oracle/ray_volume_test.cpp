@@ -60,5 +60,29 @@ TEST(Oracle, FindsTinyAndDistantLiquid)
         two, 1e-10 * two);
 }
 
+// An element crosses to the oracle with its type, size and rotation (w, x, y, z), a capsule with its world axis.
+TEST(Oracle, ASceneElementCrossesWithItsTypeSizeAndRotation)
+{
+    Ball cube;
+    cube.center = Vec3(0.1, 0.2, 0.3);
+    cube.density = -1.5;
+    cube.shape = Shape::Cube;
+    cube.size = Vec3(0.5, 0.3, 0.2);
+    cube.rotation = Eigen::Quaterniond(0.8, 0.3, -0.4, 0.33).normalized();
+    Ball capsule;
+    capsule.axis = Vec3(0.4, 0, 0.1);
+    const oracle::OracleScene scene = oracle::oracleScene("blender", 0.6, {cube, capsule});
+    ASSERT_EQ(scene.balls.size(), 2u);
+    const oracle::OracleBall& c = scene.balls[0];
+    EXPECT_EQ(c.type, oracle::ElementType::Cube);
+    EXPECT_EQ(c.density, -1.5);
+    EXPECT_EQ(c.size, (std::array<double, 3>{0.5, 0.3, 0.2}));
+    EXPECT_EQ(c.rotation,
+              (std::array<double, 4>{cube.rotation.w(), cube.rotation.x(), cube.rotation.y(), cube.rotation.z()}));
+    EXPECT_GT(c.rotation[0], 0.7); // w first
+    EXPECT_EQ(scene.balls[1].type, oracle::ElementType::Capsule);
+    EXPECT_EQ(scene.balls[1].halfAxis, (std::array<double, 3>{0.4, 0, 0.1}));
+}
+
 } // namespace
 } // namespace mv

@@ -29,6 +29,14 @@ std::string keyOf(const OracleScene& scene, double relTolerance)
         mix(&b.radius, sizeof b.radius);
         mix(&b.density, sizeof b.density);
         mix(b.halfAxis.data(), sizeof b.halfAxis);
+        // A ball's and a world-axis capsule's keys stay as they were; the other types add their frame.
+        if (b.type == ElementType::Plane || b.type == ElementType::Ellipsoid || b.type == ElementType::Cube ||
+            (b.type == ElementType::Capsule && b.halfAxis == std::array<double, 3>{})) {
+            const int type = int(b.type);
+            mix(&type, sizeof type);
+            mix(b.size.data(), sizeof b.size);
+            mix(b.rotation.data(), sizeof b.rotation);
+        }
     }
     char text[32];
     std::snprintf(text, sizeof text, "%016llx", (unsigned long long)h);

@@ -2,8 +2,10 @@
 
 #include "ui/view/palette.h"
 
+#include <QBrush>
 #include <QFontMetrics>
 #include <QHeaderView>
+#include <QStringList>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -28,6 +30,50 @@ QColor toQColor(const Rgb& c)
     return QColor::fromRgbF(c[0], c[1], c[2]);
 }
 
+QString triple(const Vec3& v, int components = 3)
+{
+    QStringList parts;
+    for (int k = 0; k < components; ++k)
+        parts << QString::number(v[k], 'g', 6);
+    return parts.join(", ");
+}
+
+// A capsule's half-axis, a plane's or cube's half sizes, an ellipsoid's stretch; "point" for a ball.
+QString shapeText(const Ball& b)
+{
+    switch (b.type()) {
+    case Shape::Ball: break;
+    case Shape::Capsule: return triple(b.axis);
+    case Shape::Plane: return triple(b.size, 2);
+    case Shape::Ellipsoid:
+    case Shape::Cube: return triple(b.size);
+    }
+    return "point";
+}
+
+QString shapeTip(const Ball& b)
+{
+    QString tip;
+    switch (b.type()) {
+    case Shape::Ball: tip = "A point ball: its region is the sphere of radius R."; break;
+    case Shape::Capsule: tip = "A capsule: the half-axis a, its segment centre - a .. centre + a."; break;
+    case Shape::Plane: tip = "A plane: half sizes x, y of its rectangle."; break;
+    case Shape::Ellipsoid: tip = "An ellipsoid: stretch along its local x, y, z."; break;
+    case Shape::Cube: tip = "A cube: half sizes x, y, z of its box."; break;
+    }
+    if (b.type() != Shape::Ball && b.type() != Shape::Capsule) {
+        const auto& q = b.rotation;
+        tip += QString(" Rotation [w, x, y, z] = [%1, %2, %3, %4].")
+                   .arg(q.w(), 0, 'g', 6)
+                   .arg(q.x(), 0, 'g', 6)
+                   .arg(q.y(), 0, 'g', 6)
+                   .arg(q.z(), 0, 'g', 6);
+    }
+    if (b.isNegative())
+        tip += " Negative (q < 0): it carves the liquid and joins no set.";
+    return tip;
+}
+
 } // namespace
 
 BallsPanel::BallsPanel(QWidget* parent) : QWidget(parent), table_(new QTableWidget(this))
@@ -36,7 +82,7 @@ BallsPanel::BallsPanel(QWidget* parent) : QWidget(parent), table_(new QTableWidg
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(table_);
     table_->setColumnCount(ColumnCount);
-    table_->setHorizontalHeaderLabels({"#", "x", "y", "z", "R", "q", "weight", "set", "half-axis"});
+    table_->setHorizontalHeaderLabels({"#", "type", "x", "y", "z", "R", "q", "weight", "set", "half-axis"});
     table_->verticalHeader()->hide();
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
     table_->horizontalHeader()->setStretchLastSection(true);
@@ -74,13 +120,28 @@ void BallsPanel::setSnapshot(const FrameSnapshot& snapshot, const std::vector<do
         for (int r = 0; r < rows; ++r)
             for (int c = 0; c < ColumnCount; ++c)
                 table_->setItem(r, c, numberItem(0, c >= X && c <= Density));
+        for (int r = 0; r < rows; ++r) {
+            // Texts, not numbers: read from the left, and empty until a frame with elements fills them.
+            for (int c : {int(Type), int(Axis)}) {
+                table_->item(r, c)->setText("");
+                table_->item(r, c)->setTextAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+            }
+        }
         shown_.assign(size_t(rows), {});
         for (auto& row : shown_)
             row.fill(std::nan(""));
     }
     table_->setColumnHidden(Weight, weights.empty());
+    // Frames of point balls alone, most of them, keep the table as narrow as it was.
     const bool capsules = anyCapsule(snapshot.balls);
-    table_->setColumnHidden(Axis, !capsules);
+    const bool shapes = capsules || anyElement(snapshot.balls);
+    const bool sized = std::any_of(snapshot.balls.begin(), snapshot.balls.end(),
+                                   [](const Ball& b) { return b.type() != Shape::Ball && b.type() != Shape::Capsule; });
+    table_->setColumnHidden(Type, !shapes);
+    table_->setColumnHidden(Axis, !capsules && !sized); // negative point balls alone have no size to show
+    const QString axisHeader = sized ? "half-axis / size" : "half-axis";
+    if (table_->horizontalHeaderItem(Axis)->text() != axisHeader)
+        table_->horizontalHeaderItem(Axis)->setText(axisHeader);
     // Only changed values are formatted: a drag updates the table at every mouse move, and 10,000 rows of
     // numbers cost more to format than the rest of the update.
     auto set = [this](int r, int c, double v) {
@@ -107,8 +168,8 @@ void BallsPanel::setSnapshot(const FrameSnapshot& snapshot, const std::vector<do
             setItem->setBackground(toQColor(setColour(s)));
             setItem->setForeground(Qt::white);
         }
-        if (capsules)
-            showAxis(r, b);
+        if (shapes)
+            showShape(r, b);
     }
     // Adjusted R and q have more digits than the file's; small tables follow them, large ones widen to the rows
     // in view (a whole pass over thousands of rows at every drag step would cost more than the step).
@@ -137,13 +198,21 @@ void BallsPanel::widenToRowsInView()
     }
 }
 
-// The segment is centre +- axis; it moves with the centre and does not turn (not editable here).
-void BallsPanel::showAxis(int row, const Ball& b)
+// The segment is centre +- axis; it moves with the centre and does not turn, and no size is edited here.
+void BallsPanel::showShape(int row, const Ball& b)
 {
-    const QString text =
-        b.isCapsule()
-            ? QString("%1, %2, %3").arg(b.axis.x(), 0, 'g', 6).arg(b.axis.y(), 0, 'g', 6).arg(b.axis.z(), 0, 'g', 6)
-            : QString("point");
+    const QString type = b.isNegative() ? QString("neg. ") + toString(b.type()) : QString(toString(b.type()));
+    QTableWidgetItem* typeItem = table_->item(row, Type);
+    if (typeItem->text() != type) {
+        typeItem->setText(type);
+        typeItem->setForeground(b.isNegative() ? QBrush(toQColor(kNegativeColour)) : QBrush());
+    }
+    // A turning track changes the rotation the tip reads out.
+    if (const QString tip = shapeTip(b); typeItem->toolTip() != tip) {
+        typeItem->setToolTip(tip);
+        table_->item(row, Axis)->setToolTip(tip);
+    }
+    const QString text = shapeText(b);
     QTableWidgetItem* item = table_->item(row, Axis);
     if (item->text() != text)
         item->setText(text);

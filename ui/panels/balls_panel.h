@@ -10,8 +10,9 @@ class QTableWidget;
 
 namespace mv::ui {
 
-// The balls of the current frame: centre, R and q are editable; weight, set and a capsule's half-axis (in
-// frames with capsules) are shown.
+// The balls of the current frame: centre, R and q are editable; weight, set, and in frames with other elements
+// than point balls each element's type (negative ones marked) and a capsule's half-axis or an element's size
+// are shown.
 class BallsPanel : public QWidget {
     Q_OBJECT
 public:
@@ -22,7 +23,7 @@ public:
     void selectBall(int ball);
     QTableWidget* table() const { return table_; }
 
-    enum Column { Index, X, Y, Z, Radius, Density, Weight, Set, Axis, ColumnCount };
+    enum Column { Index, Type, X, Y, Z, Radius, Density, Weight, Set, Axis, ColumnCount };
 
 signals:
     // A cell of an editable column was changed by the user to value.
@@ -30,7 +31,7 @@ signals:
     void ballSelected(int ball);
 
 private:
-    void showAxis(int row, const Ball& ball);
+    void showShape(int row, const Ball& ball);
     // Widens (never narrows) each column to the texts of the rows in view.
     void widenToRowsInView();
 

@@ -1,10 +1,12 @@
 #include "ui/view/ball_actors.h"
 
 #include "ui/view/capsule_surfaces.h"
+#include "ui/view/element_surfaces.h"
 #include "ui/view/layer.h"
 #include "ui/view/vtk_building.h"
 
 #include <vtkActor.h>
+#include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkGlyph3DMapper.h>
@@ -12,6 +14,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
@@ -26,6 +29,9 @@ namespace {
 constexpr double kCentreFraction = 0.09; // of the smallest radius
 constexpr double kInfluenceOpacity = 0.35;
 constexpr double kWireframeOpacity = 0.35;
+// A negative element's lines are its only drawing: opaque enough to read over the liquid.
+constexpr double kNegativeOpacity = 0.75;
+constexpr int kNegativeResolution = 12;
 // How finely a frame's spheres and edges are drawn, by its ball count. On a software renderer (llvmpipe) a
 // frame's cost follows its triangle count, and past a few hundred balls each centre is a few pixels wide:
 // 10,000 centres at 8 x 6 are 800,000 triangles, at 6 x 4 under half as many, and a drag redraws them all.
@@ -65,8 +71,8 @@ vtkSmartPointer<vtkActor> glyphActor(vtkSphereSource* sphere, bool scaled)
     return actor;
 }
 
-// The glyphs' input: one point per ball (per point ball with pointBallsOnly), with its radius and colour;
-// points gets the centres.
+// The glyphs' input: one point per ball (per positive point ball with pointBallsOnly), with its radius and
+// colour; points gets the centres.
 vtkSmartPointer<vtkPolyData> centreGlyphs(const std::vector<Ball>& balls, const std::vector<Rgb>& colours,
                                           vtkPoints* points, bool pointBallsOnly)
 {
@@ -74,7 +80,7 @@ vtkSmartPointer<vtkPolyData> centreGlyphs(const std::vector<Ball>& balls, const 
     radius->SetName("radius");
     auto colourValues = colourArray("colour");
     for (size_t i = 0; i < balls.size(); ++i) {
-        if (pointBallsOnly && balls[i].isCapsule())
+        if (pointBallsOnly && regionDrawing(balls[i]) != RegionDrawing::Sphere)
             continue;
         points->InsertNextPoint(balls[i].center.x(), balls[i].center.y(), balls[i].center.z());
         radius->InsertNextValue(balls[i].radius);
@@ -93,24 +99,42 @@ void setResolution(vtkSphereSource* sphere, int theta, int phi)
     sphere->SetPhiResolution(phi);
 }
 
+// Capsules and the other elements in one polydata, for one actor: both have the same normals and colours.
+vtkSmartPointer<vtkPolyData> shapeSurfaces(const std::vector<Ball>& balls, const std::vector<Rgb>& colours,
+                                           int resolution)
+{
+    vtkNew<vtkAppendPolyData> both;
+    both->AddInputData(capsuleSurfaces(balls, colours, resolution));
+    both->AddInputData(elementSurfaces(balls, colours, resolution, RegionDrawing::Element));
+    both->Update();
+    return both->GetOutput();
+}
+
 } // namespace
 
 BallActors::BallActors(vtkRenderer* renderer)
     : centreSphere_(vtkSmartPointer<vtkSphereSource>::New()), unitSphere_(vtkSmartPointer<vtkSphereSource>::New()),
-      centres_(glyphActor(centreSphere_, false)), influence_(glyphActor(unitSphere_, true)), capsules_(makeActor()),
-      edges_(makeActor())
+      centres_(glyphActor(centreSphere_, false)), influence_(glyphActor(unitSphere_, true)), shapes_(makeActor()),
+      negatives_(makeActor()), edges_(makeActor())
 {
     unitSphere_->SetRadius(1.0);
-    for (vtkActor* a : {centres_.Get(), influence_.Get(), capsules_.Get(), edges_.Get()})
+    for (vtkActor* a : {centres_.Get(), influence_.Get(), shapes_.Get(), negatives_.Get(), edges_.Get()})
         renderer->AddActor(a);
-    capsules_->SetVisibility(false);
+    shapes_->SetVisibility(false);
+    negatives_->SetVisibility(false);
     setColour(edges_, kEdgeColour);
     edges_->GetProperty()->LightingOff();
     influence_->GetProperty()->SetOpacity(kInfluenceOpacity);
     // Front faces only: half the blended fill, and the far side of a faint sphere adds nothing readable.
     influence_->GetProperty()->BackfaceCullingOn();
     influence_->GetProperty()->SetSpecular(0.2);
-    capsules_->GetProperty()->DeepCopy(influence_->GetProperty());
+    shapes_->GetProperty()->DeepCopy(influence_->GetProperty());
+    // A hole, not liquid: outlined in one colour of its own whatever the set, in either influence style.
+    vtkProperty* negative = negatives_->GetProperty();
+    negative->LightingOff();
+    negative->SetOpacity(kNegativeOpacity);
+    negative->SetLineWidth(1.5);
+    setColour(negatives_, kNegativeColour);
     centres_->GetProperty()->SetSpecular(0.4);
     centres_->GetProperty()->SetSpecularPower(30);
 }
@@ -130,19 +154,31 @@ void BallActors::build(const FrameSnapshot& snapshot)
 
     std::vector<Rgb> ballColours;
     for (size_t i = 0; i < balls.size(); ++i)
-        ballColours.push_back(setColour(i < snapshot.setOf.size() ? snapshot.setOf[i] : 0));
+        ballColours.push_back(balls[i].isNegative() ? kNegativeColour
+                                                    : setColour(i < snapshot.setOf.size() ? snapshot.setOf[i] : 0));
     vtkNew<vtkPoints> points;
     const vtkSmartPointer<vtkPolyData> centres = centreGlyphs(balls, ballColours, points, false);
     static_cast<vtkGlyph3DMapper*>(centres_->GetMapper())->SetInputData(centres);
-    hasCapsules_ = anyCapsule(balls);
-    if (hasCapsules_) {
-        // Capsules are drawn as capsules: the spheres' glyphs take the point balls only.
+    hasShapes_ = hasNegatives_ = false;
+    for (const Ball& b : balls) {
+        const RegionDrawing drawing = regionDrawing(b);
+        hasShapes_ = hasShapes_ || drawing == RegionDrawing::Capsule || drawing == RegionDrawing::Element;
+        hasNegatives_ = hasNegatives_ || drawing == RegionDrawing::Negative;
+    }
+    if (hasShapes_ || hasNegatives_) {
+        // Every other element is drawn as its own region: the spheres' glyphs take the positive point balls only.
         vtkNew<vtkPoints> pointBalls;
         static_cast<vtkGlyph3DMapper*>(influence_->GetMapper())
             ->SetInputData(centreGlyphs(balls, ballColours, pointBalls, true));
-        setPolyInputColoured(capsules_, capsuleSurfaces(balls, ballColours, detail.sphereTheta));
     } else {
         static_cast<vtkGlyph3DMapper*>(influence_->GetMapper())->SetInputData(centres);
+    }
+    if (hasShapes_)
+        setPolyInputColoured(shapes_, shapeSurfaces(balls, ballColours, detail.sphereTheta));
+    if (hasNegatives_) {
+        // Coarser than the surfaces: lines at the surfaces' resolution would fill the region in.
+        setPolyInput(negatives_, elementOutlines(balls, kNegativeResolution, RegionDrawing::Negative));
+        static_cast<vtkPolyDataMapper*>(negatives_->GetMapper())->ScalarVisibilityOff();
     }
 
     vtkNew<vtkCellArray> lines;
@@ -160,9 +196,10 @@ void BallActors::show(const LayerSet& layers, bool influenceWireframe)
 {
     centres_->SetVisibility(layers[Layer::Centres]);
     influence_->SetVisibility(layers[Layer::Influence]);
-    capsules_->SetVisibility(hasCapsules_ && layers[Layer::Influence]);
+    shapes_->SetVisibility(hasShapes_ && layers[Layer::Influence]);
+    negatives_->SetVisibility(hasNegatives_ && layers[Layer::Influence]);
     edges_->SetVisibility(layers[Layer::Edges]);
-    for (vtkActor* a : {influence_.Get(), capsules_.Get()}) {
+    for (vtkActor* a : {influence_.Get(), shapes_.Get()}) {
         vtkProperty* p = a->GetProperty();
         p->SetRepresentation(influenceWireframe ? VTK_WIREFRAME : VTK_SURFACE);
         p->SetOpacity(influenceWireframe ? kWireframeOpacity : kInfluenceOpacity);

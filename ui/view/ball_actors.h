@@ -11,9 +11,9 @@ class vtkSphereSource;
 
 namespace mv::ui {
 
-// The balls' layers: centres and influence spheres coloured by set (instanced glyphs), capsules' influence
-// regions as capsules (their own actor, built only when the frame has capsules), and the metaball graph's
-// edges.
+// The balls' layers: centres and influence spheres coloured by set (instanced glyphs), the influence regions
+// of capsules, planes, ellipsoids and cubes as their surfaces (one actor, built only when the frame has such
+// elements), negative elements' regions as a wireframe of their own colour, and the metaball graph's edges.
 class BallActors {
 public:
     explicit BallActors(vtkRenderer* renderer);
@@ -28,9 +28,11 @@ private:
     vtkSmartPointer<vtkSphereSource> unitSphere_;
     vtkSmartPointer<vtkActor> centres_;
     vtkSmartPointer<vtkActor> influence_;
-    vtkSmartPointer<vtkActor> capsules_;
+    vtkSmartPointer<vtkActor> shapes_;
+    vtkSmartPointer<vtkActor> negatives_;
     vtkSmartPointer<vtkActor> edges_;
-    bool hasCapsules_ = false;
+    bool hasShapes_ = false;
+    bool hasNegatives_ = false;
     double centreRadius_ = 0.1;
 };
 

@@ -1,5 +1,7 @@
 #include "ui/view/capsule_surfaces.h"
 
+#include "ui/view/element_surfaces.h"
+
 #include <Eigen/Geometry>
 #include <vtkAppendPolyData.h>
 #include <vtkCapsuleSource.h>
@@ -74,7 +76,7 @@ vtkSmartPointer<vtkPolyData> capsuleSurfaces(const std::vector<Ball>& balls, con
 {
     vtkNew<vtkAppendPolyData> all;
     for (size_t i = 0; i < balls.size(); ++i)
-        if (balls[i].isCapsule())
+        if (regionDrawing(balls[i]) == RegionDrawing::Capsule)
             all->AddInputData(oneCapsule(balls[i], colours[i], resolution));
     if (all->GetNumberOfInputConnections(0) == 0)
         return vtkSmartPointer<vtkPolyData>::New();

@@ -1,5 +1,6 @@
 #include "ui/view/scene_view.h"
 
+#include "field/region_ray.h"
 #include "mesh/internal/vtk_conversion.h"
 #include "ui/view/ball_actors.h"
 #include "ui/view/layer.h"
@@ -33,10 +34,15 @@ namespace {
 
 std::string formatCaption(const Scene& scene, const FrameSnapshot& s)
 {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%s  |  frame %d  |  %zu balls, %zu set%s",
-                  scene.name.empty() ? "untitled scene" : scene.name.c_str(), s.frame, s.balls.size(), s.sets.size(),
-                  s.sets.size() == 1 ? "" : "s");
+    // A negative element is a set of its own in the graph; saying how many there are explains the count.
+    const auto negatives = std::count_if(s.balls.begin(), s.balls.end(), [](const Ball& b) { return b.isNegative(); });
+    char count[64] = "";
+    if (negatives > 0)
+        std::snprintf(count, sizeof count, " (%td negative)", negatives);
+    char buf[320];
+    std::snprintf(buf, sizeof buf, "%s  |  frame %d  |  %zu balls%s, %zu set%s",
+                  scene.name.empty() ? "untitled scene" : scene.name.c_str(), s.frame, s.balls.size(), count,
+                  s.sets.size(), s.sets.size() == 1 ? "" : "s");
     return buf;
 }
 
@@ -46,40 +52,6 @@ vtkSmartPointer<vtkPolyData> outline(const Box& b)
     o->SetBounds(b.lo.x(), b.hi.x(), b.lo.y(), b.hi.y(), b.lo.z(), b.hi.z());
     o->Update();
     return o->GetOutput();
-}
-
-// The distance along the ray (origin, unit dir) to where it enters the sphere, or infinity.
-double rayHit(const Vec3& origin, const Vec3& dir, const Vec3& centre, double radius)
-{
-    const Vec3 m = origin - centre;
-    const double b = m.dot(dir), c = m.squaredNorm() - radius * radius;
-    const double disc = b * b - c;
-    if (disc < 0)
-        return std::numeric_limits<double>::infinity();
-    const double t = -b - std::sqrt(disc);
-    return t >= 0 ? t : (-b + std::sqrt(disc) >= 0 ? 0.0 : std::numeric_limits<double>::infinity());
-}
-
-// The same for a ball's drawn influence region: its sphere, or a capsule (the union of the two end spheres
-// and the cylinder between them, so the first hit is the least of theirs).
-double rayHitRegion(const Vec3& origin, const Vec3& dir, const Ball& ball)
-{
-    if (!ball.isCapsule())
-        return rayHit(origin, dir, ball.center, ball.radius);
-    double t = std::min(rayHit(origin, dir, ball.center - ball.axis, ball.radius),
-                        rayHit(origin, dir, ball.center + ball.axis, ball.radius));
-    const double half = ball.axis.norm();
-    const Vec3 unit = ball.axis / half, m = origin - ball.center;
-    const Vec3 mp = m - m.dot(unit) * unit, dp = dir - dir.dot(unit) * unit; // across the axis
-    const double a = dp.squaredNorm(), b = mp.dot(dp), c = mp.squaredNorm() - ball.radius * ball.radius;
-    const double disc = b * b - a * c;
-    if (a > 1e-12 && disc >= 0) {
-        const double enter = (-b - std::sqrt(disc)) / a, leave = (-b + std::sqrt(disc)) / a;
-        const double at = enter >= 0 ? enter : (leave >= 0 ? 0.0 : -1.0); // 0: the origin is inside
-        if (at >= 0 && std::fabs((m + at * dir).dot(unit)) <= half)
-            t = std::min(t, at);
-    }
-    return t;
 }
 
 // Water: glossy, slightly see-through so the centres stay visible.
@@ -368,8 +340,8 @@ int SceneView::pickBall(int x, int y) const
 {
     // A click within kPickPixels of a drawn centre picks it, the centre nearest the eye among those, even
     // inside the surface or an influence sphere: a centre is what a user aims at. Elsewhere the mouse's ray
-    // against the spheres and capsules drawn (instanced glyphs, which a cell picker cannot see into), the
-    // nearest hit first.
+    // against the influence regions drawn, of every type and negative ones too (the spheres are instanced
+    // glyphs, which a cell picker cannot see into), the nearest hit first.
     constexpr double kPickPixels = 8.0;
     vtkRenderer* r = d_->renderer;
     const auto& balls = d_->snapshot.balls;
@@ -401,7 +373,7 @@ int SceneView::pickBall(int x, int y) const
     const Vec3 dir = (to - from).normalized();
     double nearest = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < balls.size(); ++i)
-        if (const double t = rayHitRegion(from, dir, balls[i]); t < nearest) {
+        if (const double t = rayEntersRegion(from, dir, balls[i]); t < nearest) {
             nearest = t;
             best = int(i);
         }

@@ -34,20 +34,30 @@ struct Entry {
 std::vector<Entry> legendEntries(const FrameSnapshot& snapshot, const LayerSet& layers, std::pair<int, int> levels)
 {
     std::vector<Entry> entries;
-    const size_t listed = std::min(snapshot.sets.size(), kMaxListedSets);
+    const auto& balls = snapshot.balls;
     if (layers[Layer::Centres] || layers[Layer::Influence]) {
-        for (size_t s = 0; s < listed; ++s) {
-            const size_t n = snapshot.sets[s].size();
+        // A negative element is a set of its own in the graph, but it holds no liquid: it has its own entry.
+        std::vector<size_t> liquid;
+        for (size_t s = 0; s < snapshot.sets.size(); ++s)
+            if (std::any_of(snapshot.sets[s].begin(), snapshot.sets[s].end(),
+                            [&](auto b) { return size_t(b) >= balls.size() || !balls[size_t(b)].isNegative(); }))
+                liquid.push_back(s);
+        const size_t listed = std::min(liquid.size(), kMaxListedSets);
+        for (size_t k = 0; k < listed; ++k) {
+            const size_t s = liquid[k], n = snapshot.sets[s].size();
             entries.push_back(
                 {"set " + std::to_string(s + 1) + " (" + std::to_string(n) + (n == 1 ? " ball)" : " balls)"),
                  setColour(s)});
         }
-        if (snapshot.sets.size() > listed)
-            entries.push_back({"... " + std::to_string(snapshot.sets.size() - listed) + " more sets", {0.5, 0.5, 0.5}});
+        if (liquid.size() > listed)
+            entries.push_back({"... " + std::to_string(liquid.size() - listed) + " more sets", {0.5, 0.5, 0.5}});
+        if (std::any_of(balls.begin(), balls.end(), [](const Ball& b) { return b.isNegative(); }))
+            entries.push_back({"negative element: carves", kNegativeColour});
     }
     if (layers[Layer::Edges]) {
-        entries.push_back(
-            {anyCapsule(snapshot.balls) ? "edge: influence regions overlap" : "edge: spheres overlap", kEdgeColour});
+        const bool spheres =
+            std::all_of(balls.begin(), balls.end(), [](const Ball& b) { return b.type() == Shape::Ball; });
+        entries.push_back({spheres ? "edge: spheres overlap" : "edge: influence regions overlap", kEdgeColour});
     }
     if (layers[Layer::Octree]) {
         const auto [coarsest, finest] = levels;

@@ -231,7 +231,7 @@ bool ExportController::csvTo(const QString& setsPath, const QString& ballsPath)
         errors_.report("Cannot export the CSV", kStillComputing);
         return false;
     }
-    const bool axes = window_.scene().hasCapsules(); // as metavol animate --params: axis columns for capsules
+    const BallColumns axes = ballColumnsOf(window_.scene()); // as metavol animate --params
     std::string sets = setsCsvHeader(), balls = ballsCsvHeader(axes);
     for (const FrameResult& f : series->preserved) {
         if (!setsPath.isEmpty())
